@@ -1,0 +1,23 @@
+# libintentnav: the C API over the core. Only intentnav_* symbols are exported (hidden
+# visibility plus a version script as a second fence).
+set(_capi_sources src/intentnav_capi.cpp)
+
+add_library(intentnav SHARED ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>)
+add_library(intentnav_static STATIC ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>)
+foreach(_t intentnav intentnav_static)
+  target_include_directories(${_t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>)
+  target_compile_definitions(${_t} PRIVATE INTENTNAV_BUILDING)
+endforeach()
+target_link_libraries(intentnav PRIVATE intentnav_core)
+target_link_libraries(intentnav_static PUBLIC intentnav_core)
+target_link_options(intentnav PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map" "-Wl,--no-undefined")
+set_target_properties(intentnav PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map)
+set_target_properties(intentnav_static PROPERTIES OUTPUT_NAME intentnav)
+add_library(IntentNav::intentnav ALIAS intentnav)
+add_library(IntentNav::intentnav_static ALIAS intentnav_static)

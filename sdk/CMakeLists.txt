@@ -1,0 +1,19 @@
+# The C++ core, compiled once and linked into both the shared and the static library.
+add_library(intentnav_core OBJECT
+  src/core/status.cpp
+  src/core/log.cpp
+  src/core/pose.cpp
+  src/config/yaml_config.cpp
+  src/map/tiled_grid.cpp
+  src/map/bev_map.cpp
+  src/map/depth_image.cpp
+  src/map/depth_preprocessing.cpp
+  src/map/depth_integrator.cpp
+  src/map/lidar_integrator.cpp
+  src/frontier/frontier_extractor.cpp
+  src/runtime/pose_history.cpp
+  src/runtime/navigator.cpp
+)
+target_include_directories(intentnav_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc yaml-cpp Threads::Threads)

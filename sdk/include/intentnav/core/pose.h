@@ -1,0 +1,39 @@
+// Rigid-body poses in the world frame (REP-103: x forward/east, z up, yaw CCW from +x).
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace intentnav {
+
+using Pose3 = Eigen::Isometry3d;
+
+// Heading of the body x axis projected on the floor plane.
+inline double YawOf(const Pose3& pose) {
+  const Eigen::Vector3d x = pose.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+// Heading of the camera optical axis (z) projected on the floor plane.
+inline double OpticalYawOf(const Pose3& camera_optical) {
+  const Eigen::Vector3d z = camera_optical.linear().col(2);
+  return std::atan2(z.y(), z.x());
+}
+
+// Wraps an angle to (-pi, pi].
+inline double WrapAngle(double a) {
+  const double two_pi = 2.0 * M_PI;
+  a = std::fmod(a + M_PI, two_pi);
+  if (a <= 0.0) a += two_pi;
+  return a - M_PI;
+}
+
+// Body frame from roll/pitch/yaw (extrinsic x-y-z, i.e. R = Rz(yaw) Ry(pitch) Rx(roll)).
+Pose3 PoseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
+
+// Rotation from a camera body frame (x forward, y left, z up) to its optical frame
+// (x right, y down, z forward).
+Eigen::Matrix3d BodyToOpticalRotation();
+
+bool IsFinite(const Pose3& pose);
+
+}  // namespace intentnav

@@ -1,0 +1,252 @@
+#include "intentnav/config/yaml_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace intentnav::config {
+namespace {
+
+using runtime::NavigatorOptions;
+
+// A YAML mapping whose every key must be consumed; Finish() reports the first that was not.
+class Section {
+ public:
+  Section(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
+
+  Status Check() const {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) {
+      return Status(StatusCode::kConfigInvalidValue, Name() + ": expected a mapping");
+    }
+    return Status::Ok();
+  }
+
+  template <typename T>
+  Status Get(const char* key, T* value) {
+    seen_.insert(key);
+    if (!node_ || node_.IsNull()) return Status::Ok();
+    const YAML::Node child = node_[key];
+    if (!child) return Status::Ok();
+    if (!child.IsScalar()) {
+      return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a scalar");
+    }
+    try {
+      *value = child.as<T>();
+    } catch (const YAML::Exception&) {
+      return Status(StatusCode::kConfigInvalidValue,
+                    Key(key) + ": '" + child.Scalar() + "' is not a valid " + TypeName<T>());
+    }
+    return Status::Ok();
+  }
+
+  Status GetMount(const char* key, runtime::SensorMount* mount) {
+    Section s = Sub(key);
+    INTENTNAV_RETURN_IF_ERROR(s.Check());
+    INTENTNAV_RETURN_IF_ERROR(s.Get("x", &mount->x));
+    INTENTNAV_RETURN_IF_ERROR(s.Get("y", &mount->y));
+    INTENTNAV_RETURN_IF_ERROR(s.Get("z", &mount->z));
+    INTENTNAV_RETURN_IF_ERROR(s.Get("roll", &mount->roll));
+    INTENTNAV_RETURN_IF_ERROR(s.Get("pitch", &mount->pitch));
+    INTENTNAV_RETURN_IF_ERROR(s.Get("yaw", &mount->yaw));
+    return s.Finish();
+  }
+
+  Section Sub(const char* key) {
+    seen_.insert(key);
+    YAML::Node child;
+    if (node_ && node_.IsMap()) child = node_[key];
+    return Section(child, Key(key));
+  }
+
+  Status Finish() const {
+    if (!node_ || !node_.IsMap()) return Status::Ok();
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (seen_.count(k) == 0) {
+        return Status(StatusCode::kConfigUnknownKey, "unknown configuration key '" + Key(k) + "'");
+      }
+    }
+    return Status::Ok();
+  }
+
+ private:
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, bool>) return "boolean";
+    if constexpr (std::is_integral_v<T>) return "integer";
+    if constexpr (std::is_floating_point_v<T>) return "number";
+    return "string";
+  }
+  std::string Name() const { return path_.empty() ? "<root>" : path_; }
+  std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+Status Parse(const YAML::Node& root, NavigatorOptions* o) {
+  Section top(root, "");
+  INTENTNAV_RETURN_IF_ERROR(top.Check());
+
+  Section m = top.Sub("map");
+  INTENTNAV_RETURN_IF_ERROR(m.Check());
+  INTENTNAV_RETURN_IF_ERROR(m.Get("resolution", &o->map.resolution));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("local_window", &o->map.local_window));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("global_window", &o->map.global_window));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("robot_radius", &o->map.robot_radius));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("footprint_marks_explored", &o->map.footprint_marks_explored));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("trajectory_max_gap", &o->map.trajectory_max_gap));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("floor_height", &o->depth.bands.floor_height));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("floor_band", &o->depth.bands.floor_band));
+  INTENTNAV_RETURN_IF_ERROR(m.Get("obstacle_top", &o->depth.bands.obstacle_top));
+  INTENTNAV_RETURN_IF_ERROR(m.Finish());
+
+  Section d = top.Sub("depth");
+  INTENTNAV_RETURN_IF_ERROR(d.Check());
+  INTENTNAV_RETURN_IF_ERROR(d.Get("min_range", &o->depth.filter.min_range));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("max_range", &o->depth.filter.max_range));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("max_hole_px", &o->depth.filter.max_hole_px));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("column_completion", &o->depth.filter.column_completion));
+  INTENTNAV_RETURN_IF_ERROR(
+      d.Get("completion_min_foreground", &o->depth.filter.completion_min_foreground));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("completion_min_jump", &o->depth.filter.completion_min_jump));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("near_field", &o->depth.near_field.enabled));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("near_field_bin", &o->depth.near_field.bin_width));
+  INTENTNAV_RETURN_IF_ERROR(d.Get("near_field_range", &o->depth.near_field.max_range));
+  INTENTNAV_RETURN_IF_ERROR(d.Finish());
+
+  Section c = top.Sub("camera");
+  INTENTNAV_RETURN_IF_ERROR(c.Check());
+  INTENTNAV_RETURN_IF_ERROR(c.GetMount("mount", &o->camera_mount));
+  INTENTNAV_RETURN_IF_ERROR(c.Finish());
+
+  Section l = top.Sub("lidar");
+  INTENTNAV_RETURN_IF_ERROR(l.Check());
+  INTENTNAV_RETURN_IF_ERROR(l.Get("sector", &o->lidar.sector));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("sector_yaw_offset", &o->lidar.sector_yaw_offset));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("band_min", &o->lidar.band_min));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("band_max", &o->lidar.band_max));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("min_range", &o->lidar.min_range));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("max_range", &o->lidar.max_range));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("speckle_voxel", &o->lidar.speckle_voxel));
+  INTENTNAV_RETURN_IF_ERROR(l.Get("speckle_min_points", &o->lidar.speckle_min_points));
+  INTENTNAV_RETURN_IF_ERROR(l.GetMount("mount", &o->lidar_mount));
+  INTENTNAV_RETURN_IF_ERROR(l.Finish());
+
+  Section f = top.Sub("frontier");
+  INTENTNAV_RETURN_IF_ERROR(f.Check());
+  std::string window = o->frontier_window == runtime::MapWindow::kGlobal ? "global" : "local";
+  INTENTNAV_RETURN_IF_ERROR(f.Get("window", &window));
+  if (window == "global") {
+    o->frontier_window = runtime::MapWindow::kGlobal;
+  } else if (window == "local") {
+    o->frontier_window = runtime::MapWindow::kLocal;
+  } else {
+    return Status(StatusCode::kConfigInvalidValue,
+                  "frontier.window: '" + window + "' is not 'global' or 'local'");
+  }
+  INTENTNAV_RETURN_IF_ERROR(f.Get("obstacle_dilation", &o->frontier.obstacle_dilation));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("close_explored", &o->frontier.close_explored));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("min_cells", &o->frontier.min_cells));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("min_robot_distance", &o->frontier.min_robot_distance));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("merge_distance", &o->frontier.merge_distance));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("max_count", &o->frontier.max_count));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("border_margin", &o->frontier.border_margin));
+  INTENTNAV_RETURN_IF_ERROR(f.Get("seed_search_radius", &o->frontier.seed_search_radius));
+  INTENTNAV_RETURN_IF_ERROR(f.Finish());
+
+  Section p = top.Sub("pose_history");
+  INTENTNAV_RETURN_IF_ERROR(p.Check());
+  INTENTNAV_RETURN_IF_ERROR(p.Get("capacity", &o->pose_history.capacity));
+  INTENTNAV_RETURN_IF_ERROR(p.Get("max_extrapolation", &o->pose_history.max_extrapolation));
+  INTENTNAV_RETURN_IF_ERROR(p.Finish());
+
+  return top.Finish();
+}
+
+// Range check helper: `ok` false produces a kConfigInvalidValue naming the key.
+Status Require(bool ok, const char* key, const std::string& rule) {
+  if (ok) return Status::Ok();
+  return Status(StatusCode::kConfigInvalidValue, std::string(key) + ": must be " + rule);
+}
+
+bool Between(double v, double lo, double hi) { return v >= lo && v <= hi; }  // false for NaN
+
+}  // namespace
+
+Status ValidateNavigatorOptions(const NavigatorOptions& o) {
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.resolution, 0.005, 1.0), "map.resolution", "in [0.005, 1] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(o.map.local_window >= 16 && o.map.local_window <= 8192 && o.map.local_window % 2 == 0, "map.local_window", "an even number of cells in [16, 8192]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(o.map.global_window >= o.map.local_window && o.map.global_window <= 16384 && o.map.global_window % 2 == 0, "map.global_window", "an even number of cells in [local_window, 16384]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.robot_radius, 0.0, 2.0), "map.robot_radius", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.trajectory_max_gap, 0.0, 100.0), "map.trajectory_max_gap", "in [0, 100] m"));
+  const auto& b = o.depth.bands;
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.floor_height, -100.0, 100.0), "map.floor_height", "in [-100, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.floor_band, 0.0, 2.0), "map.floor_band", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.obstacle_top, b.floor_band, 10.0), "map.obstacle_top", "in [floor_band, 10] m"));
+  const auto& f = o.depth.filter;
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.min_range, 0.0, 100.0), "depth.min_range", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.max_range, f.min_range, 100.0) && f.max_range > f.min_range, "depth.max_range", "greater than depth.min_range and at most 100 m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(f.max_hole_px >= 0 && f.max_hole_px <= 64, "depth.max_hole_px", "in [0, 64] pixels"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_foreground, 0.0, 100.0), "depth.completion_min_foreground", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_jump, 0.0, 100.0), "depth.completion_min_jump", "in [0, 100] m"));
+  const auto& nf = o.depth.near_field;
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(nf.bin_width, 1e-3, M_PI), "depth.near_field_bin", "in [0.001, pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(nf.max_range, 0.0, 20.0), "depth.near_field_range", "in [0, 20] m"));
+  const auto& l = o.lidar;
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.sector, 1e-3, 2.0 * M_PI + 1e-9), "lidar.sector", "in (0, 2 pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.sector_yaw_offset, -2.0 * M_PI, 2.0 * M_PI), "lidar.sector_yaw_offset", "in [-2 pi, 2 pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.band_min, -10.0, 10.0), "lidar.band_min", "in [-10, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.band_max, l.band_min, 10.0) && l.band_max > l.band_min, "lidar.band_max", "greater than lidar.band_min and at most 10 m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.min_range, 0.0, 10.0), "lidar.min_range", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.max_range, l.min_range, 200.0) && l.max_range > l.min_range, "lidar.max_range", "greater than lidar.min_range and at most 200 m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.speckle_voxel, 0.01, 10.0), "lidar.speckle_voxel", "in [0.01, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(l.speckle_min_points >= 0 && l.speckle_min_points <= 1000, "lidar.speckle_min_points", "in [0, 1000]"));
+  const auto& fr = o.frontier;
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.obstacle_dilation, 0.0, 2.0), "frontier.obstacle_dilation", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(fr.min_cells >= 1 && fr.min_cells <= 100000, "frontier.min_cells", "in [1, 100000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.min_robot_distance, 0.0, 20.0), "frontier.min_robot_distance", "in [0, 20] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.merge_distance, 0.0, 20.0), "frontier.merge_distance", "in [0, 20] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(fr.max_count >= 1 && fr.max_count <= 32, "frontier.max_count", "in [1, 32] (32 candidate IDs are reserved)"));
+  INTENTNAV_RETURN_IF_ERROR(Require(fr.border_margin >= 0 && fr.border_margin <= 64, "frontier.border_margin", "in [0, 64] cells"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.seed_search_radius, 0.0, 5.0), "frontier.seed_search_radius", "in [0, 5] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(o.pose_history.capacity >= 2 && o.pose_history.capacity <= 100000, "pose_history.capacity", "in [2, 100000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_extrapolation, 0.0, 10.0), "pose_history.max_extrapolation", "in [0, 10] s"));
+  for (const auto* mount : {&o.camera_mount, &o.lidar_mount}) {
+    const char* key = mount == &o.camera_mount ? "camera.mount" : "lidar.mount";
+    for (double v : {mount->x, mount->y, mount->z, mount->roll, mount->pitch, mount->yaw}) {
+      INTENTNAV_RETURN_IF_ERROR(Require(Between(v, -100.0, 100.0), key, "finite, every component in [-100, 100]"));
+    }
+  }
+  return Status::Ok();
+}
+
+Status ParseNavigatorOptions(const std::string& yaml_text, NavigatorOptions* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "options output is NULL");
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return Status(StatusCode::kConfigParse, std::string("YAML parse error: ") + e.what());
+  }
+  NavigatorOptions parsed = *out;
+  INTENTNAV_RETURN_IF_ERROR(Parse(root, &parsed));
+  INTENTNAV_RETURN_IF_ERROR(ValidateNavigatorOptions(parsed));
+  *out = parsed;
+  return Status::Ok();
+}
+
+Status LoadNavigatorOptionsFile(const std::string& path, NavigatorOptions* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status(StatusCode::kIo, "cannot open configuration file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Status(StatusCode::kIo, "cannot read configuration file '" + path + "'");
+  return ParseNavigatorOptions(text.str(), out);
+}
+
+}  // namespace intentnav::config

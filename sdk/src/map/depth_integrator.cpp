@@ -1,0 +1,135 @@
+#include "intentnav/map/depth_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "intentnav/map/cell_flags.h"
+
+namespace intentnav::map {
+
+DepthIntegrator::DepthIntegrator(const DepthIntegratorOptions& options)
+    : options_(options), preprocessor_(options.filter) {}
+
+Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntrinsics& k,
+                                  const Pose3& camera_pose, const Pose3& agent_pose, BevMap* map,
+                                  DepthIntegrationStats* stats) {
+  INTENTNAV_RETURN_IF_ERROR(ValidateDepthImage(image, k));
+  if (map == nullptr) return Status(StatusCode::kNullArgument, "map is NULL");
+  if (!IsFinite(camera_pose) || !IsFinite(agent_pose)) {
+    return Status(StatusCode::kNonFinite, "camera or agent pose contains NaN or inf");
+  }
+  DepthIntegrationStats local;
+  DepthIntegrationStats& st = stats ? *stats : local;
+  st = DepthIntegrationStats{};
+
+  preprocessor_.Run(image, &depth_);
+  const int32_t w = image.width, h = image.height;
+
+  // Working window: every point lies within max_range of the camera.
+  const GridGeometry& geo = map->geometry();
+  const double res = geo.resolution();
+  const Eigen::Vector3d cam = camera_pose.translation();
+  const Eigen::Vector3d agent = agent_pose.translation();
+  const double reach = options_.filter.max_range + 2.0 * res;
+  const CellIndex lo = geo.WorldToCell(std::min(cam.x(), agent.x()) - reach,
+                                       std::max(cam.y(), agent.y()) + reach);
+  const CellIndex hi = geo.WorldToCell(std::max(cam.x(), agent.x()) + reach,
+                                       std::min(cam.y(), agent.y()) - reach);
+  const CellRect rect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
+  window_.assign(rect.area(), 0);
+
+  column_dir_.resize(w);
+  for (int32_t u = 0; u < w; ++u) column_dir_[u] = static_cast<float>((u - k.cx) / k.fx);
+
+  // p_world = t + d * (a_u * R0 + b_v * R1 + R2): the row term is hoisted out of the
+  // pixel loop; cell coordinates are computed relative to the window so truncation is floor.
+  const Eigen::Matrix3d r = camera_pose.linear();
+  const float inv_res = static_cast<float>(1.0 / res);
+  const float r0x = r(0, 0), r0y = r(1, 0), r0z = r(2, 0);
+  const float tx = static_cast<float>(cam.x() * inv_res - rect.col0);
+  const float ty = static_cast<float>(-cam.y() * inv_res - rect.row0);
+  const float tz = static_cast<float>(cam.z());
+  const HeightBands& bands = options_.bands;
+  const float z_drop_low = static_cast<float>(bands.floor_height - bands.floor_band);
+  const float z_floor_top = static_cast<float>(bands.floor_height + bands.floor_band);
+  const float z_obstacle_top = static_cast<float>(bands.floor_height + bands.obstacle_top);
+  const float cols_f = static_cast<float>(rect.cols), rows_f = static_cast<float>(rect.rows);
+  std::size_t valid = 0, floor_pts = 0, obstacle_pts = 0;
+  for (int32_t v = 0; v < h; ++v) {
+    const double b = (v - k.cy) / k.fy;
+    const float bx = static_cast<float>(b * r(0, 1) + r(0, 2));
+    const float by = static_cast<float>(b * r(1, 1) + r(1, 2));
+    const float bz = static_cast<float>(b * r(2, 1) + r(2, 2));
+    const float* row = depth_.data() + static_cast<std::size_t>(v) * w;
+    for (int32_t u = 0; u < w; ++u) {
+      const float d = row[u];
+      if (d <= 0.0f) continue;
+      ++valid;
+      const float a = column_dir_[u];
+      const float z = tz + d * (a * r0z + bz);
+      if (z < z_drop_low || z >= z_obstacle_top) continue;
+      const float gx = tx + d * (a * r0x + bx) * inv_res;
+      const float gy = ty - d * (a * r0y + by) * inv_res;
+      if (!(gx >= 0.0f && gx < cols_f && gy >= 0.0f && gy < rows_f)) continue;
+      const std::size_t idx = static_cast<std::size_t>(gy) * rect.cols + static_cast<std::size_t>(gx);
+      if (z <= z_floor_top) {
+        window_[idx] |= kExplored;
+        ++floor_pts;
+      } else {
+        window_[idx] |= kOccupied | kExplored;
+        ++obstacle_pts;
+      }
+    }
+  }
+  st.valid_pixels = valid;
+  st.floor_points = floor_pts;
+  st.obstacle_points = obstacle_pts;
+
+  if (options_.near_field.enabled) {
+    // Field of view from the intrinsics: left edge (u = -0.5) and right edge (u = w - 0.5).
+    const double left = std::atan((k.cx + 0.5) / k.fx);
+    const double right = -std::atan((w - 0.5 - k.cx) / k.fx);
+    const CellIndex agent_cell = geo.WorldToCell(agent.x(), agent.y());
+    FillNearField(rect, agent_cell, OpticalYawOf(camera_pose), left, right, res, &st);
+  }
+  map->grid().MergeOr(rect, window_.data(), rect.cols);
+  return Status::Ok();
+}
+
+void DepthIntegrator::FillNearField(const CellRect& rect, CellIndex agent, double camera_yaw,
+                                    double left, double right, double resolution,
+                                    DepthIntegrationStats* stats) {
+  const NearFieldOptions& nf = options_.near_field;
+  const double bin = nf.bin_width;
+  const int32_t nbins = std::max(1, static_cast<int32_t>(std::ceil((left - right) / bin)));
+  bins_.assign(nbins, BinHit{INT32_MAX, {}});
+  const int32_t radius = static_cast<int32_t>(std::floor(nf.max_range / resolution));
+  const int32_t radius2 = radius * radius;
+  const int32_t ar = agent.row - rect.row0, ac = agent.col - rect.col0;
+  // Nearest cell observed in this frame (floor or obstacle) per bearing bin.
+  for (int32_t dr = -radius; dr <= radius; ++dr) {
+    const int32_t rr = ar + dr;
+    if (rr < 0 || rr >= rect.rows) continue;
+    for (int32_t dc = -radius; dc <= radius; ++dc) {
+      const int32_t cc = ac + dc;
+      const int32_t d2 = dr * dr + dc * dc;
+      if (d2 == 0 || d2 > radius2 || cc < 0 || cc >= rect.cols) continue;
+      if (window_[static_cast<std::size_t>(rr) * rect.cols + cc] == 0) continue;
+      const double rel = WrapAngle(std::atan2(-dr, dc) - camera_yaw);
+      if (rel > left || rel < right) continue;
+      const int32_t b = std::min(nbins - 1, static_cast<int32_t>((left - rel) / bin));
+      if (d2 < bins_[b].dist2) bins_[b] = BinHit{d2, {rr, cc}};
+    }
+  }
+  cv::Mat window(rect.rows, rect.cols, CV_8UC1, window_.data());
+  for (const BinHit& hit : bins_) {
+    if (hit.dist2 == INT32_MAX) continue;
+    ++stats->near_field_bins;
+    cv::LineIterator it(window, cv::Point(ac, ar), cv::Point(hit.cell.col, hit.cell.row), 8);
+    for (int i = 0; i < it.count; ++i, ++it) **it |= kExplored;
+  }
+}
+
+}  // namespace intentnav::map

@@ -1,0 +1,108 @@
+#include "intentnav/map/depth_preprocessing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace intentnav::map {
+
+void DepthPreprocessor::Run(const DepthImageView& image, std::vector<float>* out) {
+  const int32_t w = image.width, h = image.height;
+  out->resize(static_cast<std::size_t>(w) * h);
+  const float lo = static_cast<float>(options_.min_range);
+  const float hi = static_cast<float>(options_.max_range);
+  const auto* base = static_cast<const uint8_t*>(image.data);
+  if (image.encoding == DepthEncoding::kFloat32Metres) {
+    const std::size_t stride = image.stride_bytes ? image.stride_bytes : 4u * w;
+    for (int32_t v = 0; v < h; ++v) {
+      const auto* row = reinterpret_cast<const float*>(base + v * stride);
+      float* dst = out->data() + static_cast<std::size_t>(v) * w;
+      // NaN fails both comparisons, so it becomes invalid too.
+      for (int32_t u = 0; u < w; ++u) dst[u] = (row[u] >= lo && row[u] <= hi) ? row[u] : 0.0f;
+    }
+  } else {
+    const std::size_t stride = image.stride_bytes ? image.stride_bytes : 2u * w;
+    for (int32_t v = 0; v < h; ++v) {
+      const auto* row = reinterpret_cast<const uint16_t*>(base + v * stride);
+      float* dst = out->data() + static_cast<std::size_t>(v) * w;
+      for (int32_t u = 0; u < w; ++u) {
+        const float m = row[u] * 0.001f;
+        dst[u] = (m >= lo && m <= hi) ? m : 0.0f;
+      }
+    }
+  }
+  FillSmallHoles(out->data(), w, h);
+  if (options_.column_completion) CompleteColumns(out->data(), w, h);
+}
+
+void DepthPreprocessor::FillSmallHoles(float* depth, int32_t width, int32_t height) const {
+  const int32_t max_run = options_.max_hole_px;
+  if (max_run <= 0) return;
+  for (int32_t v = 0; v < height; ++v) {
+    float* row = depth + static_cast<std::size_t>(v) * width;
+    int32_t u = 0;
+    while (u < width) {
+      if (row[u] > 0.0f) {
+        ++u;
+        continue;
+      }
+      const int32_t start = u;
+      while (u < width && row[u] <= 0.0f) ++u;
+      // Only interior runs bounded by valid depth on both sides; the nearer neighbour is
+      // used so a filled hole never creates free space behind an edge.
+      if (start > 0 && u < width && u - start <= max_run) {
+        const float fill = std::min(row[start - 1], row[u]);
+        std::fill(row + start, row + u, fill);
+      }
+    }
+  }
+}
+
+void DepthPreprocessor::CompleteColumns(float* depth, int32_t width, int32_t height) {
+  // Scan each column from the bottom row up to the midpoint. When the pixel above (j-1) is
+  // valid foreground and much closer than pixel j, background shows through below it: find
+  // the nearest row k > j whose depth is back at or below d[j-1] and overwrite rows j..k-1
+  // (all farther or missing) with d[j-1]. The search uses a monotonic stack of the rows
+  // below j whose depth is smaller than every row between them and j, so each column costs
+  // O(h log h) whatever the scene.
+  const float min_fg = static_cast<float>(options_.completion_min_foreground);
+  const float min_jump = static_cast<float>(options_.completion_min_jump);
+  const int32_t mid = height / 2;
+  stack_.reserve(height);
+  auto push = [this](int32_t row, float d) {
+    while (!stack_.empty() && stack_.back().depth >= d) stack_.pop_back();
+    stack_.push_back({row, d});
+  };
+  for (int32_t u = 0; u < width; ++u) {
+    stack_.clear();
+    auto at = [&](int32_t r) -> float& { return depth[static_cast<std::size_t>(r) * width + u]; };
+    for (int32_t j = height - 1; j >= std::max(1, mid); --j) {
+      const float above = at(j - 1);
+      const float here = at(j);
+      const bool here_farther = here <= 0.0f || above < here - min_jump;
+      if (above > min_fg && here_farther) {
+        // stack_ depths strictly decrease from back (nearest row) to front.
+        int32_t lo = 0, hi = static_cast<int32_t>(stack_.size());  // search [lo, hi)
+        // Find the largest index whose depth <= above (the nearest such row).
+        int32_t found = -1;
+        while (lo < hi) {
+          const int32_t m = (lo + hi) / 2;
+          if (stack_[m].depth <= above) {
+            found = m;
+            lo = m + 1;
+          } else {
+            hi = m;
+          }
+        }
+        if (found >= 0) {
+          const int32_t k = stack_[found].row;
+          for (int32_t r = j; r < k; ++r) at(r) = above;
+          stack_.resize(found + 1);
+        }
+      }
+      if (at(j) > 0.0f) push(j, at(j));
+    }
+  }
+}
+
+}  // namespace intentnav::map
