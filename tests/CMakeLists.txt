@@ -1,1 +1,22 @@
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
+  add_subdirectory(capi)
+endif()
 
+# C++ unit tests against the static library (internals visible) and analytic scenes.
+add_executable(intentnav_unit_tests
+  map/test_tiled_grid.cpp
+  map/test_bev_map.cpp
+  map/test_depth_preprocessing.cpp
+  map/test_depth_integrator.cpp
+  map/test_lidar_integrator.cpp
+  frontier/test_frontier_extractor.cpp
+  runtime/test_pose_history.cpp
+  runtime/test_navigator.cpp
+  config/test_yaml_config.cpp
+)
+target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim GTest::gtest_main)
+target_compile_definitions(intentnav_unit_tests PRIVATE
+  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+include(GoogleTest)
+gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
