@@ -1,1 +1,2 @@
-
+add_executable(intentnav_bench_mapping bench_mapping.cpp)
+target_link_libraries(intentnav_bench_mapping PRIVATE intentnav_static intentnav_sim benchmark::benchmark)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
-#include <sstream>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
@@ -243,10 +243,13 @@ Status ParseNavigatorOptions(const std::string& yaml_text, NavigatorOptions* out
 Status LoadNavigatorOptionsFile(const std::string& path, NavigatorOptions* out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status(StatusCode::kIo, "cannot open configuration file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // istream::read turns a read error (EISDIR for a directory, EIO) into badbit;
+  // `ostream << in.rdbuf()` would swallow it and parse the file as empty.
+  std::string text;
+  char chunk[4096];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) text.append(chunk, in.gcount());
   if (in.bad()) return Status(StatusCode::kIo, "cannot read configuration file '" + path + "'");
-  return ParseNavigatorOptions(text.str(), out);
+  return ParseNavigatorOptions(text, out);
 }
 
 }  // namespace intentnav::config

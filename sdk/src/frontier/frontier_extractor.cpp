@@ -46,8 +46,17 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
 
   flags_.create(roi.rows, roi.cols, CV_8UC1);
   map.ReadFlags(roi, flags_.data, flags_.step);
-  cv::compare(flags_ & map::kExplored, 0, explored_, cv::CMP_NE);
-  cv::compare(flags_ & map::kOccupied, 0, occupied_, cv::CMP_NE);
+  explored_.create(roi.rows, roi.cols, CV_8UC1);
+  occupied_.create(roi.rows, roi.cols, CV_8UC1);
+  for (int r = 0; r < roi.rows; ++r) {
+    const uint8_t* f = flags_.ptr<uint8_t>(r);
+    uint8_t* e = explored_.ptr<uint8_t>(r);
+    uint8_t* o = occupied_.ptr<uint8_t>(r);
+    for (int c = 0; c < roi.cols; ++c) {
+      e[c] = (f[c] & map::kExplored) ? 255 : 0;
+      o[c] = (f[c] & map::kOccupied) ? 255 : 0;
+    }
+  }
   if (options_.close_explored) {
     cv::morphologyEx(explored_, explored_, cv::MORPH_CLOSE, cross_kernel_, cv::Point(-1, -1), 1,
                      cv::BORDER_CONSTANT, cv::Scalar(0));
@@ -60,7 +69,13 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
     }
     cv::dilate(occupied_, occupied_, dilate_kernel_);
   }
-  cv::bitwise_and(explored_, ~occupied_, free_);
+  free_.create(roi.rows, roi.cols, CV_8UC1);
+  for (int r = 0; r < roi.rows; ++r) {
+    const uint8_t* e = explored_.ptr<uint8_t>(r);
+    const uint8_t* o = occupied_.ptr<uint8_t>(r);
+    uint8_t* f = free_.ptr<uint8_t>(r);
+    for (int c = 0; c < roi.cols; ++c) f[c] = e[c] & ~o[c];
+  }
 
   // Seed: the agent cell, or the nearest free cell within seed_search_radius.
   const CellIndex agent = map.agent_cell();
@@ -116,30 +131,48 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
     }
   }
 
-  const int n = cv::connectedComponentsWithStats(frontier_, labels_, stats_, centroids_, 8, CV_32S);
-  std::vector<Frontier> found;
-  std::vector<int> slot(n, -1);
-  for (int l = 1; l < n; ++l) {
-    if (stats_.at<int>(l, cv::CC_STAT_AREA) < options_.min_cells) continue;
-    slot[l] = static_cast<int>(found.size());
-    found.emplace_back();
-  }
+  // Group frontier cells into 8-connected components by a breadth-first walk over the
+  // (sparse) frontier cells only; visited cells are cleared in frontier_.
   const int row_off = roi.row0 + comp_box.y, col_off = roi.col0 + comp_box.x;
-  for (int r = 0; r < labels_.rows; ++r) {
-    const int* lab = labels_.ptr<int>(r);
-    for (int c = 0; c < labels_.cols; ++c) {
-      if (lab[c] > 0 && slot[lab[c]] >= 0) {
-        found[slot[lab[c]]].cells.push_back(CellIndex{r + row_off, c + col_off});
+  cv::findNonZero(frontier_, nonzero_);
+  std::vector<Frontier> found;
+  for (const cv::Point& start : nonzero_) {
+    if (!frontier_.at<uint8_t>(start)) continue;
+    frontier_.at<uint8_t>(start) = 0;
+    queue_.clear();
+    queue_.push_back(start);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const cv::Point p = queue_[head];
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const cv::Point q(p.x + dc, p.y + dr);
+          if (q.x < 0 || q.y < 0 || q.x >= frontier_.cols || q.y >= frontier_.rows) continue;
+          uint8_t& v = frontier_.at<uint8_t>(q);
+          if (v) {
+            v = 0;
+            queue_.push_back(q);
+          }
+        }
       }
     }
-  }
-  for (int l = 1; l < n; ++l) {
-    if (slot[l] < 0) continue;
-    Frontier& f = found[slot[l]];
-    f.size = static_cast<uint32_t>(f.cells.size());
+    if (static_cast<int32_t>(queue_.size()) < options_.min_cells) continue;
+    Frontier f;
+    f.size = static_cast<uint32_t>(queue_.size());
+    double cy = 0.0, cx = 0.0;
+    f.cells.reserve(queue_.size());
+    for (const cv::Point& p : queue_) {
+      f.cells.push_back(CellIndex{p.y + row_off, p.x + col_off});
+      cy += p.y + row_off;
+      cx += p.x + col_off;
+    }
+    cy /= queue_.size();
+    cx /= queue_.size();
     // Representative: the frontier cell nearest the centroid, so it is on the frontier and
-    // in the robot's component (a centroid can fall in unknown space or a wall).
-    const double cy = centroids_.at<double>(l, 1) + row_off, cx = centroids_.at<double>(l, 0) + col_off;
+    // in the robot's component (a centroid can fall in unknown space or a wall). Ties go to
+    // the first cell in row-major order.
+    std::sort(f.cells.begin(), f.cells.end(), [](const CellIndex& a, const CellIndex& b) {
+      return a.row != b.row ? a.row < b.row : a.col < b.col;
+    });
     double best = 1e300;
     for (const CellIndex& cell : f.cells) {
       const double d = (cell.row - cy) * (cell.row - cy) + (cell.col - cx) * (cell.col - cx);
@@ -149,6 +182,7 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
       }
     }
     f.position = map.geometry().CellCentre(f.cell);
+    found.push_back(std::move(f));
   }
 
   // Largest first; merge representatives within merge_distance into the larger frontier.

@@ -62,45 +62,47 @@ void DepthPreprocessor::CompleteColumns(float* depth, int32_t width, int32_t hei
   // Scan each column from the bottom row up to the midpoint. When the pixel above (j-1) is
   // valid foreground and much closer than pixel j, background shows through below it: find
   // the nearest row k > j whose depth is back at or below d[j-1] and overwrite rows j..k-1
-  // (all farther or missing) with d[j-1]. The search uses a monotonic stack of the rows
-  // below j whose depth is smaller than every row between them and j, so each column costs
-  // O(h log h) whatever the scene.
+  // (all farther or missing) with d[j-1]. The search uses, per column, a monotonic stack of
+  // the rows below j whose depth is smaller than every row between them and j, so a column
+  // costs O(h log h) whatever the scene. Rows are visited in memory order, all columns at
+  // once, to stay cache-friendly.
   const float min_fg = static_cast<float>(options_.completion_min_foreground);
   const float min_jump = static_cast<float>(options_.completion_min_jump);
-  const int32_t mid = height / 2;
-  stack_.reserve(height);
-  auto push = [this](int32_t row, float d) {
-    while (!stack_.empty() && stack_.back().depth >= d) stack_.pop_back();
-    stack_.push_back({row, d});
-  };
-  for (int32_t u = 0; u < width; ++u) {
-    stack_.clear();
-    auto at = [&](int32_t r) -> float& { return depth[static_cast<std::size_t>(r) * width + u]; };
-    for (int32_t j = height - 1; j >= std::max(1, mid); --j) {
-      const float above = at(j - 1);
-      const float here = at(j);
-      const bool here_farther = here <= 0.0f || above < here - min_jump;
-      if (above > min_fg && here_farther) {
-        // stack_ depths strictly decrease from back (nearest row) to front.
-        int32_t lo = 0, hi = static_cast<int32_t>(stack_.size());  // search [lo, hi)
-        // Find the largest index whose depth <= above (the nearest such row).
-        int32_t found = -1;
+  const int32_t mid = std::max(1, height / 2);
+  const std::size_t cap = static_cast<std::size_t>(height - mid + 1);
+  stack_.resize(cap * width);
+  stack_size_.assign(width, 0);
+  for (int32_t j = height - 1; j >= mid; --j) {
+    const float* above_row = depth + static_cast<std::size_t>(j - 1) * width;
+    float* row = depth + static_cast<std::size_t>(j) * width;
+    for (int32_t u = 0; u < width; ++u) {
+      StackEntry* st = stack_.data() + cap * u;
+      int32_t& n = stack_size_[u];
+      const float above = above_row[u];
+      const float here = row[u];
+      if (above > min_fg && (here <= 0.0f || above < here - min_jump)) {
+        // Depths strictly increase from st[0] (farthest row) to st[n-1] (nearest row):
+        // the rows with depth <= above form a prefix; its last entry is the nearest.
+        int32_t lo = 0, hi = n;
         while (lo < hi) {
           const int32_t m = (lo + hi) / 2;
-          if (stack_[m].depth <= above) {
-            found = m;
+          if (st[m].depth <= above) {
             lo = m + 1;
           } else {
             hi = m;
           }
         }
-        if (found >= 0) {
-          const int32_t k = stack_[found].row;
-          for (int32_t r = j; r < k; ++r) at(r) = above;
-          stack_.resize(found + 1);
+        if (lo > 0) {
+          const int32_t k = st[lo - 1].row;
+          for (int32_t r = j; r < k; ++r) depth[static_cast<std::size_t>(r) * width + u] = above;
+          n = lo;
         }
       }
-      if (at(j) > 0.0f) push(j, at(j));
+      const float d = row[u];
+      if (d > 0.0f) {
+        while (n > 0 && st[n - 1].depth >= d) --n;
+        st[n++] = StackEntry{j, d};
+      }
     }
   }
 }

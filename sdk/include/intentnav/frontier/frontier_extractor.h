@@ -43,7 +43,8 @@ class FrontierExtractor {
 
  private:
   FrontierOptions options_;
-  cv::Mat flags_, explored_, occupied_, free_, frontier_, labels_, stats_, centroids_;
+  cv::Mat flags_, explored_, occupied_, free_, frontier_;
+  std::vector<cv::Point> nonzero_, queue_;
   cv::Mat dilate_kernel_, cross_kernel_;
 };
 

@@ -37,7 +37,8 @@ class DepthPreprocessor {
     float depth;
   };
   DepthFilterOptions options_;
-  std::vector<StackEntry> stack_;
+  std::vector<StackEntry> stack_;  // one stack of (height/2 + 1) entries per column
+  std::vector<int32_t> stack_size_;
 };
 
 }  // namespace intentnav::map

@@ -1,0 +1,153 @@
+// Mapping and frontier benchmarks (one core). Budgets from DESIGN.md: depth frame 640x480
+// <= 2 ms, LiDAR scan of 30k points <= 2 ms, frontiers on 448^2 <= 1 ms, on 1344^2 <= 5 ms.
+// Run: build/bench/intentnav_bench_mapping --benchmark_repetitions=9
+//        --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "intentnav/frontier/frontier_extractor.h"
+#include "intentnav/map/depth_integrator.h"
+#include "intentnav/map/lidar_integrator.h"
+#include "intentnav/sim/box_scene.h"
+
+namespace {
+
+using namespace intentnav;
+
+const map::PinholeIntrinsics kIntrinsics = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
+
+Pose3 Body(double x, double y, double yaw, double z = 0.0) { return PoseFromXyzRpy(x, y, z, 0, 0, yaw); }
+Pose3 Camera(const Pose3& body) {
+  Pose3 mount = PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0);
+  mount.linear() = mount.linear() * BodyToOpticalRotation();
+  return body * mount;
+}
+
+const sim::BoxScene& Apartment() {
+  static const sim::BoxScene scene = sim::MakeApartmentScene();
+  return scene;
+}
+
+void BM_DepthFrame(benchmark::State& state) {
+  const bool mm = state.range(0) == 1;
+  const Pose3 body = Body(-1.0, -1.0, 0.3);
+  std::vector<float> depth;
+  Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
+  std::vector<uint16_t> depth_mm(depth.size());
+  for (std::size_t i = 0; i < depth.size(); ++i) depth_mm[i] = static_cast<uint16_t>(depth[i] * 1000.0f);
+  const map::DepthImageView view =
+      mm ? map::DepthImageView{depth_mm.data(), 640, 480, 0, map::DepthEncoding::kUint16Millimetres}
+         : map::DepthImageView{depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
+  map::BevMap m;
+  m.UpdateAgent(body);
+  map::DepthIntegrator integrator;
+  map::DepthIntegrationStats stats;
+  for (auto _ : state) {
+    const Status s = integrator.Integrate(view, kIntrinsics, Camera(body), body, &m, &stats);
+    benchmark::DoNotOptimize(s.ok());
+  }
+  state.counters["valid_px"] = static_cast<double>(stats.valid_pixels);
+  state.SetLabel(mm ? "uint16 mm" : "float32 m");
+}
+BENCHMARK(BM_DepthFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LidarScan(benchmark::State& state) {
+  const bool full = state.range(0) == 1;
+  const Pose3 body = Body(-1.0, -1.0, 0.3, 0.5);
+  sim::LidarModel model;
+  model.channels = 16;
+  model.azimuth_steps = 1875;  // 16 x 1875 = 30 000 beams
+  std::vector<float> points;
+  Apartment().RenderLidar(body, model, &points);
+  map::LidarIntegratorOptions o;
+  if (full) o.sector = 2.0 * M_PI;
+  map::LidarIntegrator integrator(o);
+  map::BevMap m;
+  m.UpdateAgent(body);
+  map::LidarIntegrationStats stats;
+  const map::LidarScanView view{points.data(), points.size() / 3, 3, map::PointFrame::kSensor};
+  for (auto _ : state) {
+    const Status s = integrator.Integrate(view, body, body, &m, &stats);
+    benchmark::DoNotOptimize(s.ok());
+  }
+  state.counters["points"] = static_cast<double>(stats.input_points);
+  state.counters["kept"] = static_cast<double>(stats.kept_points);
+  state.SetLabel(full ? "360 deg" : "79 deg sector");
+}
+BENCHMARK(BM_LidarScan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The apartment mapped by 12-step sweeps at six places, as after a few minutes of search.
+const map::BevMap& MappedApartment() {
+  static const map::BevMap mapped = [] {
+    map::BevMap m;
+    map::DepthIntegrator integrator;
+    std::vector<float> depth;
+    const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0}, {4.5, -1.5}, {8.0, -1.0}, {-1.0, 3.5}};
+    for (const auto& p : stops) {
+      for (int k = 0; k < 12; ++k) {
+        const Pose3 body = Body(p[0], p[1], k * M_PI / 6);
+        m.UpdateAgent(body);
+        Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
+        (void)integrator.Integrate({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres},
+                                   kIntrinsics, Camera(body), body, &m);
+      }
+    }
+    m.UpdateAgent(Body(0.5, 2.0, 0.0));
+    return m;
+  }();
+  return mapped;
+}
+
+void BM_Frontiers(benchmark::State& state) {
+  const map::BevMap& m = MappedApartment();
+  const map::CellRect window = state.range(0) == 448 ? m.LocalWindow() : m.GlobalWindow();
+  frontier::FrontierExtractor fx;
+  std::vector<frontier::Frontier> out;
+  for (auto _ : state) {
+    const Status s = fx.Extract(m, window, &out);
+    benchmark::DoNotOptimize(s.ok());
+  }
+  state.counters["frontiers"] = static_cast<double>(out.size());
+}
+BENCHMARK(BM_Frontiers)->Arg(448)->Arg(1344)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Worst case: a 1344^2 window explored almost everywhere (a 60 m x 60 m open hall).
+void BM_FrontiersFullyExplored1344(benchmark::State& state) {
+  map::BevMap m;
+  m.UpdateAgent(Body(0, 0, 0));
+  std::vector<uint8_t> block(1200 * 1200, map::kExplored);
+  for (int i = 0; i < 1200; ++i) {
+    block[i] = block[1199 * 1200 + i] = block[i * 1200] = map::kExplored | map::kOccupied;
+  }
+  for (int i = 0; i < 1200; i += 37) block[600 * 1200 + i] = map::kExplored | map::kOccupied;  // clutter
+  block[0 * 1200 + 600] = 0;  // an opening in the outer wall
+  m.grid().MergeOr({-600, -600, 1200, 1200}, block.data(), 1200);
+  frontier::FrontierExtractor fx;
+  std::vector<frontier::Frontier> out;
+  for (auto _ : state) {
+    const Status s = fx.Extract(m, m.GlobalWindow(), &out);
+    benchmark::DoNotOptimize(s.ok());
+  }
+}
+BENCHMARK(BM_FrontiersFullyExplored1344)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+
+
+namespace {
+void BM_DepthPreprocessOnly(benchmark::State& state) {
+  const Pose3 body = Body(-1.0, -1.0, 0.3);
+  std::vector<float> depth;
+  Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
+  map::DepthPreprocessor p;
+  std::vector<float> out;
+  for (auto _ : state) {
+    p.Run({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres}, &out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_DepthPreprocessOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+}  // namespace
+BENCHMARK_MAIN();
