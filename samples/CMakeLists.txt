@@ -1,1 +1,1 @@
-
+add_subdirectory(map_generated_scene)

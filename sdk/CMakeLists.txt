@@ -2,7 +2,6 @@
 add_library(intentnav_core OBJECT
   src/core/status.cpp
   src/core/log.cpp
-  src/core/pose.cpp
   src/config/yaml_config.cpp
   src/map/tiled_grid.cpp
   src/map/bev_map.cpp

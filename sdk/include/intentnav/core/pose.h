@@ -27,13 +27,29 @@ inline double WrapAngle(double a) {
   return a - M_PI;
 }
 
+// Header-only so the simulator and samples share it without linking the core.
+
 // Body frame from roll/pitch/yaw (extrinsic x-y-z, i.e. R = Rz(yaw) Ry(pitch) Rx(roll)).
-Pose3 PoseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
+inline Pose3 PoseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw) {
+  Pose3 pose = Pose3::Identity();
+  pose.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                   Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
 
 // Rotation from a camera body frame (x forward, y left, z up) to its optical frame
-// (x right, y down, z forward).
-Eigen::Matrix3d BodyToOpticalRotation();
+// (x right, y down, z forward): its columns are the optical axes in the body frame.
+inline Eigen::Matrix3d BodyToOpticalRotation() {
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(0, -1, 0);  // optical x: right
+  r.col(1) = Eigen::Vector3d(0, 0, -1);  // optical y: down
+  r.col(2) = Eigen::Vector3d(1, 0, 0);   // optical z: forward
+  return r;
+}
 
-bool IsFinite(const Pose3& pose);
+inline bool IsFinite(const Pose3& pose) { return pose.matrix().allFinite(); }
 
 }  // namespace intentnav

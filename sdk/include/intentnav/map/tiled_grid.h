@@ -39,7 +39,9 @@ class TiledGrid {
 
  private:
   static int64_t Key(int32_t tile_row, int32_t tile_col) {
-    return (static_cast<int64_t>(tile_row) << 32) ^ static_cast<uint32_t>(tile_col);
+    // Shift as unsigned: left-shifting a negative int64_t is undefined before C++20.
+    return static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(tile_row)) << 32) |
+                                static_cast<uint32_t>(tile_col));
   }
   const Tile* Find(int32_t tile_row, int32_t tile_col) const;
   Tile* FindOrCreate(int32_t tile_row, int32_t tile_col);
