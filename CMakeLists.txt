@@ -59,6 +59,11 @@ endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  if(INTENTNAV_SANITIZE AND TARGET intentnav_capi_c_test)
+    # The sanitized library needs the C++ parts of the sanitizer runtimes, which clang
+    # links only when the executable is linked as C++.
+    set_target_properties(intentnav_capi_c_test PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
 endif()
 if(INTENTNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)

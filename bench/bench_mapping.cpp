@@ -17,7 +17,9 @@ using namespace intentnav;
 
 const map::PinholeIntrinsics kIntrinsics = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
 
-Pose3 Body(double x, double y, double yaw, double z = 0.0) { return PoseFromXyzRpy(x, y, z, 0, 0, yaw); }
+Pose3 Body(double x, double y, double yaw, double z = 0.0) {
+  return PoseFromXyzRpy(x, y, z, 0, 0, yaw);
+}
 Pose3 Camera(const Pose3& body) {
   Pose3 mount = PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0);
   mount.linear() = mount.linear() * BodyToOpticalRotation();
@@ -35,7 +37,8 @@ void BM_DepthFrame(benchmark::State& state) {
   std::vector<float> depth;
   Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
   std::vector<uint16_t> depth_mm(depth.size());
-  for (std::size_t i = 0; i < depth.size(); ++i) depth_mm[i] = static_cast<uint16_t>(depth[i] * 1000.0f);
+  for (std::size_t i = 0; i < depth.size(); ++i)
+    depth_mm[i] = static_cast<uint16_t>(depth[i] * 1000.0f);
   const map::DepthImageView view =
       mm ? map::DepthImageView{depth_mm.data(), 640, 480, 0, map::DepthEncoding::kUint16Millimetres}
          : map::DepthImageView{depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
@@ -83,7 +86,8 @@ const map::BevMap& MappedApartment() {
     map::BevMap m;
     map::DepthIntegrator integrator;
     std::vector<float> depth;
-    const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0}, {4.5, -1.5}, {8.0, -1.0}, {-1.0, 3.5}};
+    const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0},
+                               {4.5, -1.5},  {8.0, -1.0}, {-1.0, 3.5}};
     for (const auto& p : stops) {
       for (int k = 0; k < 12; ++k) {
         const Pose3 body = Body(p[0], p[1], k * M_PI / 6);
@@ -120,8 +124,9 @@ void BM_FrontiersFullyExplored1344(benchmark::State& state) {
   for (int i = 0; i < 1200; ++i) {
     block[i] = block[1199 * 1200 + i] = block[i * 1200] = map::kExplored | map::kOccupied;
   }
-  for (int i = 0; i < 1200; i += 37) block[600 * 1200 + i] = map::kExplored | map::kOccupied;  // clutter
-  block[0 * 1200 + 600] = 0;  // an opening in the outer wall
+  for (int i = 0; i < 1200; i += 37)
+    block[600 * 1200 + i] = map::kExplored | map::kOccupied;  // clutter
+  block[0 * 1200 + 600] = 0;                                  // an opening in the outer wall
   m.grid().MergeOr({-600, -600, 1200, 1200}, block.data(), 1200);
   frontier::FrontierExtractor fx;
   std::vector<frontier::Frontier> out;
@@ -133,8 +138,6 @@ void BM_FrontiersFullyExplored1344(benchmark::State& state) {
 BENCHMARK(BM_FrontiersFullyExplored1344)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
-
-
 
 namespace {
 void BM_DepthPreprocessOnly(benchmark::State& state) {

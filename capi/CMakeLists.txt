@@ -12,8 +12,11 @@ foreach(_t intentnav intentnav_static)
 endforeach()
 target_link_libraries(intentnav PRIVATE intentnav_core)
 target_link_libraries(intentnav_static PUBLIC intentnav_core)
-target_link_options(intentnav PRIVATE
-  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map" "-Wl,--no-undefined")
+target_link_options(intentnav PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map")
+if(NOT INTENTNAV_SANITIZE)
+  # Sanitizer runtimes are linked into executables only, so this check needs a plain build.
+  target_link_options(intentnav PRIVATE "-Wl,--no-undefined")
+endif()
 set_target_properties(intentnav PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -38,8 +39,8 @@ thread_local std::string t_returned_error;
 
 intentnav_status Record(const intentnav_navigator* handle, const Status& status) {
   if (status.ok()) return INTENTNAV_OK;
-  const std::string text = std::string(intentnav::StatusCodeName(status.code())) + ": " +
-                           status.message();
+  const std::string text =
+      std::string(intentnav::StatusCodeName(status.code())) + ": " + status.message();
   if (handle != nullptr) {
     std::lock_guard<std::mutex> lock(handle->mutex);
     handle->last_error = text;
@@ -80,9 +81,9 @@ Status ToPose(const double position[3], const double q[4], const char* what,
   }
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (std::fabs(norm - 1.0) > 1e-3) {
-    return Status(StatusCode::kInvalidArgument,
-                  std::string(what) + " orientation is not a unit quaternion (norm " +
-                      std::to_string(norm) + ")");
+    return Status(StatusCode::kInvalidArgument, std::string(what) +
+                                                    " orientation is not a unit quaternion (norm " +
+                                                    std::to_string(norm) + ")");
   }
   const Eigen::Quaterniond quat(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm);
   *out = intentnav::Pose3::Identity();
@@ -95,8 +96,8 @@ Status CheckVersion(uint32_t api_version) {
   const uint32_t major = api_version / 10000, minor = (api_version / 100) % 100;
   if (major != INTENTNAV_VERSION_MAJOR || minor > INTENTNAV_VERSION_MINOR) {
     return Status(StatusCode::kVersionMismatch,
-                  "caller built against API " + std::to_string(api_version) +
-                      ", library is " + std::to_string(INTENTNAV_VERSION_NUMBER) +
+                  "caller built against API " + std::to_string(api_version) + ", library is " +
+                      std::to_string(INTENTNAV_VERSION_NUMBER) +
                       " (same major and a library minor at least the caller's are required)");
   }
   return Status::Ok();
@@ -104,8 +105,8 @@ Status CheckVersion(uint32_t api_version) {
 
 Status CheckWindow(int32_t window) {
   if (window != INTENTNAV_WINDOW_LOCAL && window != INTENTNAV_WINDOW_GLOBAL) {
-    return Status(StatusCode::kInvalidArgument, "window " + std::to_string(window) +
-                                                    " is not LOCAL (0) or GLOBAL (1)");
+    return Status(StatusCode::kInvalidArgument,
+                  "window " + std::to_string(window) + " is not LOCAL (0) or GLOBAL (1)");
   }
   return Status::Ok();
 }
@@ -122,16 +123,16 @@ intentnav_status CreateFromOptions(const intentnav::runtime::NavigatorOptions& o
 }  // namespace
 
 #define INTENTNAV_CAPI_BEGIN try {
-#define INTENTNAV_CAPI_END(handle)                                                  \
-  }                                                                                 \
-  catch (const std::bad_alloc&) {                                                   \
-    return Fail(handle, StatusCode::kOutOfMemory, "out of memory");                 \
-  }                                                                                 \
-  catch (const std::exception& e) {                                                 \
+#define INTENTNAV_CAPI_END(handle)                                                     \
+  }                                                                                    \
+  catch (const std::bad_alloc&) {                                                      \
+    return Fail(handle, StatusCode::kOutOfMemory, "out of memory");                    \
+  }                                                                                    \
+  catch (const std::exception& e) {                                                    \
     return Fail(handle, StatusCode::kInternal, std::string("exception: ") + e.what()); \
-  }                                                                                 \
-  catch (...) {                                                                     \
-    return Fail(handle, StatusCode::kInternal, "unknown exception");                \
+  }                                                                                    \
+  catch (...) {                                                                        \
+    return Fail(handle, StatusCode::kInternal, "unknown exception");                   \
   }
 
 #define INTENTNAV_REQUIRE_HANDLE(h) \
@@ -229,7 +230,9 @@ intentnav_status intentnav_navigator_push_pose(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (pose == nullptr) return Fail(navigator, StatusCode::kNullArgument, "pose is NULL");
-  if (const Status s = CheckStructSize(pose, offsetof(intentnav_pose, orientation) + 4 * sizeof(double), "intentnav_pose"); !s.ok()) {
+  if (const Status s = CheckStructSize(
+          pose, offsetof(intentnav_pose, orientation) + 4 * sizeof(double), "intentnav_pose");
+      !s.ok()) {
     return Record(navigator, s);
   }
   intentnav::Pose3 body;
@@ -245,7 +248,10 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (frame == nullptr) return Fail(navigator, StatusCode::kNullArgument, "depth frame is NULL");
-  if (const Status s = CheckStructSize(frame, offsetof(intentnav_depth_frame, camera_orientation) + 4 * sizeof(double), "intentnav_depth_frame"); !s.ok()) {
+  if (const Status s = CheckStructSize(
+          frame, offsetof(intentnav_depth_frame, camera_orientation) + 4 * sizeof(double),
+          "intentnav_depth_frame");
+      !s.ok()) {
     return Record(navigator, s);
   }
   intentnav::runtime::DepthFrame f;
@@ -254,7 +260,8 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
   f.image.width = frame->width;
   f.image.height = frame->height;
   f.image.stride_bytes = frame->stride_bytes;
-  if (frame->encoding != INTENTNAV_DEPTH_FLOAT32_M && frame->encoding != INTENTNAV_DEPTH_UINT16_MM) {
+  if (frame->encoding != INTENTNAV_DEPTH_FLOAT32_M &&
+      frame->encoding != INTENTNAV_DEPTH_UINT16_MM) {
     return Fail(navigator, StatusCode::kUnsupportedEncoding,
                 "depth encoding " + std::to_string(frame->encoding) +
                     " is not FLOAT32_M (0) or UINT16_MM (1)");
@@ -263,7 +270,9 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
   f.intrinsics = {frame->fx, frame->fy, frame->cx, frame->cy};
   if (frame->has_camera_pose) {
     f.has_camera_pose = true;
-    if (const Status s = ToPose(frame->camera_position, frame->camera_orientation, "camera pose", &f.camera_pose); !s.ok()) {
+    if (const Status s = ToPose(frame->camera_position, frame->camera_orientation, "camera pose",
+                                &f.camera_pose);
+        !s.ok()) {
       return Record(navigator, s);
     }
   }
@@ -276,7 +285,9 @@ intentnav_status intentnav_navigator_push_lidar(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (scan == nullptr) return Fail(navigator, StatusCode::kNullArgument, "LiDAR scan is NULL");
-  if (const Status s = CheckStructSize(scan, offsetof(intentnav_lidar_scan, frame) + sizeof(int32_t), "intentnav_lidar_scan"); !s.ok()) {
+  if (const Status s = CheckStructSize(
+          scan, offsetof(intentnav_lidar_scan, frame) + sizeof(int32_t), "intentnav_lidar_scan");
+      !s.ok()) {
     return Record(navigator, s);
   }
   if (scan->frame != INTENTNAV_POINTS_SENSOR && scan->frame != INTENTNAV_POINTS_WORLD) {
@@ -298,12 +309,17 @@ intentnav_status intentnav_navigator_get_window(const intentnav_navigator* navig
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (info == nullptr) return Fail(navigator, StatusCode::kNullArgument, "info is NULL");
-  if (const Status s = CheckStructSize(info, offsetof(intentnav_window_info, agent_col) + sizeof(int32_t), "intentnav_window_info"); !s.ok()) {
+  if (const Status s =
+          CheckStructSize(info, offsetof(intentnav_window_info, agent_col) + sizeof(int32_t),
+                          "intentnav_window_info");
+      !s.ok()) {
     return Record(navigator, s);
   }
   if (const Status s = CheckWindow(window); !s.ok()) return Record(navigator, s);
   intentnav::map::CellRect rect;
-  if (const Status s = navigator->nav->Window(static_cast<intentnav::runtime::MapWindow>(window), &rect); !s.ok()) {
+  if (const Status s =
+          navigator->nav->Window(static_cast<intentnav::runtime::MapWindow>(window), &rect);
+      !s.ok()) {
     return Record(navigator, s);
   }
   const double res = navigator->nav->resolution();
@@ -347,6 +363,14 @@ intentnav_status intentnav_navigator_read_layer(const intentnav_navigator* navig
     return Fail(navigator, StatusCode::kBufferTooSmall,
                 "stride " + std::to_string(stride) + " is below the window width " +
                     std::to_string(rect.cols));
+  }
+  // stride * (height - 1) + width must not wrap around, or a huge stride passes the check.
+  const std::size_t rows_before_last = static_cast<std::size_t>(rect.rows - 1);
+  if (rows_before_last > 0 &&
+      row_bytes > (std::numeric_limits<std::size_t>::max() - static_cast<std::size_t>(rect.cols)) /
+                      rows_before_last) {
+    return Fail(navigator, StatusCode::kBufferTooSmall,
+                "stride " + std::to_string(stride) + " makes the window larger than memory");
   }
   const std::size_t need = row_bytes * (rect.rows - 1) + rect.cols;
   if (buffer_size < need) {
@@ -399,7 +423,9 @@ intentnav_status intentnav_navigator_get_frontiers(const intentnav_navigator* na
   *count = snapshot.size();
   if (out == nullptr) return INTENTNAV_OK;
   const std::size_t element = out[0].struct_size;
-  if (const Status s = CheckStructSize(out, offsetof(intentnav_frontier, size_cells) + sizeof(uint32_t), "intentnav_frontier"); !s.ok()) {
+  if (const Status s = CheckStructSize(
+          out, offsetof(intentnav_frontier, size_cells) + sizeof(uint32_t), "intentnav_frontier");
+      !s.ok()) {
     return Record(navigator, s);
   }
   if (capacity < snapshot.size()) {
@@ -458,7 +484,10 @@ intentnav_status intentnav_navigator_get_map_stats(const intentnav_navigator* na
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (stats == nullptr) return Fail(navigator, StatusCode::kNullArgument, "stats is NULL");
-  if (const Status s = CheckStructSize(stats, offsetof(intentnav_map_stats, memory_bytes) + sizeof(uint64_t), "intentnav_map_stats"); !s.ok()) {
+  if (const Status s =
+          CheckStructSize(stats, offsetof(intentnav_map_stats, memory_bytes) + sizeof(uint64_t),
+                          "intentnav_map_stats");
+      !s.ok()) {
     return Record(navigator, s);
   }
   intentnav_map_stats v{};

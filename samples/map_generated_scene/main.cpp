@@ -20,14 +20,14 @@ namespace {
 
 using intentnav::Pose3;
 
-#define CHECK_OK(call)                                                                       \
-  do {                                                                                       \
-    const intentnav_status _s = (call);                                                      \
-    if (_s != INTENTNAV_OK) {                                                                \
-      std::fprintf(stderr, "%s failed: %s (%s)\n", #call, intentnav_status_name(_s),         \
-                   intentnav_last_error(nav));                                               \
-      return 1;                                                                              \
-    }                                                                                        \
+#define CHECK_OK(call)                                                               \
+  do {                                                                               \
+    const intentnav_status _s = (call);                                              \
+    if (_s != INTENTNAV_OK) {                                                        \
+      std::fprintf(stderr, "%s failed: %s (%s)\n", #call, intentnav_status_name(_s), \
+                   intentnav_last_error(nav));                                       \
+      return 1;                                                                      \
+    }                                                                                \
   } while (0)
 
 intentnav_pose ToCPose(double stamp, const Pose3& p) {
@@ -47,7 +47,7 @@ intentnav_pose ToCPose(double stamp, const Pose3& p) {
 // stop, 0.25 m forward moves between stops (Habitat's MOVE_FORWARD).
 std::vector<Pose3> Tour() {
   const double stops[][2] = {{-1.5, -1.5}, {0.5, -1.0}, {0.5, 2.0}, {3.8, 2.0},
-                             {4.6, -0.5}, {4.8, 3.5},  {7.5, 0.5}, {8.5, -2.5}};
+                             {4.6, -0.5},  {4.8, 3.5},  {7.5, 0.5}, {8.5, -2.5}};
   std::vector<Pose3> poses;
   double yaw = 0.0;
   Eigen::Vector2d at(stops[0][0], stops[0][1]);
@@ -63,7 +63,8 @@ std::vector<Pose3> Tour() {
       }
     }
     at = to;
-    for (int k = 1; k <= 12; ++k) poses.push_back(intentnav::PoseFromXyzRpy(at.x(), at.y(), 0, 0, 0, yaw + k * M_PI / 6));
+    for (int k = 1; k <= 12; ++k)
+      poses.push_back(intentnav::PoseFromXyzRpy(at.x(), at.y(), 0, 0, 0, yaw + k * M_PI / 6));
   }
   return poses;
 }
@@ -77,8 +78,10 @@ cv::Mat Render(const intentnav_navigator* nav, int32_t window, const intentnav_w
   std::vector<uint8_t> occ(w * h), exp(w * h), traj(w * h), foot(w * h);
   intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_OCCUPANCY, occ.data(), occ.size(), 0);
   intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_EXPLORED, exp.data(), exp.size(), 0);
-  intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_TRAJECTORY, traj.data(), traj.size(), 0);
-  intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_FOOTPRINT, foot.data(), foot.size(), 0);
+  intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_TRAJECTORY, traj.data(), traj.size(),
+                                 0);
+  intentnav_navigator_read_layer(nav, window, INTENTNAV_LAYER_FOOTPRINT, foot.data(), foot.size(),
+                                 0);
   cv::Mat img(h, w, CV_8UC3);
   for (int i = 0; i < w * h; ++i) {
     cv::Vec3b c(128, 128, 128);
@@ -94,10 +97,12 @@ cv::Mat Render(const intentnav_navigator* nav, int32_t window, const intentnav_w
     }
   }
   for (const auto& f : frontiers) {
-    cv::circle(img, cv::Point(f.col - info.col0, f.row - info.row0), 4, cv::Scalar(0, 120, 0), cv::FILLED);
+    cv::circle(img, cv::Point(f.col - info.col0, f.row - info.row0), 4, cv::Scalar(0, 120, 0),
+               cv::FILLED);
   }
   const cv::Point agent(info.agent_col, info.agent_row);
-  const cv::Point tip(agent.x + static_cast<int>(12 * std::cos(yaw)), agent.y - static_cast<int>(12 * std::sin(yaw)));
+  const cv::Point tip(agent.x + static_cast<int>(12 * std::cos(yaw)),
+                      agent.y - static_cast<int>(12 * std::sin(yaw)));
   cv::arrowedLine(img, agent, tip, cv::Scalar(0, 0, 255), 2, cv::LINE_AA, 0, 0.4);
   return img;
 }
@@ -123,8 +128,9 @@ int main(int argc, char** argv) {
   intentnav_navigator* nav = nullptr;
   const std::string yaml = lidar ? "lidar: {sector: 6.283185307179586}\n" : "";
   const intentnav_status created =
-      config_path.empty() ? intentnav_navigator_create(yaml.c_str(), INTENTNAV_API_VERSION, &nav)
-                          : intentnav_navigator_create_from_file(config_path.c_str(), INTENTNAV_API_VERSION, &nav);
+      config_path.empty()
+          ? intentnav_navigator_create(yaml.c_str(), INTENTNAV_API_VERSION, &nav)
+          : intentnav_navigator_create_from_file(config_path.c_str(), INTENTNAV_API_VERSION, &nav);
   if (created != INTENTNAV_OK) {
     std::fprintf(stderr, "create failed: %s\n", intentnav_last_error(nullptr));
     return 1;
@@ -164,7 +170,8 @@ int main(int argc, char** argv) {
       scan.frame = INTENTNAV_POINTS_SENSOR;
       const auto t1 = std::chrono::steady_clock::now();
       CHECK_OK(intentnav_navigator_push_lidar(nav, &scan));
-      integrate_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+      integrate_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
     } else {
       scene.RenderDepth(body * mount, k, width, height, 10.0, &depth);
       intentnav_depth_frame f{};
@@ -180,7 +187,8 @@ int main(int argc, char** argv) {
       f.cy = k.cy;
       const auto t1 = std::chrono::steady_clock::now();
       CHECK_OK(intentnav_navigator_push_depth(nav, &f));
-      integrate_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+      integrate_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
     }
     (void)t0;
     if ((i + 1) % 25 == 0 || i + 1 == tour.size()) {
@@ -191,7 +199,8 @@ int main(int argc, char** argv) {
   const auto f0 = std::chrono::steady_clock::now();
   size_t count = 0;
   CHECK_OK(intentnav_navigator_update_frontiers(nav, &count));
-  const double frontier_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
+  const double frontier_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
   std::vector<intentnav_frontier> frontiers(count);
   if (count > 0) {
     frontiers[0].struct_size = sizeof(intentnav_frontier);
@@ -210,8 +219,10 @@ int main(int argc, char** argv) {
   CHECK_OK(intentnav_navigator_get_window(nav, INTENTNAV_WINDOW_GLOBAL, &global));
   CHECK_OK(intentnav_navigator_get_window(nav, INTENTNAV_WINDOW_LOCAL, &local));
   std::vector<uint8_t> occ(static_cast<size_t>(global.width) * global.height), exp(occ.size());
-  CHECK_OK(intentnav_navigator_read_layer(nav, INTENTNAV_WINDOW_GLOBAL, INTENTNAV_LAYER_OCCUPANCY, occ.data(), occ.size(), 0));
-  CHECK_OK(intentnav_navigator_read_layer(nav, INTENTNAV_WINDOW_GLOBAL, INTENTNAV_LAYER_EXPLORED, exp.data(), exp.size(), 0));
+  CHECK_OK(intentnav_navigator_read_layer(nav, INTENTNAV_WINDOW_GLOBAL, INTENTNAV_LAYER_OCCUPANCY,
+                                          occ.data(), occ.size(), 0));
+  CHECK_OK(intentnav_navigator_read_layer(nav, INTENTNAV_WINDOW_GLOBAL, INTENTNAV_LAYER_EXPLORED,
+                                          exp.data(), exp.size(), 0));
   size_t n_occ = 0, n_exp = 0;
   for (size_t i = 0; i < occ.size(); ++i) {
     n_occ += occ[i] != 0;
@@ -248,7 +259,8 @@ int main(int argc, char** argv) {
   std::printf("  frontier extraction  %8.2f ms (global 1344^2 window)\n", frontier_ms);
   std::printf("  frontiers            %8zu\n", count);
   for (size_t i = 0; i < count; ++i) {
-    std::printf("    #%zu  (%6.2f, %6.2f) m  %4u cells\n", i, frontiers[i].x, frontiers[i].y, frontiers[i].size_cells);
+    std::printf("    #%zu  (%6.2f, %6.2f) m  %4u cells\n", i, frontiers[i].x, frontiers[i].y,
+                frontiers[i].size_cells);
   }
   std::printf("  wrote %s, %s and %s\n", o.c_str(), g.c_str(), l.c_str());
   intentnav_navigator_destroy(nav);

@@ -60,9 +60,8 @@ bool BoxScene::Inside(const Eigen::Vector3d& p) const {
   return false;
 }
 
-void BoxScene::RenderDepth(const Pose3& camera_pose, const map::PinholeIntrinsics& k,
-                           int32_t width, int32_t height, double max_range,
-                           std::vector<float>* depth) const {
+void BoxScene::RenderDepth(const Pose3& camera_pose, const map::PinholeIntrinsics& k, int32_t width,
+                           int32_t height, double max_range, std::vector<float>* depth) const {
   depth->assign(static_cast<std::size_t>(width) * height, 0.0f);
   const Eigen::Matrix3d r = camera_pose.linear();
   const Eigen::Vector3d o = camera_pose.translation();
@@ -85,8 +84,8 @@ void BoxScene::RenderLidar(const Pose3& sensor_pose, const LidarModel& m,
   const Eigen::Vector3d o = sensor_pose.translation();
   for (int32_t c = 0; c < m.channels; ++c) {
     const double el = m.channels == 1 ? m.min_elevation
-                                      : m.min_elevation + (m.max_elevation - m.min_elevation) *
-                                                              c / (m.channels - 1);
+                                      : m.min_elevation + (m.max_elevation - m.min_elevation) * c /
+                                                              (m.channels - 1);
     for (int32_t a = 0; a < m.azimuth_steps; ++a) {
       const double az = -M_PI + 2.0 * M_PI * a / m.azimuth_steps;
       const Eigen::Vector3d dir_s(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
@@ -125,7 +124,8 @@ BoxScene MakeApartmentScene() {
   const auto table = [&s](double x, double y, double lx, double ly) {
     s.AddBox({x, y, 0.72}, {x + lx, y + ly, 0.76}, "table");
     for (double dx : {0.0, lx - 0.04}) {
-      for (double dy : {0.0, ly - 0.04}) s.AddBox({x + dx, y + dy, 0.0}, {x + dx + 0.04, y + dy + 0.04, 0.72}, "table_leg");
+      for (double dy : {0.0, ly - 0.04})
+        s.AddBox({x + dx, y + dy, 0.0}, {x + dx + 0.04, y + dy + 0.04, 0.72}, "table_leg");
     }
   };
   table(-2.5, -2.8, 1.2, 0.8);

@@ -19,7 +19,8 @@ using map::kOccupied;
 // Paints an axis-aligned world rectangle [x0, x1) x [y0, y1) with flags.
 void Paint(BevMap* m, double x0, double y0, double x1, double y1, uint8_t flags) {
   for (double x = x0 + 0.025; x < x1; x += 0.05) {
-    for (double y = y0 + 0.025; y < y1; y += 0.05) m->grid().Set(m->geometry().WorldToCell(x, y), flags);
+    for (double y = y0 + 0.025; y < y1; y += 0.05)
+      m->grid().Set(m->geometry().WorldToCell(x, y), flags);
   }
 }
 
@@ -196,14 +197,16 @@ TEST(FrontierExtractor, FromDepthAfterAPanoramicSweep) {
   s.AddBox({4.0, 0.5, 0}, {4.1, 2.0, 2.6});
   BevMap m;
   map::DepthIntegrator d;
-  for (int i = 0; i < 12; ++i) testing::IntegrateView(s, testing::BodyPose(0, 0, i * M_PI / 6), &d, &m);
+  for (int i = 0; i < 12; ++i)
+    testing::IntegrateView(s, testing::BodyPose(0, 0, i * M_PI / 6), &d, &m);
   FrontierExtractor fx;
   std::vector<Frontier> out;
   ASSERT_TRUE(fx.Extract(m, m.GlobalWindow(), &out).ok());
   ASSERT_FALSE(out.empty());
   bool doorway = false;
   for (const Frontier& f : out) {
-    EXPECT_GE(f.position.x(), 3.9) << "frontier inside the closed room at " << f.position.transpose();
+    EXPECT_GE(f.position.x(), 3.9)
+        << "frontier inside the closed room at " << f.position.transpose();
     doorway |= f.position.x() > 3.9 && std::fabs(f.position.y()) < 1.0;
   }
   EXPECT_TRUE(doorway);

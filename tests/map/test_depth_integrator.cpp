@@ -125,9 +125,11 @@ TEST(DepthIntegrator, FloatAndMillimetreEncodingsAgree) {
   BevMap a, b;
   DepthIntegrator da, db;
   ASSERT_TRUE(da.Integrate({depth.data(), 640, 480, 0, DepthEncoding::kFloat32Metres},
-                           testing::DefaultIntrinsics(), cam, body, &a).ok());
+                           testing::DefaultIntrinsics(), cam, body, &a)
+                  .ok());
   ASSERT_TRUE(db.Integrate({mm.data(), 640, 480, 0, DepthEncoding::kUint16Millimetres},
-                           testing::DefaultIntrinsics(), cam, body, &b).ok());
+                           testing::DefaultIntrinsics(), cam, body, &b)
+                  .ok());
   const CellRect w = CenteredWindow({0, 0}, 300);
   std::vector<uint8_t> fa(w.area()), fb(w.area());
   a.ReadFlags(w, fa.data(), w.cols);

@@ -107,9 +107,9 @@ TEST(LidarIntegrator, CameraFacingSectorAnd360) {
 
 TEST(LidarIntegrator, HeightBandIsRelativeToTheBody) {
   std::vector<float> pts;
-  AddWallPatch(&pts, 2.0, 0.2, 1.3, 1.5);    // 1.3-1.5 m above the sensor: above the band
-  AddWallPatch(&pts, 2.5, 0.2, -0.3, 0.2);   // inside the band
-  AddWallPatch(&pts, 3.0, 0.2, -0.5, -0.45); // below the band: ground, explored only
+  AddWallPatch(&pts, 2.0, 0.2, 1.3, 1.5);     // 1.3-1.5 m above the sensor: above the band
+  AddWallPatch(&pts, 2.5, 0.2, -0.3, 0.2);    // inside the band
+  AddWallPatch(&pts, 3.0, 0.2, -0.5, -0.45);  // below the band: ground, explored only
   BevMap m;
   LidarIntegrator li;
   ASSERT_TRUE(li.Integrate(View(pts), kBody, kBody, &m).ok());
@@ -127,8 +127,8 @@ TEST(LidarIntegrator, HeightBandIsRelativeToTheBody) {
 TEST(LidarIntegrator, NearBodyAndSpeckleRemoval) {
   std::vector<float> pts;
   for (int i = 0; i < 5; ++i) AddPoint(&pts, 0.05, 0.0, 0.01 * i);  // < 0.1 m: the robot itself
-  AddPoint(&pts, 2.0, 0.5, 0.2);                                     // lone speckle
-  AddPoint(&pts, 2.01, -0.55, 0.25);                                 // a pair in one voxel
+  AddPoint(&pts, 2.0, 0.5, 0.2);                                    // lone speckle
+  AddPoint(&pts, 2.01, -0.55, 0.25);                                // a pair in one voxel
   AddPoint(&pts, 2.03, -0.56, 0.26);
   BevMap m;
   LidarIntegrator li;
@@ -192,10 +192,16 @@ TEST(LidarIntegrator, BadInputIsRejectedAndNothingChanges) {
   BevMap m;
   LidarIntegrator li;
   std::vector<float> pts = {1, 0, 0};
-  EXPECT_EQ(li.Integrate({nullptr, 3, 3, PointFrame::kSensor}, kBody, kBody, &m).code(), StatusCode::kNullArgument);
-  EXPECT_EQ(li.Integrate({pts.data(), 1, 2, PointFrame::kSensor}, kBody, kBody, &m).code(), StatusCode::kSizeMismatch);
-  EXPECT_EQ(li.Integrate({pts.data(), LidarIntegrator::kMaxPoints + 1, 3, PointFrame::kSensor}, kBody, kBody, &m).code(), StatusCode::kSizeMismatch);
-  EXPECT_EQ(li.Integrate({pts.data(), 1, 3, static_cast<PointFrame>(4)}, kBody, kBody, &m).code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(li.Integrate({nullptr, 3, 3, PointFrame::kSensor}, kBody, kBody, &m).code(),
+            StatusCode::kNullArgument);
+  EXPECT_EQ(li.Integrate({pts.data(), 1, 2, PointFrame::kSensor}, kBody, kBody, &m).code(),
+            StatusCode::kSizeMismatch);
+  EXPECT_EQ(li.Integrate({pts.data(), LidarIntegrator::kMaxPoints + 1, 3, PointFrame::kSensor},
+                         kBody, kBody, &m)
+                .code(),
+            StatusCode::kSizeMismatch);
+  EXPECT_EQ(li.Integrate({pts.data(), 1, 3, static_cast<PointFrame>(4)}, kBody, kBody, &m).code(),
+            StatusCode::kInvalidArgument);
   Pose3 bad = kBody;
   bad.translation().z() = INFINITY;
   EXPECT_EQ(li.Integrate(View(pts), bad, kBody, &m).code(), StatusCode::kNonFinite);

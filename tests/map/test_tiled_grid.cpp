@@ -21,7 +21,8 @@ TEST(TiledGrid, MergeOrAcrossTileBoundariesAndNegativeIndices) {
   const CellRect rect{-65, -65, 130, 130};
   std::vector<uint8_t> in(rect.area(), 0);
   for (int i = 0; i < rect.rows; ++i) {
-    for (int j = 0; j < rect.cols; ++j) in[i * rect.cols + j] = static_cast<uint8_t>((i + j) % 3 + 1);
+    for (int j = 0; j < rect.cols; ++j)
+      in[i * rect.cols + j] = static_cast<uint8_t>((i + j) % 3 + 1);
   }
   g.MergeOr(rect, in.data(), rect.cols);
   std::vector<uint8_t> out(rect.area(), 0);

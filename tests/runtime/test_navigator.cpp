@@ -71,7 +71,11 @@ TEST(Navigator, RejectedInputLeavesTheMapUnchanged) {
   f.has_camera_pose = true;
   f.camera_pose.translation().x() = NAN;
   EXPECT_EQ(n->PushDepth(f).code(), StatusCode::kNonFinite);
+  f.camera_pose = testing::CameraPose(testing::BodyPose(100, 0, 0));  // not on this robot
+  EXPECT_EQ(n->PushDepth(f).code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(n->PushPose(0.5, testing::BodyPose(9, 9, 0)).code(), StatusCode::kTimeBackwards);
+  // Beyond the grid's range (cell indices are int32): refused, not overflowed.
+  EXPECT_EQ(n->PushPose(2.0, testing::BodyPose(2e6, 0, 0)).code(), StatusCode::kInvalidArgument);
   LidarFrame l;
   l.stamp = 0.5;
   l.scan.stride_floats = 1;
@@ -87,7 +91,8 @@ TEST(Navigator, NotReadyBeforeTheFirstPose) {
   std::vector<frontier::Frontier> f;
   EXPECT_EQ(n->ExtractFrontiers(&f).code(), StatusCode::kNotReady);
   uint8_t buf[4];
-  EXPECT_EQ(n->ReadLayer(MapWindow::kGlobal, map::Layer::kExplored, buf, 4).code(), StatusCode::kNotReady);
+  EXPECT_EQ(n->ReadLayer(MapWindow::kGlobal, map::Layer::kExplored, buf, 4).code(),
+            StatusCode::kNotReady);
 }
 
 TEST(Navigator, InvalidOptionsAreRefused) {
@@ -123,7 +128,7 @@ TEST(Navigator, RobotFarFromTheOriginMapsAndFindsFrontiers) {
   EXPECT_GT(occupied, 380);
   std::vector<frontier::Frontier> f;
   ASSERT_TRUE(n->ExtractFrontiers(&f).ok());
-  EXPECT_TRUE(f.empty());  // a closed room
+  EXPECT_TRUE(f.empty());                         // a closed room
   EXPECT_LT(n->map_memory_bytes(), 40u * 4096u);  // ~12 m x 12 m of tiles at most
 }
 

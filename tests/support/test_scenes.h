@@ -29,7 +29,8 @@ inline Pose3 CameraPose(const Pose3& body) {
 
 // Renders the scene from `body` and integrates the frame into the map.
 inline map::DepthIntegrationStats IntegrateView(const sim::BoxScene& scene, const Pose3& body,
-                                                map::DepthIntegrator* integrator, map::BevMap* map) {
+                                                map::DepthIntegrator* integrator,
+                                                map::BevMap* map) {
   std::vector<float> depth;
   const Pose3 cam = CameraPose(body);
   scene.RenderDepth(cam, DefaultIntrinsics(), kWidth, kHeight, 10.0, &depth);
@@ -44,8 +45,12 @@ inline map::DepthIntegrationStats IntegrateView(const sim::BoxScene& scene, cons
 inline uint8_t FlagsAt(const map::BevMap& map, double x, double y) {
   return map.grid().Get(map.geometry().WorldToCell(x, y));
 }
-inline bool Occupied(const map::BevMap& m, double x, double y) { return FlagsAt(m, x, y) & map::kOccupied; }
-inline bool Explored(const map::BevMap& m, double x, double y) { return FlagsAt(m, x, y) & map::kExplored; }
+inline bool Occupied(const map::BevMap& m, double x, double y) {
+  return FlagsAt(m, x, y) & map::kOccupied;
+}
+inline bool Explored(const map::BevMap& m, double x, double y) {
+  return FlagsAt(m, x, y) & map::kExplored;
+}
 
 // A surface point on a cell boundary may land in either neighbour: true when the cell at
 // (x, y) or one of its 4-neighbours is occupied.

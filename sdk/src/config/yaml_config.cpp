@@ -179,47 +179,87 @@ bool Between(double v, double lo, double hi) { return v >= lo && v <= hi; }  // 
 }  // namespace
 
 Status ValidateNavigatorOptions(const NavigatorOptions& o) {
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.resolution, 0.005, 1.0), "map.resolution", "in [0.005, 1] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(o.map.local_window >= 16 && o.map.local_window <= 8192 && o.map.local_window % 2 == 0, "map.local_window", "an even number of cells in [16, 8192]"));
-  INTENTNAV_RETURN_IF_ERROR(Require(o.map.global_window >= o.map.local_window && o.map.global_window <= 16384 && o.map.global_window % 2 == 0, "map.global_window", "an even number of cells in [local_window, 16384]"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.robot_radius, 0.0, 2.0), "map.robot_radius", "in [0, 2] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.trajectory_max_gap, 0.0, 100.0), "map.trajectory_max_gap", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(o.map.resolution, 0.005, 1.0), "map.resolution", "in [0.005, 1] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(o.map.local_window >= 16 && o.map.local_window <= 8192 && o.map.local_window % 2 == 0,
+              "map.local_window", "an even number of cells in [16, 8192]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(o.map.global_window >= o.map.local_window && o.map.global_window <= 16384 &&
+                  o.map.global_window % 2 == 0,
+              "map.global_window", "an even number of cells in [local_window, 16384]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(o.map.robot_radius, 0.0, 2.0), "map.robot_radius", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.map.trajectory_max_gap, 0.0, 100.0),
+                                    "map.trajectory_max_gap", "in [0, 100] m"));
   const auto& b = o.depth.bands;
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.floor_height, -100.0, 100.0), "map.floor_height", "in [-100, 100] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.floor_band, 0.0, 2.0), "map.floor_band", "in [0, 2] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.obstacle_top, b.floor_band, 10.0), "map.obstacle_top", "in [floor_band, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(b.floor_height, -100.0, 100.0), "map.floor_height", "in [-100, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(b.floor_band, 0.0, 2.0), "map.floor_band", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(b.obstacle_top, b.floor_band, 10.0), "map.obstacle_top",
+                                    "in [floor_band, 10] m"));
   const auto& f = o.depth.filter;
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.min_range, 0.0, 100.0), "depth.min_range", "in [0, 100] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.max_range, f.min_range, 100.0) && f.max_range > f.min_range, "depth.max_range", "greater than depth.min_range and at most 100 m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(f.max_hole_px >= 0 && f.max_hole_px <= 64, "depth.max_hole_px", "in [0, 64] pixels"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_foreground, 0.0, 100.0), "depth.completion_min_foreground", "in [0, 100] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_jump, 0.0, 100.0), "depth.completion_min_jump", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(f.min_range, 0.0, 100.0), "depth.min_range", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(f.max_range, f.min_range, 100.0) && f.max_range > f.min_range,
+              "depth.max_range", "greater than depth.min_range and at most 100 m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(f.max_hole_px >= 0 && f.max_hole_px <= 64, "depth.max_hole_px", "in [0, 64] pixels"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_foreground, 0.0, 100.0),
+                                    "depth.completion_min_foreground", "in [0, 100] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(f.completion_min_jump, 0.0, 100.0),
+                                    "depth.completion_min_jump", "in [0, 100] m"));
   const auto& nf = o.depth.near_field;
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(nf.bin_width, 1e-3, M_PI), "depth.near_field_bin", "in [0.001, pi] rad"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(nf.max_range, 0.0, 20.0), "depth.near_field_range", "in [0, 20] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(nf.bin_width, 1e-3, M_PI), "depth.near_field_bin", "in [0.001, pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(nf.max_range, 0.0, 20.0), "depth.near_field_range", "in [0, 20] m"));
   const auto& l = o.lidar;
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.sector, 1e-3, 2.0 * M_PI + 1e-9), "lidar.sector", "in (0, 2 pi] rad"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.sector_yaw_offset, -2.0 * M_PI, 2.0 * M_PI), "lidar.sector_yaw_offset", "in [-2 pi, 2 pi] rad"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.band_min, -10.0, 10.0), "lidar.band_min", "in [-10, 10] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.band_max, l.band_min, 10.0) && l.band_max > l.band_min, "lidar.band_max", "greater than lidar.band_min and at most 10 m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.min_range, 0.0, 10.0), "lidar.min_range", "in [0, 10] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.max_range, l.min_range, 200.0) && l.max_range > l.min_range, "lidar.max_range", "greater than lidar.min_range and at most 200 m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.speckle_voxel, 0.01, 10.0), "lidar.speckle_voxel", "in [0.01, 10] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(l.speckle_min_points >= 0 && l.speckle_min_points <= 1000, "lidar.speckle_min_points", "in [0, 1000]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.sector, 1e-3, 2.0 * M_PI + 1e-9), "lidar.sector", "in (0, 2 pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(l.sector_yaw_offset, -2.0 * M_PI, 2.0 * M_PI),
+                                    "lidar.sector_yaw_offset", "in [-2 pi, 2 pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.band_min, -10.0, 10.0), "lidar.band_min", "in [-10, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.band_max, l.band_min, 10.0) && l.band_max > l.band_min, "lidar.band_max",
+              "greater than lidar.band_min and at most 10 m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.min_range, 0.0, 10.0), "lidar.min_range", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.max_range, l.min_range, 200.0) && l.max_range > l.min_range,
+              "lidar.max_range", "greater than lidar.min_range and at most 200 m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(l.speckle_voxel, 0.01, 10.0), "lidar.speckle_voxel", "in [0.01, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(l.speckle_min_points >= 0 && l.speckle_min_points <= 1000,
+                                    "lidar.speckle_min_points", "in [0, 1000]"));
   const auto& fr = o.frontier;
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.obstacle_dilation, 0.0, 2.0), "frontier.obstacle_dilation", "in [0, 2] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(fr.min_cells >= 1 && fr.min_cells <= 100000, "frontier.min_cells", "in [1, 100000]"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.min_robot_distance, 0.0, 20.0), "frontier.min_robot_distance", "in [0, 20] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.merge_distance, 0.0, 20.0), "frontier.merge_distance", "in [0, 20] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(fr.max_count >= 1 && fr.max_count <= 32, "frontier.max_count", "in [1, 32] (32 candidate IDs are reserved)"));
-  INTENTNAV_RETURN_IF_ERROR(Require(fr.border_margin >= 0 && fr.border_margin <= 64, "frontier.border_margin", "in [0, 64] cells"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.seed_search_radius, 0.0, 5.0), "frontier.seed_search_radius", "in [0, 5] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(o.pose_history.capacity >= 2 && o.pose_history.capacity <= 100000, "pose_history.capacity", "in [2, 100000]"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_extrapolation, 0.0, 10.0), "pose_history.max_extrapolation", "in [0, 10] s"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.obstacle_dilation, 0.0, 2.0),
+                                    "frontier.obstacle_dilation", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(fr.min_cells >= 1 && fr.min_cells <= 100000, "frontier.min_cells", "in [1, 100000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.min_robot_distance, 0.0, 20.0),
+                                    "frontier.min_robot_distance", "in [0, 20] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(fr.merge_distance, 0.0, 20.0), "frontier.merge_distance", "in [0, 20] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(fr.max_count >= 1 && fr.max_count <= 32, "frontier.max_count",
+                                    "in [1, 32] (32 candidate IDs are reserved)"));
+  INTENTNAV_RETURN_IF_ERROR(Require(fr.border_margin >= 0 && fr.border_margin <= 64,
+                                    "frontier.border_margin", "in [0, 64] cells"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.seed_search_radius, 0.0, 5.0),
+                                    "frontier.seed_search_radius", "in [0, 5] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(o.pose_history.capacity >= 2 && o.pose_history.capacity <= 100000,
+              "pose_history.capacity", "in [2, 100000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_extrapolation, 0.0, 10.0),
+                                    "pose_history.max_extrapolation", "in [0, 10] s"));
   for (const auto* mount : {&o.camera_mount, &o.lidar_mount}) {
     const char* key = mount == &o.camera_mount ? "camera.mount" : "lidar.mount";
     for (double v : {mount->x, mount->y, mount->z, mount->roll, mount->pitch, mount->yaw}) {
-      INTENTNAV_RETURN_IF_ERROR(Require(Between(v, -100.0, 100.0), key, "finite, every component in [-100, 100]"));
+      INTENTNAV_RETURN_IF_ERROR(
+          Require(Between(v, -100.0, 100.0), key, "finite, every component in [-100, 100]"));
     }
   }
   return Status::Ok();

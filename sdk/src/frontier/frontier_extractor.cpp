@@ -209,7 +209,8 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
     }
   }
   std::stable_sort(out->begin(), out->end(), larger);
-  if (static_cast<int32_t>(out->size()) > options_.max_count) out->resize(std::max(0, options_.max_count));
+  if (static_cast<int32_t>(out->size()) > options_.max_count)
+    out->resize(std::max(0, options_.max_count));
   for (Frontier& f : *out) {
     std::sort(f.cells.begin(), f.cells.end(), [](const CellIndex& a, const CellIndex& b) {
       return a.row != b.row ? a.row < b.row : a.col < b.col;

@@ -6,8 +6,7 @@
 
 namespace intentnav::map {
 
-BevMap::BevMap(const BevMapOptions& options)
-    : options_(options), geometry_(options.resolution) {}
+BevMap::BevMap(const BevMapOptions& options) : options_(options), geometry_(options.resolution) {}
 
 void BevMap::Clear() {
   grid_.Clear();
@@ -60,7 +59,8 @@ void BevMap::UpdateAgent(const Pose3& body_pose) {
     const double length = (to - from).head<2>().norm();
     if (length <= options_.trajectory_max_gap) {
       // Stamp every half cell so the swept corridor has no gaps.
-      const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * geometry_.resolution()))));
+      const int steps =
+          std::max(1, static_cast<int>(std::ceil(length / (0.5 * geometry_.resolution()))));
       for (int s = 1; s <= steps; ++s) {
         const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(s) / steps);
         StampDisc(p.x(), p.y(), flags);
@@ -100,13 +100,14 @@ void BevMap::ReadLayer(const CellRect& rect, Layer layer, uint8_t* dst, std::siz
          row < std::min(disc.row0 + disc.rows, rect.row0 + rect.rows); ++row) {
       for (int32_t col = std::max(disc.col0, rect.col0);
            col < std::min(disc.col0 + disc.cols, rect.col0 + rect.cols); ++col) {
-        if (InDisc(t.x(), t.y(), {row, col})) dst[(row - rect.row0) * stride + (col - rect.col0)] = 255;
+        if (InDisc(t.x(), t.y(), {row, col}))
+          dst[(row - rect.row0) * stride + (col - rect.col0)] = 255;
       }
     }
     return;
   }
   grid_.Read(rect, dst, stride);
-  const uint8_t bit = layer == Layer::kOccupancy ? kOccupied
+  const uint8_t bit = layer == Layer::kOccupancy  ? kOccupied
                       : layer == Layer::kExplored ? kExplored
                                                   : kTrajectory;
   for (int32_t i = 0; i < rect.rows; ++i) {

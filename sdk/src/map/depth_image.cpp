@@ -19,8 +19,12 @@ Status ValidateDepthImage(const DepthImageView& image, const PinholeIntrinsics& 
   }
   std::size_t bytes_per_pixel = 0;
   switch (image.encoding) {
-    case DepthEncoding::kFloat32Metres: bytes_per_pixel = 4; break;
-    case DepthEncoding::kUint16Millimetres: bytes_per_pixel = 2; break;
+    case DepthEncoding::kFloat32Metres:
+      bytes_per_pixel = 4;
+      break;
+    case DepthEncoding::kUint16Millimetres:
+      bytes_per_pixel = 2;
+      break;
     default:
       return Status(StatusCode::kUnsupportedEncoding,
                     "depth encoding " + std::to_string(static_cast<int>(image.encoding)) +
@@ -29,10 +33,10 @@ Status ValidateDepthImage(const DepthImageView& image, const PinholeIntrinsics& 
   const std::size_t min_stride = bytes_per_pixel * static_cast<std::size_t>(image.width);
   if (image.stride_bytes != 0 &&
       (image.stride_bytes < min_stride || image.stride_bytes % bytes_per_pixel != 0)) {
-    return Status(StatusCode::kSizeMismatch,
-                  "depth stride " + std::to_string(image.stride_bytes) +
-                      " bytes is smaller than a row (" + std::to_string(min_stride) +
-                      ") or not a multiple of the pixel size");
+    return Status(StatusCode::kSizeMismatch, "depth stride " + std::to_string(image.stride_bytes) +
+                                                 " bytes is smaller than a row (" +
+                                                 std::to_string(min_stride) +
+                                                 ") or not a multiple of the pixel size");
   }
   if (!std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) ||
       !std::isfinite(k.cy)) {

@@ -33,10 +33,10 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   const Eigen::Vector3d cam = camera_pose.translation();
   const Eigen::Vector3d agent = agent_pose.translation();
   const double reach = options_.filter.max_range + 2.0 * res;
-  const CellIndex lo = geo.WorldToCell(std::min(cam.x(), agent.x()) - reach,
-                                       std::max(cam.y(), agent.y()) + reach);
-  const CellIndex hi = geo.WorldToCell(std::max(cam.x(), agent.x()) + reach,
-                                       std::min(cam.y(), agent.y()) - reach);
+  const CellIndex lo =
+      geo.WorldToCell(std::min(cam.x(), agent.x()) - reach, std::max(cam.y(), agent.y()) + reach);
+  const CellIndex hi =
+      geo.WorldToCell(std::max(cam.x(), agent.x()) + reach, std::min(cam.y(), agent.y()) - reach);
   const CellRect rect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
   window_.assign(rect.area(), 0);
 
@@ -73,7 +73,8 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
       const float gx = tx + d * (a * r0x + bx) * inv_res;
       const float gy = ty - d * (a * r0y + by) * inv_res;
       if (!(gx >= 0.0f && gx < cols_f && gy >= 0.0f && gy < rows_f)) continue;
-      const std::size_t idx = static_cast<std::size_t>(gy) * rect.cols + static_cast<std::size_t>(gx);
+      const std::size_t idx =
+          static_cast<std::size_t>(gy) * rect.cols + static_cast<std::size_t>(gx);
       if (z <= z_floor_top) {
         window_[idx] |= kExplored;
         ++floor_pts;

@@ -46,9 +46,9 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
                                                  " floats is below 3 (x, y, z)");
   }
   if (scan.count > kMaxPoints) {
-    return Status(StatusCode::kSizeMismatch,
-                  "LiDAR scan of " + std::to_string(scan.count) + " points exceeds the limit of " +
-                      std::to_string(kMaxPoints));
+    return Status(StatusCode::kSizeMismatch, "LiDAR scan of " + std::to_string(scan.count) +
+                                                 " points exceeds the limit of " +
+                                                 std::to_string(kMaxPoints));
   }
   if (scan.frame != PointFrame::kSensor && scan.frame != PointFrame::kWorld) {
     return Status(StatusCode::kInvalidArgument, "LiDAR point frame is neither SENSOR nor WORLD");
@@ -66,7 +66,8 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
   const bool transform = scan.frame == PointFrame::kSensor;
   const float agent_z = static_cast<float>(agent_pose.translation().z());
   const double heading = YawOf(agent_pose) + options_.sector_yaw_offset;
-  const float hx = static_cast<float>(std::cos(heading)), hy = static_cast<float>(std::sin(heading));
+  const float hx = static_cast<float>(std::cos(heading)),
+              hy = static_cast<float>(std::sin(heading));
   const bool full_circle = options_.sector >= 2.0 * M_PI;
   const float cos_half = static_cast<float>(std::cos(0.5 * std::min(options_.sector, 2.0 * M_PI)));
   const float min_r2 = static_cast<float>(options_.min_range * options_.min_range);
@@ -153,15 +154,16 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
 
   // 5. One ray per bearing bin to the farthest return of the bin. Bins are narrow enough
   //    that neighbouring rays are at most one cell apart at max range.
-  const int32_t nbins = std::max(
-      16, static_cast<int32_t>(std::ceil(2.0 * M_PI * options_.max_range / res)));
+  const int32_t nbins =
+      std::max(16, static_cast<int32_t>(std::ceil(2.0 * M_PI * options_.max_range / res)));
   bin_range2_.assign(nbins, -1.0f);
   bin_cell_.resize(nbins);
   const float bins_per_rad = static_cast<float>(nbins / (2.0 * M_PI));
   for (const Point& p : points_) {
     const float dx = p.x - origin.x(), dy = p.y - origin.y();
     const float range2 = dx * dx + dy * dy;
-    int32_t b = static_cast<int32_t>((std::atan2(dy, dx) + static_cast<float>(M_PI)) * bins_per_rad);
+    int32_t b =
+        static_cast<int32_t>((std::atan2(dy, dx) + static_cast<float>(M_PI)) * bins_per_rad);
     b = std::min(std::max(b, 0), nbins - 1);
     if (range2 > bin_range2_[b]) {
       bin_range2_[b] = range2;

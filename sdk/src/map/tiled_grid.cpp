@@ -57,8 +57,8 @@ void TiledGrid::Set(CellIndex cell, uint8_t flags) {
 }
 
 void TiledGrid::Read(const CellRect& rect, uint8_t* dst, std::size_t stride) const {
-  ForEachTileSpan(rect, [&](int32_t tr, int32_t tc, int32_t lr, int32_t lc, int32_t rr,
-                            int32_t rc, int32_t rows, int32_t cols) {
+  ForEachTileSpan(rect, [&](int32_t tr, int32_t tc, int32_t lr, int32_t lc, int32_t rr, int32_t rc,
+                            int32_t rows, int32_t cols) {
     const Tile* tile = Find(tr, tc);
     for (int32_t i = 0; i < rows; ++i) {
       uint8_t* out = dst + static_cast<std::size_t>(rr + i) * stride + rc;
@@ -72,8 +72,8 @@ void TiledGrid::Read(const CellRect& rect, uint8_t* dst, std::size_t stride) con
 }
 
 void TiledGrid::MergeOr(const CellRect& rect, const uint8_t* src, std::size_t stride) {
-  ForEachTileSpan(rect, [&](int32_t tr, int32_t tc, int32_t lr, int32_t lc, int32_t rr,
-                            int32_t rc, int32_t rows, int32_t cols) {
+  ForEachTileSpan(rect, [&](int32_t tr, int32_t tc, int32_t lr, int32_t lc, int32_t rr, int32_t rc,
+                            int32_t rows, int32_t cols) {
     Tile* tile = nullptr;
     for (int32_t i = 0; i < rows; ++i) {
       const uint8_t* in = src + static_cast<std::size_t>(rr + i) * stride + rc;

@@ -26,8 +26,26 @@ Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Naviga
   return Status::Ok();
 }
 
+namespace {
+
+// Cell indices are int32; 1e6 m keeps every window computation far from overflow.
+constexpr double kMaxAbsPosition = 1e6;
+// A camera is mounted on the robot: farther than this from the body is a caller error.
+constexpr double kMaxCameraOffset = 50.0;
+
+Status CheckPosition(const Pose3& pose, const char* what) {
+  if (pose.translation().cwiseAbs().maxCoeff() > kMaxAbsPosition) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::string(what) + " is farther than 1e6 m from the origin");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status Navigator::PushPose(double stamp, const Pose3& body_pose) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (IsFinite(body_pose)) INTENTNAV_RETURN_IF_ERROR(CheckPosition(body_pose, "pose position"));
   INTENTNAV_RETURN_IF_ERROR(poses_.Push(stamp, body_pose));
   map_.UpdateAgent(body_pose);
   return Status::Ok();
@@ -38,10 +56,9 @@ Status Navigator::CheckFrameStamp(double stamp, double last, const char* sensor)
     return Status(StatusCode::kNonFinite, std::string(sensor) + " stamp is not finite");
   }
   if (stamp < last) {
-    return Status(StatusCode::kTimeBackwards, std::string(sensor) + " stamp " +
-                                                  std::to_string(stamp) +
-                                                  " s is before the previous frame (" +
-                                                  std::to_string(last) + " s)");
+    return Status(StatusCode::kTimeBackwards,
+                  std::string(sensor) + " stamp " + std::to_string(stamp) +
+                      " s is before the previous frame (" + std::to_string(last) + " s)");
   }
   return Status::Ok();
 }
@@ -49,7 +66,8 @@ Status Navigator::CheckFrameStamp(double stamp, double last, const char* sensor)
 Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
   INTENTNAV_RETURN_IF_ERROR(map::ValidateDepthImage(frame.image, frame.intrinsics));
-  if (has_depth_) INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_depth_stamp_, "depth"));
+  if (has_depth_)
+    INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_depth_stamp_, "depth"));
   INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, -INFINITY, "depth"));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));
@@ -59,6 +77,10 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
       return Status(StatusCode::kNonFinite, "depth camera pose contains NaN or inf");
     }
     camera = frame.camera_pose;
+    if ((camera.translation() - body.translation()).norm() > kMaxCameraOffset) {
+      return Status(StatusCode::kInvalidArgument,
+                    "depth camera pose is more than 50 m from the body pose at the frame stamp");
+    }
   }
   INTENTNAV_RETURN_IF_ERROR(
       depth_.Integrate(frame.image, frame.intrinsics, camera, body, &map_, stats));
@@ -69,7 +91,8 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
 
 Status Navigator::PushLidar(const LidarFrame& frame, map::LidarIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (has_lidar_) INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_lidar_stamp_, "LiDAR"));
+  if (has_lidar_)
+    INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_lidar_stamp_, "LiDAR"));
   INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, -INFINITY, "LiDAR"));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));

@@ -17,9 +17,9 @@ Status PoseHistory::Push(double stamp, const Pose3& pose) {
     return Status(StatusCode::kInvalidArgument, "pose rotation is not a proper rotation");
   }
   if (!poses_.empty() && stamp <= poses_.back().stamp) {
-    return Status(StatusCode::kTimeBackwards,
-                  "pose stamp " + std::to_string(stamp) + " s is not after the newest pose (" +
-                      std::to_string(poses_.back().stamp) + " s)");
+    return Status(StatusCode::kTimeBackwards, "pose stamp " + std::to_string(stamp) +
+                                                  " s is not after the newest pose (" +
+                                                  std::to_string(poses_.back().stamp) + " s)");
   }
   if (poses_.size() >= std::max<std::size_t>(options_.capacity, 2)) poses_.pop_front();
   poses_.push_back({stamp, pose});
@@ -31,9 +31,9 @@ Status PoseHistory::Lookup(double stamp, Pose3* pose) const {
   if (poses_.empty()) return Status(StatusCode::kPoseUnavailable, "no pose received yet");
   if (stamp >= poses_.back().stamp) {
     if (stamp - poses_.back().stamp > options_.max_extrapolation) {
-      return Status(StatusCode::kPoseUnavailable,
-                    "stamp " + std::to_string(stamp) + " s is newer than the newest pose by more " +
-                        "than max_extrapolation");
+      return Status(StatusCode::kPoseUnavailable, "stamp " + std::to_string(stamp) +
+                                                      " s is newer than the newest pose by more " +
+                                                      "than max_extrapolation");
     }
     *pose = poses_.back().pose;
     return Status::Ok();
@@ -42,9 +42,8 @@ Status PoseHistory::Lookup(double stamp, Pose3* pose) const {
     return Status(StatusCode::kPoseUnavailable,
                   "stamp " + std::to_string(stamp) + " s is older than the pose history");
   }
-  const auto after = std::upper_bound(
-      poses_.begin(), poses_.end(), stamp,
-      [](double s, const StampedPose& p) { return s < p.stamp; });
+  const auto after = std::upper_bound(poses_.begin(), poses_.end(), stamp,
+                                      [](double s, const StampedPose& p) { return s < p.stamp; });
   const StampedPose& b = *after;
   const StampedPose& a = *(after - 1);
   const double t = (stamp - a.stamp) / (b.stamp - a.stamp);

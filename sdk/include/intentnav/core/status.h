@@ -47,10 +47,10 @@ class [[nodiscard]] Status {
   std::string message_;
 };
 
-#define INTENTNAV_RETURN_IF_ERROR(expr)        \
-  do {                                         \
-    ::intentnav::Status _status = (expr);      \
-    if (!_status.ok()) return _status;         \
+#define INTENTNAV_RETURN_IF_ERROR(expr)   \
+  do {                                    \
+    ::intentnav::Status _status = (expr); \
+    if (!_status.ok()) return _status;    \
   } while (0)
 
 }  // namespace intentnav

@@ -14,10 +14,10 @@
 namespace intentnav::map {
 
 struct BevMapOptions {
-  double resolution = 0.05;       // m per cell (paper appendix A)
-  int32_t local_window = 448;     // cells; the policy's egocentric crop (22.4 m)
-  int32_t global_window = 1344;   // cells; the global frontier window (67.2 m)
-  double robot_radius = 0.18;     // m; footprint disc (Habitat agent radius)
+  double resolution = 0.05;              // m per cell (paper appendix A)
+  int32_t local_window = 448;            // cells; the policy's egocentric crop (22.4 m)
+  int32_t global_window = 1344;          // cells; the global frontier window (67.2 m)
+  double robot_radius = 0.18;            // m; footprint disc (Habitat agent radius)
   bool footprint_marks_explored = true;  // the robot stands on floor it has observed
   double trajectory_max_gap = 1.0;  // m; longer pose jumps are not joined by a trajectory segment
 };

@@ -27,7 +27,7 @@ struct DepthIntegratorOptions {
 };
 
 struct DepthIntegrationStats {
-  std::size_t valid_pixels = 0;     // after filtering and completion
+  std::size_t valid_pixels = 0;  // after filtering and completion
   std::size_t floor_points = 0;
   std::size_t obstacle_points = 0;
   std::size_t near_field_bins = 0;  // bins whose ray was filled

@@ -26,8 +26,8 @@ struct LidarIntegratorOptions {
   double sector_yaw_offset = 0.0;       // rad, camera heading relative to the body heading
   double band_min = -0.4;               // m, obstacle band relative to the body pose z
   double band_max = 1.2;
-  double min_range = 0.1;   // m, near-body returns removed
-  double max_range = 10.0;  // m, farther returns ignored
+  double min_range = 0.1;       // m, near-body returns removed
+  double max_range = 10.0;      // m, farther returns ignored
   double speckle_voxel = 0.10;  // m
   int32_t speckle_min_points = 2;
 };

@@ -12,8 +12,8 @@
 namespace intentnav::runtime {
 
 struct PoseHistoryOptions {
-  std::size_t capacity = 256;        // poses kept; the oldest is dropped first
-  double max_extrapolation = 0.10;   // s a stamp may lie past the newest pose (held, not predicted)
+  std::size_t capacity = 256;       // poses kept; the oldest is dropped first
+  double max_extrapolation = 0.10;  // s a stamp may lie past the newest pose (held, not predicted)
 };
 
 struct StampedPose {

@@ -19,11 +19,11 @@ struct Box {
 };
 
 struct LidarModel {
-  int32_t channels = 16;             // vertical beams
+  int32_t channels = 16;  // vertical beams
   double min_elevation = -15.0 * M_PI / 180.0;
   double max_elevation = 15.0 * M_PI / 180.0;
-  int32_t azimuth_steps = 1800;      // per revolution
-  double max_range = 30.0;           // m
+  int32_t azimuth_steps = 1800;  // per revolution
+  double max_range = 30.0;       // m
 };
 
 class BoxScene {

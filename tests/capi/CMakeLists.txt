@@ -1,0 +1,11 @@
+# The C API test, in C99: it includes only intentnav.h and links only the shared library,
+# so it exercises exactly what a C host sees.
+add_executable(intentnav_capi_c_test test_capi.c)
+target_link_libraries(intentnav_capi_c_test PRIVATE intentnav)
+set_target_properties(intentnav_capi_c_test PROPERTIES
+  LINKER_LANGUAGE C
+  C_STANDARD 99
+  C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+target_compile_options(intentnav_capi_c_test PRIVATE -Wall -Wextra -Wpedantic -Werror)
+add_test(NAME capi_c COMMAND intentnav_capi_c_test)
