@@ -20,3 +20,8 @@ target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 include(GoogleTest)
 gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME capi_exports_match_header
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
+          -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)

@@ -158,7 +158,6 @@ int main(int argc, char** argv) {
     const Pose3 body = lidar ? tour[i] * lidar_body_offset : tour[i];
     const intentnav_pose pose = ToCPose(stamp, body);
     CHECK_OK(intentnav_navigator_push_pose(nav, &pose));
-    const auto t0 = std::chrono::steady_clock::now();
     if (lidar) {
       intentnav::sim::LidarModel model;
       scene.RenderLidar(body, model, &points);
@@ -190,7 +189,6 @@ int main(int argc, char** argv) {
       integrate_ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
     }
-    (void)t0;
     if ((i + 1) % 25 == 0 || i + 1 == tour.size()) {
       std::printf("  [%3zu%%] frame %zu / %zu\n", 100 * (i + 1) / tour.size(), i + 1, tour.size());
       std::fflush(stdout);

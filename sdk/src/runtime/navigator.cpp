@@ -51,11 +51,12 @@ Status Navigator::PushPose(double stamp, const Pose3& body_pose) {
   return Status::Ok();
 }
 
-Status Navigator::CheckFrameStamp(double stamp, double last, const char* sensor) const {
+Status Navigator::CheckFrameStamp(double stamp, bool has_last, double last,
+                                  const char* sensor) const {
   if (!std::isfinite(stamp)) {
     return Status(StatusCode::kNonFinite, std::string(sensor) + " stamp is not finite");
   }
-  if (stamp < last) {
+  if (has_last && stamp < last) {
     return Status(StatusCode::kTimeBackwards,
                   std::string(sensor) + " stamp " + std::to_string(stamp) +
                       " s is before the previous frame (" + std::to_string(last) + " s)");
@@ -66,9 +67,7 @@ Status Navigator::CheckFrameStamp(double stamp, double last, const char* sensor)
 Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
   INTENTNAV_RETURN_IF_ERROR(map::ValidateDepthImage(frame.image, frame.intrinsics));
-  if (has_depth_)
-    INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_depth_stamp_, "depth"));
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, -INFINITY, "depth"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, has_depth_, last_depth_stamp_, "depth"));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));
   Pose3 camera = body * camera_mount_;
@@ -91,9 +90,7 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
 
 Status Navigator::PushLidar(const LidarFrame& frame, map::LidarIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (has_lidar_)
-    INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, last_lidar_stamp_, "LiDAR"));
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, -INFINITY, "LiDAR"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, has_lidar_, last_lidar_stamp_, "LiDAR"));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));
   INTENTNAV_RETURN_IF_ERROR(lidar_.Integrate(frame.scan, body * lidar_mount_, body, &map_, stats));

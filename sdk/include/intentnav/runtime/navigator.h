@@ -49,7 +49,7 @@ class Navigator {
  private:
   explicit Navigator(const NavigatorOptions& options);
   map::CellRect WindowLocked(MapWindow window) const;
-  Status CheckFrameStamp(double stamp, double last, const char* sensor) const;
+  Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sensor) const;
 
   mutable std::mutex mutex_;
   NavigatorOptions options_;
