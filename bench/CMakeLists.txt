@@ -1,2 +1,5 @@
 add_executable(intentnav_bench_mapping bench_mapping.cpp)
 target_link_libraries(intentnav_bench_mapping PRIVATE intentnav_static intentnav_sim benchmark::benchmark)
+
+add_executable(intentnav_bench_sim_render bench_sim_render.cpp)
+target_link_libraries(intentnav_bench_sim_render PRIVATE intentnav_static intentnav_sim benchmark::benchmark)

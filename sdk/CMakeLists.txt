@@ -12,6 +12,8 @@ add_library(intentnav_core OBJECT
   src/frontier/frontier_extractor.cpp
   src/runtime/pose_history.cpp
   src/runtime/navigator.cpp
+  src/eval/geodesic_field.cpp
+  src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

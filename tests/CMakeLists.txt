@@ -13,9 +13,14 @@ add_executable(intentnav_unit_tests
   runtime/test_pose_history.cpp
   runtime/test_navigator.cpp
   config/test_yaml_config.cpp
+  eval/test_geodesic_field.cpp
+  eval/test_episode_metrics.cpp
+  sim/test_house_generator.cpp
+  sim/test_scene_renderer.cpp
+  sim/test_agent_episodes.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim GTest::gtest_main)
+target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks opencv_core GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 include(GoogleTest)

@@ -1,0 +1,41 @@
+// Simulator rendering benchmark (one core). Budget from DESIGN.md: one RGB-D + semantic
+// 640x480 frame <= 3 ms.
+// Run: build/bench/intentnav_bench_sim_render --benchmark_repetitions=9
+//        --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/scene_renderer.h"
+
+namespace {
+
+using namespace intentnav;
+
+void BM_RenderRgbDepthSemantic(benchmark::State& state) {
+  const sim::BoxScene scene = sim::MakeApartmentScene();
+  std::vector<sim::BoxAppearance> look(scene.boxes().size());
+  for (std::size_t i = 0; i < look.size(); ++i) {
+    if (scene.boxes()[i].label != "wall") {
+      look[i].instance_id = static_cast<int32_t>(i);
+      look[i].category_id = 1;
+      look[i].painted_by_room = false;
+      look[i].material = {{150, 90, 60}, sim::Pattern::kPlanks, 0.12f};
+    }
+  }
+  sim::RegionMap regions;
+  regions.default_floor = {{170, 150, 120}, sim::Pattern::kTiles, 0.3f};
+  sim::SceneRenderer renderer(scene, look, regions);
+  Pose3 cam = PoseFromXyzRpy(-1.0, -1.0, 0.88, 0, 0, 0.3);
+  cam.linear() = cam.linear() * BodyToOpticalRotation();
+  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
+  sim::RenderedFrame frame;
+  for (auto _ : state) {
+    renderer.Render(cam, k, 640, 480, sim::DepthClip{}, &frame);
+    benchmark::DoNotOptimize(frame.depth.data());
+  }
+}
+BENCHMARK(BM_RenderRgbDepthSemantic)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

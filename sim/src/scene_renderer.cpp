@@ -1,0 +1,381 @@
+#include "intentnav/sim/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace intentnav::sim {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+enum FaceKind { kFaceX = 0, kFaceY = 1, kFaceTop = 2, kFaceBottom = 3, kFloor = 4, kCeiling = 5 };
+
+inline uint32_t Hash(int32_t a, int32_t b) {
+  uint32_t h = static_cast<uint32_t>(a) * 0x9E3779B1u ^
+               (static_cast<uint32_t>(b) + 0x7F4A7C15u) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  return h;
+}
+
+inline float Fract(float v) {
+  const float f = v - static_cast<float>(static_cast<int32_t>(v));
+  return f < 0.0f ? f + 1.0f : f;
+}
+inline int32_t FloorInt(float v) {
+  const int32_t i = static_cast<int32_t>(v);
+  return v < static_cast<float>(i) ? i - 1 : i;
+}
+
+// Brightness factor of a pattern at in-plane coordinates (u, v).
+inline float PatternFactor(const Material& m, float u, float v) {
+  const float inv = 1.0f / std::max(0.02f, m.scale);
+  switch (m.pattern) {
+    case Pattern::kPlain:
+      return 1.0f;
+    case Pattern::kTiles:
+      return (Fract(u * inv) < 0.05f || Fract(v * inv) < 0.05f) ? 0.72f : 1.0f;
+    case Pattern::kPlanks: {
+      const float fv = v * inv;
+      if (Fract(fv) < 0.04f) return 0.7f;
+      return 0.88f + 0.24f * ((Hash(FloorInt(fv), 17) & 255) / 255.0f);
+    }
+    case Pattern::kCarpet:
+      return 0.9f + 0.2f * ((Hash(FloorInt(u * 60.0f), FloorInt(v * 60.0f)) & 255) / 255.0f);
+    case Pattern::kStripes:
+      return Fract(u * inv) < 0.5f ? 0.92f : 1.06f;
+  }
+  return 1.0f;
+}
+
+// Lambert with ambient under a fixed light, per face kind and ray direction sign, so faces
+// of different orientation are told apart.
+inline float Lambert(int face_kind, float dx, float dy) {
+  constexpr float lx = 0.35f / 1.0f, ly = 0.55f, lz = 0.76f;  // ~unit vector
+  switch (face_kind) {
+    case kFaceX:
+      return 0.6f + 0.4f * std::max(0.0f, dx > 0 ? -lx : lx);
+    case kFaceY:
+      return 0.6f + 0.4f * std::max(0.0f, dy > 0 ? -ly : ly);
+    case kFaceTop:
+    case kFloor:
+      return 0.6f + 0.4f * lz;
+    default:
+      return 0.6f;
+  }
+}
+
+}  // namespace
+
+int16_t RegionMap::RegionAt(double x, double y) const {
+  if (width <= 0 || height <= 0) return -1;
+  const int32_t c = static_cast<int32_t>(std::floor((x - x0) / resolution));
+  const int32_t r = static_cast<int32_t>(std::floor((y - y0) / resolution));
+  if (c < 0 || r < 0 || c >= width || r >= height) return -1;
+  return region[static_cast<std::size_t>(r) * width + c];
+}
+
+SceneRenderer::SceneRenderer(const BoxScene& scene, std::vector<BoxAppearance> appearance,
+                             RegionMap regions)
+    : scene_(scene), appearance_(std::move(appearance)), regions_(std::move(regions)) {
+  appearance_.resize(scene_.boxes().size());
+  BuildGrid();
+}
+
+void SceneRenderer::BuildGrid() {
+  const auto& boxes = scene_.boxes();
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+  if (!boxes.empty()) {
+    x0 = y0 = std::numeric_limits<double>::max();
+    x1 = y1 = std::numeric_limits<double>::lowest();
+    for (const Box& b : boxes) {
+      x0 = std::min(x0, b.min.x());
+      y0 = std::min(y0, b.min.y());
+      x1 = std::max(x1, b.max.x());
+      y1 = std::max(y1, b.max.y());
+    }
+  }
+  grid_x0_ = x0 - grid_cell_;
+  grid_y0_ = y0 - grid_cell_;
+  grid_w_ = static_cast<int32_t>(std::ceil((x1 - grid_x0_) / grid_cell_)) + 1;
+  grid_h_ = static_cast<int32_t>(std::ceil((y1 - grid_y0_) / grid_cell_)) + 1;
+  grid_.assign(static_cast<std::size_t>(grid_w_) * grid_h_, {});
+  for (int32_t i = 0; i < static_cast<int32_t>(boxes.size()); ++i) {
+    const Box& b = boxes[i];
+    const int32_t c0 = static_cast<int32_t>(std::floor((b.min.x() - grid_x0_) / grid_cell_));
+    const int32_t c1 = static_cast<int32_t>(std::floor((b.max.x() - grid_x0_) / grid_cell_));
+    const int32_t r0 = static_cast<int32_t>(std::floor((b.min.y() - grid_y0_) / grid_cell_));
+    const int32_t r1 = static_cast<int32_t>(std::floor((b.max.y() - grid_y0_) / grid_cell_));
+    for (int32_t r = r0; r <= r1; ++r) {
+      for (int32_t c = c0; c <= c1; ++c)
+        grid_[static_cast<std::size_t>(r) * grid_w_ + c].push_back(i);
+    }
+  }
+  seen_.assign(boxes.size(), -1);
+}
+
+void SceneRenderer::CollectSegments(double ox, double oy, double dx, double dy, int32_t stamp) {
+  segments_.clear();
+  const auto& boxes = scene_.boxes();
+  const double ceiling = scene_.ceiling_height();
+  // Amanatides-Woo traversal of the 2-D grid.
+  double gx = (ox - grid_x0_) / grid_cell_, gy = (oy - grid_y0_) / grid_cell_;
+  int32_t cx = static_cast<int32_t>(std::floor(gx)), cy = static_cast<int32_t>(std::floor(gy));
+  const int32_t sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inv_dx = dx != 0 ? 1.0 / std::fabs(dx) : 1e30,
+               inv_dy = dy != 0 ? 1.0 / std::fabs(dy) : 1e30;
+  double t_max_x = ((dx > 0 ? (cx + 1 - gx) : (gx - cx)) * grid_cell_) * inv_dx;
+  double t_max_y = ((dy > 0 ? (cy + 1 - gy) : (gy - cy)) * grid_cell_) * inv_dy;
+  const double t_dx = grid_cell_ * inv_dx, t_dy = grid_cell_ * inv_dy;
+  double t_cell = 0.0;
+  float nearest_wall = kInf;
+  constexpr double kMaxRange = 60.0;
+  while (t_cell < kMaxRange && t_cell < nearest_wall) {
+    if (cx >= 0 && cy >= 0 && cx < grid_w_ && cy < grid_h_) {
+      for (int32_t i : grid_[static_cast<std::size_t>(cy) * grid_w_ + cx]) {
+        if (seen_[i] == stamp) continue;
+        seen_[i] = stamp;
+        const Box& b = boxes[i];
+        // 2-D slab test.
+        double t0 = 0.0, t1 = 1e30;
+        uint8_t face = 0;
+        const double o[2] = {ox, oy}, d[2] = {dx, dy};
+        bool miss = false;
+        for (int a = 0; a < 2 && !miss; ++a) {
+          if (std::fabs(d[a]) < 1e-12) {
+            if (o[a] < b.min[a] || o[a] > b.max[a]) miss = true;
+            continue;
+          }
+          double ta = (b.min[a] - o[a]) / d[a], tb = (b.max[a] - o[a]) / d[a];
+          if (ta > tb) std::swap(ta, tb);
+          if (ta > t0) {
+            t0 = ta;
+            face = static_cast<uint8_t>(a);
+          }
+          t1 = std::min(t1, tb);
+          if (t0 > t1) miss = true;
+        }
+        if (miss || t1 <= 0.0) continue;
+        segments_.push_back({static_cast<float>(t0), static_cast<float>(t1), i, face});
+        if (b.min.z() <= 1e-6 && b.max.z() >= ceiling - 1e-6) {
+          nearest_wall = std::min(nearest_wall, static_cast<float>(t0));
+        }
+      }
+    } else if ((cx < 0 && sx < 0) || (cy < 0 && sy < 0) || (cx >= grid_w_ && sx > 0) ||
+               (cy >= grid_h_ && sy > 0)) {
+      break;  // left the grid for good
+    }
+    if (t_max_x < t_max_y) {
+      t_cell = t_max_x;
+      t_max_x += t_dx;
+      cx += sx;
+    } else {
+      t_cell = t_max_y;
+      t_max_y += t_dy;
+      cy += sy;
+    }
+  }
+  std::sort(segments_.begin(), segments_.end(),
+            [](const Segment& a, const Segment& b) { return a.r_in < b.r_in; });
+}
+
+void SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z, float dx, float dy,
+                          uint8_t* rgb) const {
+  const Material* m;
+  if (face_kind == kFloor) {
+    const int16_t r = regions_.RegionAt(x, y);
+    m = r >= 0 && r < static_cast<int16_t>(regions_.floor.size()) ? &regions_.floor[r]
+                                                                  : &regions_.default_floor;
+  } else if (face_kind == kCeiling) {
+    m = &regions_.ceiling;
+  } else {
+    const BoxAppearance& a = appearance_[box];
+    m = &a.material;
+    if (a.painted_by_room) {
+      // Structure: painted in the colour of the room it faces.
+      const int16_t r = regions_.RegionAt(x - 0.08f * dx, y - 0.08f * dy);
+      m = r >= 0 && r < static_cast<int16_t>(regions_.wall.size()) ? &regions_.wall[r]
+                                                                   : &regions_.default_wall;
+    }
+  }
+  float u = x, v = y;
+  if (face_kind == kFaceX) {
+    u = y;
+    v = z;
+  } else if (face_kind == kFaceY) {
+    v = z;
+  }
+  const float f = Lambert(face_kind, dx, dy) * PatternFactor(*m, u, v);
+  for (int c = 0; c < 3; ++c) rgb[c] = static_cast<uint8_t>(std::min(255.0f, m->rgb[c] * f));
+}
+
+void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsics& k, int32_t width,
+                           int32_t height, const DepthClip& clip, RenderedFrame* out) {
+  out->width = width;
+  out->height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  out->rgb.resize(3 * n);
+  out->depth.resize(n);
+  out->instance.resize(n);
+  out->category.resize(n);
+  const Eigen::Matrix3d r = camera_pose.linear();
+  const bool level = std::fabs(r(2, 0)) < 1e-9 && std::fabs(r(2, 2)) < 1e-9;
+  if (!level) {
+    RenderGeneric(camera_pose, k, clip, out);
+    return;
+  }
+  const Eigen::Vector3d o = camera_pose.translation();
+  const double H = o.z(), C = scene_.ceiling_height();
+  const Eigen::Vector2d fwd(r(0, 2), r(1, 2)), right(r(0, 0), r(1, 0));
+  const auto& boxes = scene_.boxes();
+  const float min_d = static_cast<float>(clip.min_depth),
+              max_d = static_cast<float>(clip.max_depth);
+  // Columns are processed in blocks so that the per-row writes stay contiguous in memory.
+  constexpr int32_t kBlock = 16;
+  if (column_segments_.size() < static_cast<std::size_t>(kBlock)) column_segments_.resize(kBlock);
+  seen_.resize(boxes.size(), -1);
+  for (int32_t u0 = 0; u0 < width; u0 += kBlock) {
+    const int32_t n_cols = std::min(kBlock, width - u0);
+    float dxs[kBlock], dys[kBlock], norms[kBlock];
+    for (int32_t j = 0; j < n_cols; ++j) {
+      const double a = (u0 + j - k.cx) / k.fx;
+      const double norm = std::sqrt(1.0 + a * a);
+      const Eigen::Vector2d d = (fwd + a * right) / norm;
+      dxs[j] = static_cast<float>(d.x());
+      dys[j] = static_cast<float>(d.y());
+      norms[j] = static_cast<float>(norm);
+      if (stamp_ == INT32_MAX) {
+        stamp_ = 0;
+        std::fill(seen_.begin(), seen_.end(), -1);
+      }
+      CollectSegments(o.x(), o.y(), d.x(), d.y(), stamp_++);
+      column_segments_[j].swap(segments_);
+    }
+    for (int32_t v = 0; v < height; ++v) {
+      const double s_v = (v - k.cy) / k.fy;
+      for (int32_t j = 0; j < n_cols; ++j) {
+        const double kk = s_v / norms[j];  // height drop per metre of horizontal range
+        float best = kInf;
+        int kind = -1;
+        int32_t box = -1;
+        if (kk > 0 && H > 0) {
+          best = static_cast<float>(H / kk);
+          kind = kFloor;
+        } else if (kk < 0 && H < C) {
+          best = static_cast<float>((H - C) / kk);
+          kind = kCeiling;
+        }
+        for (const Segment& s : column_segments_[j]) {
+          if (s.r_in >= best) break;
+          const Box& b = boxes[s.box];
+          const double h_in = H - kk * s.r_in;
+          float hit = kInf;
+          int face = -1;
+          if (h_in >= b.min.z() && h_in <= b.max.z()) {
+            hit = s.r_in;
+            face = s.face;
+          } else if (h_in > b.max.z() && kk > 0) {
+            const double rt = (H - b.max.z()) / kk;
+            if (rt <= s.r_out) {
+              hit = static_cast<float>(rt);
+              face = kFaceTop;
+            }
+          } else if (h_in < b.min.z() && kk < 0) {
+            const double rb = (H - b.min.z()) / kk;
+            if (rb <= s.r_out) {
+              hit = static_cast<float>(rb);
+              face = kFaceBottom;
+            }
+          }
+          if (hit < best) {
+            best = hit;
+            kind = face;
+            box = s.box;
+          }
+        }
+        const std::size_t idx = static_cast<std::size_t>(v) * width + u0 + j;
+        uint8_t* rgb = &out->rgb[3 * idx];
+        if (kind < 0) {
+          out->depth[idx] = max_d;
+          out->instance[idx] = out->category[idx] = 0;
+          rgb[0] = rgb[1] = rgb[2] = 0;
+          continue;
+        }
+        out->depth[idx] = std::min(max_d, std::max(min_d, best / norms[j]));
+        const bool object = box >= 0;
+        out->instance[idx] = object ? appearance_[box].instance_id : 0;
+        out->category[idx] = object ? appearance_[box].category_id : 0;
+        Shade(box, kind, static_cast<float>(o.x()) + dxs[j] * best,
+              static_cast<float>(o.y()) + dys[j] * best, static_cast<float>(H - kk * best), dxs[j],
+              dys[j], rgb);
+      }
+    }
+  }
+}
+
+void SceneRenderer::RenderGeneric(const Pose3& camera_pose, const map::PinholeIntrinsics& k,
+                                  const DepthClip& clip, RenderedFrame* out) const {
+  const Eigen::Matrix3d r = camera_pose.linear();
+  const Eigen::Vector3d o = camera_pose.translation();
+  const double C = scene_.ceiling_height();
+  const auto& boxes = scene_.boxes();
+  for (int32_t v = 0; v < out->height; ++v) {
+    for (int32_t u = 0; u < out->width; ++u) {
+      const Eigen::Vector3d ray_cam((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+      const Eigen::Vector3d dir = r * ray_cam;  // z-depth t <-> point o + t * dir
+      double best = 1e30;
+      int kind = -1, box = -1;
+      if (dir.z() < 0 && o.z() > 0) {
+        best = -o.z() / dir.z();
+        kind = kFloor;
+      } else if (dir.z() > 0 && o.z() < C) {
+        best = (C - o.z()) / dir.z();
+        kind = kCeiling;
+      }
+      for (int32_t i = 0; i < static_cast<int32_t>(boxes.size()); ++i) {
+        const Box& b = boxes[i];
+        double t0 = 0.0, t1 = 1e30;
+        int face = 0;
+        bool miss = false;
+        for (int a = 0; a < 3 && !miss; ++a) {
+          if (std::fabs(dir[a]) < 1e-12) {
+            if (o[a] < b.min[a] || o[a] > b.max[a]) miss = true;
+            continue;
+          }
+          double ta = (b.min[a] - o[a]) / dir[a], tb = (b.max[a] - o[a]) / dir[a];
+          if (ta > tb) std::swap(ta, tb);
+          if (ta > t0) {
+            t0 = ta;
+            face = a == 2 ? (dir.z() < 0 ? kFaceTop : kFaceBottom) : a;
+          }
+          t1 = std::min(t1, tb);
+          if (t0 > t1) miss = true;
+        }
+        if (!miss && t0 > 1e-9 && t0 < best) {
+          best = t0;
+          kind = face;
+          box = i;
+        }
+      }
+      const std::size_t idx = static_cast<std::size_t>(v) * out->width + u;
+      if (kind < 0) {
+        out->depth[idx] = static_cast<float>(clip.max_depth);
+        out->instance[idx] = out->category[idx] = 0;
+        out->rgb[3 * idx] = out->rgb[3 * idx + 1] = out->rgb[3 * idx + 2] = 0;
+        continue;
+      }
+      out->depth[idx] =
+          static_cast<float>(std::min(clip.max_depth, std::max(clip.min_depth, best)));
+      out->instance[idx] = box >= 0 ? appearance_[box].instance_id : 0;
+      out->category[idx] = box >= 0 ? appearance_[box].category_id : 0;
+      const Eigen::Vector3d p = o + best * dir;
+      const Eigen::Vector2d d2 = dir.head<2>().normalized();
+      Shade(box, kind, static_cast<float>(p.x()), static_cast<float>(p.y()),
+            static_cast<float>(p.z()), static_cast<float>(d2.x()), static_cast<float>(d2.y()),
+            &out->rgb[3 * idx]);
+    }
+  }
+}
+
+}  // namespace intentnav::sim
