@@ -1,27 +1,34 @@
-#Synthetic worlds : the analytic box scene used by tests and the mapping sample, and seeded
-#procedural houses(ProcTHOR - style) built on it.
-add_library(intentnav_sim STATIC src / box_scene.cpp src / scene_renderer.cpp src /
-            house_appearance.cpp src / house_generator.cpp src / house_render.cpp src /
-            simulated_detector.cpp src /
-            sensor_noise.cpp) target_include_directories(intentnav_sim PUBLIC ${
-                                                             CMAKE_CURRENT_SOURCE_DIR} /
-                                                         include)
-#The sim shares the core's vocabulary types (poses, intrinsics) but not its internals.
-    target_include_directories(intentnav_sim PUBLIC ${PROJECT_SOURCE_DIR} / sdk / include)
-        target_link_libraries(intentnav_sim PUBLIC Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)
+# Synthetic worlds: the analytic box scene used by tests and the mapping sample, seeded
+# procedural houses (ProcTHOR-style) built on it, the RGB-D / semantic renderer, the
+# simulated detector and sensor noise. Depends only on the core's headers, not its library.
+add_library(intentnav_sim STATIC
+  src/box_scene.cpp
+  src/scene_renderer.cpp
+  src/house_appearance.cpp
+  src/house_generator.cpp
+  src/house_render.cpp
+  src/simulated_detector.cpp
+  src/sensor_noise.cpp
+)
+target_include_directories(intentnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The sim shares the core's vocabulary types (poses, intrinsics) but not its internals.
+target_include_directories(intentnav_sim PUBLIC ${PROJECT_SOURCE_DIR}/sdk/include)
+target_link_libraries(intentnav_sim PUBLIC Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)
 
-            find_package(CLI11 REQUIRED)
-                add_executable(intentnav - sim tools / intentnav_sim_main.cpp)
-                    target_link_libraries(intentnav -
-                                          sim PRIVATE intentnav_sim opencv_imgcodecs CLI11::CLI11)
+# Tasks on top of the world: the agent's grid, agents, ObjectNav episodes, the episode
+# runner. They use the SDK's eval module (geodesic fields, metrics), so they link the static
+# core; the mapping sample links only intentnav_sim and the shared C API library.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(intentnav_sim_tasks STATIC
+  tasks/world_grid.cpp
+  tasks/agent.cpp
+  tasks/episode_generator.cpp
+  tasks/episode_io.cpp
+  tasks/episode_runner.cpp
+)
+target_link_libraries(intentnav_sim_tasks PUBLIC intentnav_sim intentnav_static
+  PRIVATE nlohmann_json::nlohmann_json)
 
-#Tasks on top of the world : the agent 's grid, agents, ObjectNav episodes. They use the SDK' s
-#eval module(geodesic fields, metrics), so they link the static core; the mapping sample
-#links only intentnav_sim and the shared C API library.
-                        find_package(nlohmann_json 3 REQUIRED)
-                            add_library(intentnav_sim_tasks STATIC tasks / world_grid.cpp tasks /
-                                        agent.cpp tasks / episode_generator.cpp tasks /
-                                        episode_io.cpp tasks / episode_runner.cpp)
-                                target_link_libraries(
-                                    intentnav_sim_tasks PUBLIC intentnav_sim intentnav_static
-                                        PRIVATE nlohmann_json::nlohmann_json)
+find_package(CLI11 REQUIRED)
+add_executable(intentnav-sim tools/intentnav_sim_main.cpp)
+target_link_libraries(intentnav-sim PRIVATE intentnav_sim_tasks opencv_imgcodecs opencv_imgproc CLI11::CLI11)

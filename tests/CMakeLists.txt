@@ -1,25 +1,33 @@
-if (EXISTS ${CMAKE_CURRENT_SOURCE_DIR} / capi / CMakeLists.txt)
-add_subdirectory(capi) endif()
+add_subdirectory(capi)
 
-#C++ unit tests against the static library(internals visible) and analytic scenes.
-    add_executable(intentnav_unit_tests map / test_tiled_grid.cpp map / test_bev_map.cpp map /
-                   test_depth_preprocessing.cpp map / test_depth_integrator.cpp map /
-                   test_lidar_integrator.cpp frontier / test_frontier_extractor.cpp runtime /
-                   test_pose_history.cpp runtime / test_navigator.cpp config /
-                   test_yaml_config.cpp eval / test_geodesic_field.cpp eval /
-                   test_episode_metrics.cpp sim / test_house_generator.cpp sim /
-                   test_scene_renderer.cpp sim / test_agent_episodes.cpp sim /
-                   test_detector_noise.cpp sim / test_episode_runner.cpp)
-        target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-            target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim
-                                      intentnav_sim_tasks opencv_core GTest::gtest_main)
-                target_compile_definitions(intentnav_unit_tests PRIVATE INTENTNAV_CONFIG_DIR =
-                                               "${PROJECT_SOURCE_DIR}/configs") include(GoogleTest)
-                    gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
+# C++ unit tests against the static library (internals visible) and analytic scenes.
+add_executable(intentnav_unit_tests
+  map/test_tiled_grid.cpp
+  map/test_bev_map.cpp
+  map/test_depth_preprocessing.cpp
+  map/test_depth_integrator.cpp
+  map/test_lidar_integrator.cpp
+  frontier/test_frontier_extractor.cpp
+  runtime/test_pose_history.cpp
+  runtime/test_navigator.cpp
+  config/test_yaml_config.cpp
+  eval/test_geodesic_field.cpp
+  eval/test_episode_metrics.cpp
+  sim/test_house_generator.cpp
+  sim/test_scene_renderer.cpp
+  sim/test_agent_episodes.cpp
+  sim/test_detector_noise.cpp
+  sim/test_episode_runner.cpp
+)
+target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
+  opencv_core GTest::gtest_main)
+target_compile_definitions(intentnav_unit_tests PRIVATE
+  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+include(GoogleTest)
+gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
 
-                        add_test(NAME capi_exports_match_header COMMAND ${CMAKE_COMMAND} -
-                                     DNM = ${CMAKE_NM} - DLIB = $ < TARGET_FILE
-                                 : intentnav > -DHEADER = ${PROJECT_SOURCE_DIR} / capi / include /
-                                                              intentnav / intentnav.h -
-                                                          P ${CMAKE_CURRENT_SOURCE_DIR} / capi /
-                                                              check_exports.cmake)
+add_test(NAME capi_exports_match_header
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
+          -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)

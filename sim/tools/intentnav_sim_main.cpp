@@ -1,28 +1,38 @@
 // intentnav-sim: tools around the synthetic worlds.
-//   intentnav-sim house --seed 7 --out house.png
+//   intentnav-sim house    --seed 7 --out house.png             top-down PNG of a house
+//   intentnav-sim render   --seed 7 --out-prefix out/frame      RGB / depth / semantic PNGs
+//   intentnav-sim episodes --split val --out val.json            ObjectNav episode dataset
+//   intentnav-sim run      --episodes val.json --policy oracle   step agents, record, score
+//   intentnav-sim score    --episodes val.json --replay r.json   score recorded trajectories
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "intentnav/sim/episode_runner.h"
 #include "intentnav/sim/house.h"
+#include "intentnav/sim/house_appearance.h"
 #include "intentnav/sim/house_render.h"
+#include "intentnav/sim/scene_renderer.h"
+#include "intentnav/sim/sensor_noise.h"
+#include "intentnav/sim/simulated_detector.h"
 
-int main(int argc, char** argv) {
-  using namespace intentnav::sim;
-  CLI::App app{"IntentNav synthetic worlds"};
-  app.require_subcommand(1);
-  CLI::App* house_cmd = app.add_subcommand("house", "generate a procedural house, write a PNG");
-  uint32_t seed = 0;
-  std::string out = "house.png";
-  double mpp = 0.02;
-  house_cmd->add_option("--seed", seed, "house seed")->required();
-  house_cmd->add_option("--out", out, "output PNG path");
-  house_cmd->add_option("--mpp", mpp, "metres per pixel")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+namespace {
 
+using namespace intentnav;
+using namespace intentnav::sim;
+
+int Fail(const Status& s) {
+  std::fprintf(stderr, "error: %s: %s\n", StatusCodeName(s.code()), s.message().c_str());
+  return 1;
+}
+
+int HouseCommand(uint32_t seed, const std::string& out, double mpp) {
   const House house = GenerateHouse(seed);
   std::printf("house seed %u (split %s): %zu rooms, cell %.2f m, grid %dx%d\n", house.seed,
               SeedSplitName(SplitOfSeed(house.seed)), house.rooms.size(), house.cell_size,
@@ -42,12 +52,288 @@ int main(int argc, char** argv) {
   std::printf("objects: %zu\n", house.objects.size());
   for (const auto& [cat, n] : per_category) std::printf("  %-16s %d\n", cat.c_str(), n);
   std::printf("total area: %.1f m^2\n", house.total_area);
-
   const cv::Mat img = RenderHouseTopDown(house, mpp);
-  if (!cv::imwrite(out, img)) {
-    std::fprintf(stderr, "cannot write %s\n", out.c_str());
-    return 1;
-  }
+  if (!cv::imwrite(out, img)) return Fail(Status(StatusCode::kIo, "cannot write " + out));
   std::printf("wrote %s (%dx%d)\n", out.c_str(), img.cols, img.rows);
   return 0;
+}
+
+// A pose in the middle of the largest room, on a navigable cell, looking at the house centre.
+AgentState DefaultViewpoint(const House& house, const WorldGrid& grid) {
+  std::size_t best = 0;
+  for (std::size_t r = 1; r < house.rooms.size(); ++r) {
+    if (house.rooms[r].area > house.rooms[best].area) best = r;
+  }
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const GridCell& cell : house.rooms[best].cells) {
+    c += Eigen::Vector2d((cell.i + 0.5) * house.cell_size, (cell.j + 0.5) * house.cell_size);
+  }
+  c /= std::max<std::size_t>(1, house.rooms[best].cells.size());
+  Eigen::Vector2d p = c;
+  for (double r = 0.0; r < 3.0 && !grid.Navigable(p.x(), p.y()); r += 0.05) {
+    for (int k = 0; k < 16 && !grid.Navigable(p.x(), p.y()); ++k)
+      p = c + r * Eigen::Vector2d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8));
+  }
+  const Eigen::Vector2d centre = 0.5 * (house.bounds_min + house.bounds_max);
+  const Eigen::Vector2d d = centre - p;
+  return AgentState{p, d.norm() > 0.5 ? std::atan2(d.y(), d.x()) : 0.0};
+}
+
+int RenderCommand(uint32_t seed, const std::string& prefix, double x, double y, double yaw,
+                  bool noise) {
+  const House house = GenerateHouse(seed);
+  WorldGrid grid;
+  if (const Status s =
+          BuildWorldGrid(house.scene, house.bounds_min, house.bounds_max, AgentBody{}, &grid);
+      !s.ok())
+    return Fail(s);
+  AgentState at = DefaultViewpoint(house, grid);
+  if (std::isfinite(x) && std::isfinite(y)) at.position = Eigen::Vector2d(x, y);
+  if (std::isfinite(yaw)) at.yaw = yaw;
+  const HouseAppearance look = MakeHouseAppearance(house);
+  SceneRenderer renderer(house.scene, look.boxes, look.regions);
+  Pose3 cam = PoseFromXyzRpy(at.position.x(), at.position.y(), 0.88, 0, 0, at.yaw);
+  cam.linear() = cam.linear() * BodyToOpticalRotation();
+  const map::PinholeIntrinsics k =
+      map::PinholeIntrinsics{320.0 / std::tan(0.5 * 79.0 * M_PI / 180.0),
+                             320.0 / std::tan(0.5 * 79.0 * M_PI / 180.0), 319.5, 239.5};
+  RenderedFrame f;
+  renderer.Render(cam, k, 640, 480, DepthClip{}, &f);
+  std::mt19937 rng(seed);
+  if (noise) {
+    DepthNoiseOptions o;
+    o.enabled = true;
+    ApplyDepthNoise(o, &rng, &f);
+  }
+  const std::vector<Detection> dets =
+      SimulateDetections(f, HouseObjectCategories(), 0.0, DetectorOptions{}, &rng);
+
+  cv::Mat rgb(480, 640, CV_8UC3, f.rgb.data()), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat depth8(480, 640, CV_8UC1), depth_color;
+  for (int i = 0; i < 640 * 480; ++i)
+    depth8.data[i] = static_cast<uint8_t>(std::min(255.0f, f.depth[i] / 5.0f * 255.0f));
+  cv::applyColorMap(depth8, depth_color, cv::COLORMAP_TURBO);
+  cv::Mat semantic(480, 640, CV_8UC3);
+  for (int i = 0; i < 640 * 480; ++i) {
+    const uint32_t id = static_cast<uint32_t>(f.instance[i]);
+    const uint32_t h = id == 0 ? 0 : (id * 2654435761u);
+    semantic.at<cv::Vec3b>(i / 640, i % 640) =
+        id == 0 ? cv::Vec3b(40, 40, 40)
+                : cv::Vec3b(64 + (h & 191), 64 + ((h >> 8) & 191), 64 + ((h >> 16) & 191));
+  }
+  cv::Mat boxes = bgr.clone();
+  for (const Detection& d : dets) {
+    cv::rectangle(boxes, cv::Rect(d.x0, d.y0, d.x1 - d.x0, d.y1 - d.y0), cv::Scalar(0, 255, 255),
+                  1);
+    char text[96];
+    std::snprintf(text, sizeof text, "%s %.2f", d.label.c_str(), d.confidence);
+    cv::putText(boxes, text, cv::Point(d.x0 + 2, std::max(10, d.y0 + 12)), cv::FONT_HERSHEY_SIMPLEX,
+                0.4, cv::Scalar(0, 255, 255), 1);
+  }
+  cv::Mat triplet;
+  cv::hconcat(std::vector<cv::Mat>{boxes, depth_color, semantic}, triplet);
+  const std::string files[] = {prefix + "_rgb.png", prefix + "_depth.png", prefix + "_semantic.png",
+                               prefix + "_triplet.png"};
+  const cv::Mat* images[] = {&bgr, &depth_color, &semantic, &triplet};
+  for (int i = 0; i < 4; ++i) {
+    if (!cv::imwrite(files[i], *images[i]))
+      return Fail(Status(StatusCode::kIo, "cannot write " + files[i]));
+  }
+  std::printf("house %u, camera at (%.2f, %.2f) yaw %.2f rad, %zu detections\n", seed,
+              at.position.x(), at.position.y(), at.yaw, dets.size());
+  for (const Detection& d : dets)
+    std::printf("  %-16s %.2f  box [%d %d %d %d]  depth %.2f m\n", d.label.c_str(), d.confidence,
+                d.x0, d.y0, d.x1, d.y1, d.depth);
+  std::printf("wrote %s (RGB with detections | depth | instances)\n", files[3].c_str());
+  return 0;
+}
+
+int EpisodesCommand(const std::string& split, int houses, int per_house, const std::string& out) {
+  uint32_t begin = 0, end = 0;
+  if (split == "val") {
+    begin = kValSeedBegin;
+    end = kValSeedEnd;
+  } else if (split == "test") {
+    begin = kTestSeedBegin;
+    end = kTestSeedEnd;
+  } else if (split == "train") {
+    begin = kTrainSeedBegin;
+    end = kTrainSeedEnd;
+  } else {
+    return Fail(Status(StatusCode::kInvalidArgument, "split must be train, val or test"));
+  }
+  if (houses > 0) end = std::min<uint32_t>(end, begin + static_cast<uint32_t>(houses));
+  std::vector<Episode> all;
+  for (uint32_t seed = begin; seed < end; ++seed) {
+    const House house = GenerateHouse(seed);
+    std::vector<Episode> eps;
+    if (const Status s = GenerateEpisodes(house, per_house, 0, EpisodeOptions{}, &eps); !s.ok())
+      return Fail(s);
+    all.insert(all.end(), eps.begin(), eps.end());
+    if ((seed - begin + 1) % 10 == 0 || seed + 1 == end) {
+      std::printf("  [%3u%%] house %u / %u, %zu episodes\n",
+                  100 * (seed - begin + 1) / (end - begin), seed - begin + 1, end - begin,
+                  all.size());
+      std::fflush(stdout);
+    }
+  }
+  if (const Status s = SaveEpisodes(out, all); !s.ok()) return Fail(s);
+  std::printf("wrote %zu %s episodes to %s\n", all.size(), split.c_str(), out.c_str());
+  return 0;
+}
+
+void PrintAggregate(const std::vector<eval::EpisodeMetrics>& metrics) {
+  eval::AggregateMetrics a;
+  if (!eval::Aggregate(metrics, &a).ok()) return;
+  std::printf(
+      "%d episodes: SR %.1f  SPL %.1f  SoftSPL %.1f  DTG %.2f m (%d unreachable)  LSR %.3f  PMR "
+      "%.3f\n",
+      a.episodes, a.success_rate, a.spl, a.soft_spl, a.dtg, a.dtg_unreachable, a.lsr, a.pmr);
+}
+
+int RunCommand(const std::string& episodes_path, const std::string& policy, const std::string& mode,
+               int limit, const std::string& out) {
+  std::vector<Episode> episodes;
+  if (const Status s = LoadEpisodes(episodes_path, &episodes); !s.ok()) return Fail(s);
+  if (limit > 0 && static_cast<std::size_t>(limit) < episodes.size()) episodes.resize(limit);
+  std::vector<RecordedEpisode> recorded;
+  std::vector<eval::EpisodeMetrics> metrics;
+  std::map<uint32_t, std::pair<House, WorldGrid>> houses;
+  std::mt19937 rng(1);
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const Episode& e = episodes[i];
+    auto it = houses.find(e.house_seed);
+    if (it == houses.end()) {
+      if (houses.size() > 8) houses.clear();  // bounded cache
+      House h = GenerateHouse(e.house_seed);
+      WorldGrid g;
+      if (const Status s = BuildWorldGrid(h.scene, h.bounds_min, h.bounds_max, AgentBody{}, &g);
+          !s.ok())
+        return Fail(s);
+      it = houses.emplace(e.house_seed, std::make_pair(std::move(h), std::move(g))).first;
+    }
+    const WorldGrid& grid = it->second.second;
+    eval::GeodesicField field;
+    if (const Status s = GoalField(grid, e, &field); !s.ok()) return Fail(s);
+    RecordedEpisode rec;
+    Status s;
+    if (mode == "discrete") {
+      DiscretePolicy p;
+      if (policy == "oracle") {
+        p = MakeOracleDiscretePolicy(grid, field);
+      } else if (policy == "random") {
+        // Forward until blocked, then a random turn; never STOPs (a lower bound).
+        p = [&rng](const AgentState&, int32_t, bool collided) {
+          if (!collided && rng() % 8 != 0) return Action::kMoveForward;
+          return rng() % 2 ? Action::kTurnLeft : Action::kTurnRight;
+        };
+      } else {
+        return Fail(Status(StatusCode::kInvalidArgument, "policy must be oracle or random"));
+      }
+      s = RunDiscreteEpisode(grid, e, p, &rec);
+    } else if (mode == "continuous") {
+      // Velocity wander for a wheeled base: 0.5 m/s ahead, turn in place when blocked.
+      s = RunContinuousEpisode(
+          grid, e, WheeledMecanumProfile(), 0.2, 250,
+          [&rng](const AgentState&, int32_t, bool collided) {
+            return collided ? Eigen::Vector3d(0, 0, rng() % 2 ? 1.2 : -1.2)
+                            : Eigen::Vector3d(0.5, 0, 0.1 * (static_cast<int>(rng() % 3) - 1));
+          },
+          &rec);
+    } else {
+      return Fail(Status(StatusCode::kInvalidArgument, "mode must be discrete or continuous"));
+    }
+    if (!s.ok()) return Fail(s);
+    eval::EpisodeMetrics m;
+    if (const Status ss = ScoreEpisode(grid, e, rec, &m); !ss.ok()) return Fail(ss);
+    std::printf("  [%3zu/%zu] %-32s %-10s steps %4zu  %s  SPL %.2f  DTG %.2f\n", i + 1,
+                episodes.size(), e.episode_id.c_str(), e.object_category.c_str(),
+                rec.steps.size() - 1, m.success ? "success" : "failure", m.spl, m.dtg);
+    recorded.push_back(std::move(rec));
+    metrics.push_back(m);
+  }
+  PrintAggregate(metrics);
+  if (!out.empty()) {
+    if (const Status s = SaveReferenceReplay(out, recorded); !s.ok()) return Fail(s);
+    std::printf("wrote %s (reference_replay)\n", out.c_str());
+  }
+  return 0;
+}
+
+int ScoreCommand(const std::string& episodes_path, const std::string& replay_path) {
+  std::vector<Episode> episodes;
+  std::vector<RecordedEpisode> replays;
+  if (const Status s = LoadEpisodes(episodes_path, &episodes); !s.ok()) return Fail(s);
+  if (const Status s = LoadReferenceReplay(replay_path, &replays); !s.ok()) return Fail(s);
+  std::map<std::string, const Episode*> by_id;
+  for (const Episode& e : episodes) by_id[e.episode_id] = &e;
+  std::vector<eval::EpisodeMetrics> metrics;
+  for (const RecordedEpisode& r : replays) {
+    const auto it = by_id.find(r.episode_id);
+    if (it == by_id.end())
+      return Fail(Status(StatusCode::kInvalidArgument,
+                         "episode " + r.episode_id + " is not in " + episodes_path));
+    const House h = GenerateHouse(it->second->house_seed);
+    WorldGrid g;
+    if (const Status s = BuildWorldGrid(h.scene, h.bounds_min, h.bounds_max, AgentBody{}, &g);
+        !s.ok())
+      return Fail(s);
+    eval::EpisodeMetrics m;
+    if (const Status s = ScoreEpisode(g, *it->second, r, &m); !s.ok()) return Fail(s);
+    metrics.push_back(m);
+  }
+  PrintAggregate(metrics);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"IntentNav synthetic worlds"};
+  app.require_subcommand(1);
+  uint32_t seed = 0;
+  std::string out = "house.png", prefix = "frame", split = "val", episodes = "episodes.json",
+              replay, policy = "oracle", mode = "discrete";
+  double mpp = 0.02, x = NAN, y = NAN, yaw = NAN;
+  int houses = 0, per_house = 5, limit = 0;
+  bool noise = false;
+  CLI::App* house_cmd =
+      app.add_subcommand("house", "generate a procedural house, write a top-down PNG");
+  house_cmd->add_option("--seed", seed, "house seed")->required();
+  house_cmd->add_option("--out", out, "output PNG path");
+  house_cmd->add_option("--mpp", mpp, "metres per pixel")->check(CLI::PositiveNumber);
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "render RGB, depth and semantic frames with simulated detections");
+  render_cmd->add_option("--seed", seed, "house seed")->required();
+  render_cmd->add_option("--out-prefix", prefix, "output path prefix");
+  render_cmd->add_option("--x", x, "camera x (m); default: the largest room");
+  render_cmd->add_option("--y", y, "camera y (m)");
+  render_cmd->add_option("--yaw", yaw, "camera yaw (rad)");
+  render_cmd->add_flag("--noise", noise, "apply depth noise and dropout");
+  CLI::App* episodes_cmd = app.add_subcommand("episodes", "generate an ObjectNav episode dataset");
+  episodes_cmd->add_option("--split", split, "train, val or test");
+  episodes_cmd->add_option("--houses", houses,
+                           "number of houses (default: the whole split; train is large)");
+  episodes_cmd->add_option("--per-house", per_house, "episodes per house");
+  episodes_cmd->add_option("--out", episodes, "output JSON");
+  CLI::App* run_cmd =
+      app.add_subcommand("run", "step agents through episodes, record and score them");
+  run_cmd->add_option("--episodes", episodes, "episode JSON")->required();
+  run_cmd->add_option("--policy", policy, "oracle (privileged planner) or random");
+  run_cmd->add_option("--mode", mode, "discrete or continuous");
+  run_cmd->add_option("--limit", limit, "first N episodes only");
+  run_cmd->add_option("--out", replay, "write the trajectories as reference_replay JSON");
+  CLI::App* score_cmd =
+      app.add_subcommand("score", "score recorded trajectories against their episodes");
+  score_cmd->add_option("--episodes", episodes, "episode JSON")->required();
+  score_cmd->add_option("--replay", replay, "reference_replay JSON")->required();
+  CLI11_PARSE(app, argc, argv);
+
+  if (*house_cmd) return HouseCommand(seed, out, mpp);
+  if (*render_cmd) return RenderCommand(seed, prefix, x, y, yaw, noise);
+  if (*episodes_cmd) return EpisodesCommand(split, houses, per_house, episodes);
+  if (*run_cmd) return RunCommand(episodes, policy, mode, limit, replay);
+  if (*score_cmd) return ScoreCommand(episodes, replay);
+  return 1;
 }
