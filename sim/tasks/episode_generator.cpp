@@ -4,6 +4,7 @@
 
 #include "intentnav/eval/geodesic_field.h"
 #include "intentnav/sim/episode.h"
+#include "intentnav/sim/episode_runner.h"
 
 namespace intentnav::sim {
 namespace {
@@ -95,6 +96,7 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
       cand.goals.push_back(std::move(gi));
     }
     if (cand.goals.empty()) continue;
+    cand.field = eval::GeodesicField(SimGeodesicOptions());
     INTENTNAV_RETURN_IF_ERROR(cand.field.ComputeFromWorld(grid.navigable, all));
     candidates.push_back(std::move(cand));
   }
@@ -119,12 +121,21 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
         navigable_cells[Uniform(rng, static_cast<uint32_t>(navigable_cells.size()))];
     const double geo = cand.field.DistanceAtCell(cell);
     if (!std::isfinite(geo) || geo < options.min_geodesic || geo > options.max_geodesic) continue;
+    const double yaw = (static_cast<double>(Uniform(rng, 360)) - 180.0) * M_PI / 180.0;
+    // Solvable with the real action space: the 8-connected geodesic can pass gaps that 0.25 m
+    // straight moves on 12 headings cannot.
+    std::vector<Action> plan;
+    if (!PlanDiscreteActions(grid, cand.field, AgentState{g.CellCentre(cell), yaw},
+                             DiscreteActionSpace{}, &plan)
+             .ok()) {
+      continue;
+    }
     Episode e;
     e.house_seed = house.seed;
     e.scene_id = "intentnav/house_" + std::to_string(house.seed);
     e.episode_id = e.scene_id + "/ep_" + std::to_string(out->size());
     e.start_position = g.CellCentre(cell);
-    e.start_yaw = (static_cast<double>(Uniform(rng, 360)) - 180.0) * M_PI / 180.0;
+    e.start_yaw = yaw;
     e.object_category = cand.category;
     e.goals = cand.goals;
     e.geodesic_distance = geo;

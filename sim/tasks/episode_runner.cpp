@@ -120,14 +120,19 @@ Status PlanDiscreteActions(const WorldGrid& grid, const eval::GeodesicField& fie
     int32_t cost;
   };
   std::vector<Node> nodes;
-  std::vector<uint8_t> closed(nav.window.area() * n_yaw, 0);
+  // Closed set at a quarter of the grid cell: coarser keys merge positions a passage may
+  // need to tell apart.
+  constexpr int kSub = 4;
+  const double sub_res = nav.resolution / kSub;
+  const int64_t sub_cols = static_cast<int64_t>(nav.window.cols) * kSub;
+  std::vector<uint8_t> closed(nav.window.area() * kSub * kSub * n_yaw, 0);
+  const Eigen::Vector2d corner = g.WindowCorner(nav.window);  // north-west corner
   auto key = [&](const Eigen::Vector2d& p, int yaw) -> int64_t {
-    const map::CellIndex c = g.WorldToCell(p.x(), p.y());
-    if (!nav.window.Contains(c)) return -1;
-    return (static_cast<int64_t>(c.row - nav.window.row0) * nav.window.cols +
-            (c.col - nav.window.col0)) *
-               n_yaw +
-           yaw;
+    const int64_t c = static_cast<int64_t>(std::floor((p.x() - corner.x()) / sub_res));
+    const int64_t r = static_cast<int64_t>(std::floor((corner.y() - p.y()) / sub_res));
+    if (c < 0 || r < 0 || c >= sub_cols || r >= static_cast<int64_t>(nav.window.rows) * kSub)
+      return -1;
+    return (r * sub_cols + c) * n_yaw + yaw;
   };
   using Entry = std::pair<double, int32_t>;  // f, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
@@ -184,9 +189,11 @@ DiscretePolicy MakeOracleDiscretePolicy(const WorldGrid& grid, const eval::Geode
     bool planned = false;
   };
   auto st = std::make_shared<State>();
-  return [&grid, &field, actions, st](const AgentState& s, int32_t, bool) {
-    if (!st->planned) {
+  return [&grid, &field, actions, st](const AgentState& s, int32_t, bool collided) {
+    // Plan at the start, and again if a move collided (rounding put the agent off the plan).
+    if (!st->planned || collided) {
       st->planned = true;
+      st->next = 0;
       if (!PlanDiscreteActions(grid, field, s, actions, &st->plan).ok()) st->plan = {Action::kStop};
     }
     return st->next < st->plan.size() ? st->plan[st->next++] : Action::kStop;

@@ -50,7 +50,8 @@ struct EpisodeOptions {
 std::vector<Eigen::Vector2d> ComputeViewPoints(const House& house, const WorldGrid& grid,
                                                const PlacedObject& object, const EpisodeOptions& o);
 
-// Up to `count` episodes of one house, reproducible from (house seed, episode seed).
+// Up to `count` episodes of one house, reproducible from (house seed, episode seed). Every
+// episode is solvable with the discrete action space (PlanDiscreteActions finds a plan).
 Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed,
                         const EpisodeOptions& options, std::vector<Episode>* out);
 
