@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/house.h"
+#include "intentnav/sim/house_appearance.h"
 #include "intentnav/sim/scene_renderer.h"
 
 namespace {
@@ -35,6 +37,23 @@ void BM_RenderRgbDepthSemantic(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderRgbDepthSemantic)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A procedural val house (seed 100003), camera in its largest room looking across it.
+void BM_RenderHouseFrame(benchmark::State& state) {
+  const sim::House house = sim::GenerateHouse(100003);
+  const sim::HouseAppearance look = sim::MakeHouseAppearance(house);
+  sim::SceneRenderer renderer(house.scene, look.boxes, look.regions);
+  Pose3 cam = PoseFromXyzRpy(8.40, 7.60, 0.88, 0, 0, -2.55);
+  cam.linear() = cam.linear() * BodyToOpticalRotation();
+  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
+  sim::RenderedFrame frame;
+  for (auto _ : state) {
+    renderer.Render(cam, k, 640, 480, sim::DepthClip{}, &frame);
+    benchmark::DoNotOptimize(frame.depth.data());
+  }
+  state.counters["boxes"] = static_cast<double>(house.scene.boxes().size());
+}
+BENCHMARK(BM_RenderHouseFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

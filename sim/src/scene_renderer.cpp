@@ -19,34 +19,54 @@ inline uint32_t Hash(int32_t a, int32_t b) {
   return h;
 }
 
-inline float Fract(float v) {
-  const float f = v - static_cast<float>(static_cast<int32_t>(v));
-  return f < 0.0f ? f + 1.0f : f;
-}
-inline int32_t FloorInt(float v) {
-  const int32_t i = static_cast<int32_t>(v);
-  return v < static_cast<float>(i) ? i - 1 : i;
+// Patterns are sampled from 64 x 64 brightness tables covering one texture period (built
+// once): a table read per pixel instead of hashing and flooring.
+constexpr int kTex = 64;
+struct PatternTables {
+  float factor[5][kTex * kTex];
+  // Texture periods in units of the material's scale.
+  float periods[5];
+};
+
+const PatternTables& Tables() {
+  static const PatternTables tables = [] {
+    PatternTables t{};
+    for (int j = 0; j < kTex; ++j) {
+      for (int i = 0; i < kTex; ++i) {
+        const float fu = (i + 0.5f) / kTex, fv = (j + 0.5f) / kTex;
+        t.factor[static_cast<int>(Pattern::kPlain)][j * kTex + i] = 1.0f;
+        // Tiles: one tile per period, grout lines 5 % wide.
+        t.factor[static_cast<int>(Pattern::kTiles)][j * kTex + i] =
+            (fu < 0.05f || fv < 0.05f) ? 0.72f : 1.0f;
+        // Planks: 4 planks per period along v, each with its own tone, dark seams.
+        const int plank = static_cast<int>(fv * 4.0f);
+        const float in_plank = fv * 4.0f - plank;
+        t.factor[static_cast<int>(Pattern::kPlanks)][j * kTex + i] =
+            in_plank < 0.04f ? 0.7f
+                             : 0.88f + (0.24f / 255.0f) * static_cast<float>(Hash(plank, 17) & 255);
+        // Carpet: per-texel noise.
+        t.factor[static_cast<int>(Pattern::kCarpet)][j * kTex + i] =
+            0.9f + (0.2f / 255.0f) * static_cast<float>(Hash(i, j) & 255);
+        // Stripes: two stripes per period along u.
+        t.factor[static_cast<int>(Pattern::kStripes)][j * kTex + i] = fu < 0.5f ? 0.92f : 1.06f;
+      }
+    }
+    t.periods[0] = 1.0f;
+    t.periods[1] = 1.0f;
+    t.periods[2] = 4.0f;  // 4 planks of `scale` width
+    t.periods[3] = 0.0f;  // carpet: fixed 1/60 m texels (see Resolve)
+    t.periods[4] = 1.0f;
+    return t;
+  }();
+  return tables;
 }
 
-// Brightness factor of a pattern at in-plane coordinates (u, v).
-inline float PatternFactor(const Material& m, float u, float v) {
-  const float inv = 1.0f / std::max(0.02f, m.scale);
-  switch (m.pattern) {
-    case Pattern::kPlain:
-      return 1.0f;
-    case Pattern::kTiles:
-      return (Fract(u * inv) < 0.05f || Fract(v * inv) < 0.05f) ? 0.72f : 1.0f;
-    case Pattern::kPlanks: {
-      const float fv = v * inv;
-      if (Fract(fv) < 0.04f) return 0.7f;
-      return 0.88f + 0.24f * ((Hash(FloorInt(fv), 17) & 255) / 255.0f);
-    }
-    case Pattern::kCarpet:
-      return 0.9f + 0.2f * ((Hash(FloorInt(u * 60.0f), FloorInt(v * 60.0f)) & 255) / 255.0f);
-    case Pattern::kStripes:
-      return Fract(u * inv) < 0.5f ? 0.92f : 1.06f;
-  }
-  return 1.0f;
+// Brightness factor at in-plane coordinates (u, v); `inv` maps metres to table periods.
+inline float PatternFactor(Pattern pattern, float inv, float u, float v) {
+  if (pattern == Pattern::kPlain) return 1.0f;
+  const int i = static_cast<int>(u * inv) & (kTex - 1);
+  const int j = static_cast<int>(v * inv) & (kTex - 1);
+  return Tables().factor[static_cast<int>(pattern)][j * kTex + i];
 }
 
 // Lambert with ambient under a fixed light, per face kind and ray direction sign, so faces
@@ -80,7 +100,33 @@ SceneRenderer::SceneRenderer(const BoxScene& scene, std::vector<BoxAppearance> a
                              RegionMap regions)
     : scene_(scene), appearance_(std::move(appearance)), regions_(std::move(regions)) {
   appearance_.resize(scene_.boxes().size());
+  for (const BoxAppearance& a : appearance_) box_material_.push_back(Resolve(a.material));
+  for (const Material& m : regions_.floor) floor_material_.push_back(Resolve(m));
+  for (const Material& m : regions_.wall) wall_material_.push_back(Resolve(m));
+  default_floor_ = Resolve(regions_.default_floor);
+  default_wall_ = Resolve(regions_.default_wall);
+  ceiling_ = Resolve(regions_.ceiling);
+  region_inv_res_ = static_cast<float>(1.0 / regions_.resolution);
   BuildGrid();
+}
+
+SceneRenderer::Resolved SceneRenderer::Resolve(const Material& m) {
+  // Texels per metre: the table spans `periods` scales (carpet: 60 texels per metre).
+  const float period = Tables().periods[static_cast<int>(m.pattern)];
+  const float texels_per_metre =
+      m.pattern == Pattern::kCarpet ? 60.0f : kTex / (period * std::max(0.02f, m.scale));
+  return Resolved{m.rgb, m.pattern, texels_per_metre};
+}
+
+const SceneRenderer::Resolved& SceneRenderer::RegionMaterial(
+    const std::vector<Resolved>& per_region, const Resolved& fallback, float x, float y) const {
+  const float fx = (x - static_cast<float>(regions_.x0)) * region_inv_res_;
+  const float fy = (y - static_cast<float>(regions_.y0)) * region_inv_res_;
+  if (!(fx >= 0.0f && fy >= 0.0f)) return fallback;
+  const int32_t c = static_cast<int32_t>(fx), r = static_cast<int32_t>(fy);
+  if (c >= regions_.width || r >= regions_.height) return fallback;
+  const int16_t id = regions_.region[static_cast<std::size_t>(r) * regions_.width + c];
+  return id >= 0 && static_cast<std::size_t>(id) < per_region.size() ? per_region[id] : fallback;
 }
 
 void SceneRenderer::BuildGrid() {
@@ -180,24 +226,23 @@ void SceneRenderer::CollectSegments(double ox, double oy, double dx, double dy, 
             [](const Segment& a, const Segment& b) { return a.r_in < b.r_in; });
 }
 
-void SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z, float dx, float dy,
-                          uint8_t* rgb) const {
-  const Material* m;
+// Inlined into the pixel loop: it runs for every pixel of every frame.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void
+SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z, float dx, float dy,
+                     uint8_t* rgb) const {
+  const Resolved* m;
   if (face_kind == kFloor) {
-    const int16_t r = regions_.RegionAt(x, y);
-    m = r >= 0 && r < static_cast<int16_t>(regions_.floor.size()) ? &regions_.floor[r]
-                                                                  : &regions_.default_floor;
+    m = &RegionMaterial(floor_material_, default_floor_, x, y);
   } else if (face_kind == kCeiling) {
-    m = &regions_.ceiling;
+    m = &ceiling_;
+  } else if (appearance_[box].painted_by_room) {
+    // Structure: painted in the colour of the room it faces.
+    m = &RegionMaterial(wall_material_, default_wall_, x - 0.08f * dx, y - 0.08f * dy);
   } else {
-    const BoxAppearance& a = appearance_[box];
-    m = &a.material;
-    if (a.painted_by_room) {
-      // Structure: painted in the colour of the room it faces.
-      const int16_t r = regions_.RegionAt(x - 0.08f * dx, y - 0.08f * dy);
-      m = r >= 0 && r < static_cast<int16_t>(regions_.wall.size()) ? &regions_.wall[r]
-                                                                   : &regions_.default_wall;
-    }
+    m = &box_material_[box];
   }
   float u = x, v = y;
   if (face_kind == kFaceX) {
@@ -206,8 +251,11 @@ void SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z,
   } else if (face_kind == kFaceY) {
     v = z;
   }
-  const float f = Lambert(face_kind, dx, dy) * PatternFactor(*m, u, v);
-  for (int c = 0; c < 3; ++c) rgb[c] = static_cast<uint8_t>(std::min(255.0f, m->rgb[c] * f));
+  const float f = Lambert(face_kind, dx, dy) * PatternFactor(m->pattern, m->inv_scale, u, v);
+  for (int c = 0; c < 3; ++c) {
+    const int32_t value = static_cast<int32_t>(m->rgb[c] * f);
+    rgb[c] = static_cast<uint8_t>(value > 255 ? 255 : value);
+  }
 }
 
 void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsics& k, int32_t width,
@@ -237,7 +285,7 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
   seen_.resize(boxes.size(), -1);
   for (int32_t u0 = 0; u0 < width; u0 += kBlock) {
     const int32_t n_cols = std::min(kBlock, width - u0);
-    float dxs[kBlock], dys[kBlock], norms[kBlock];
+    float dxs[kBlock], dys[kBlock], norms[kBlock], inv_norms[kBlock];
     for (int32_t j = 0; j < n_cols; ++j) {
       const double a = (u0 + j - k.cx) / k.fx;
       const double norm = std::sqrt(1.0 + a * a);
@@ -245,6 +293,7 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
       dxs[j] = static_cast<float>(d.x());
       dys[j] = static_cast<float>(d.y());
       norms[j] = static_cast<float>(norm);
+      inv_norms[j] = static_cast<float>(1.0 / norm);
       if (stamp_ == INT32_MAX) {
         stamp_ = 0;
         std::fill(seen_.begin(), seen_.end(), -1);
@@ -254,16 +303,17 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
     }
     for (int32_t v = 0; v < height; ++v) {
       const double s_v = (v - k.cy) / k.fy;
+      const double inv_s = s_v != 0.0 ? 1.0 / s_v : 0.0;
       for (int32_t j = 0; j < n_cols; ++j) {
-        const double kk = s_v / norms[j];  // height drop per metre of horizontal range
+        const double kk = s_v * inv_norms[j];  // height drop per metre of horizontal range
         float best = kInf;
         int kind = -1;
         int32_t box = -1;
         if (kk > 0 && H > 0) {
-          best = static_cast<float>(H / kk);
+          best = static_cast<float>(H * norms[j] * inv_s);
           kind = kFloor;
         } else if (kk < 0 && H < C) {
-          best = static_cast<float>((H - C) / kk);
+          best = static_cast<float>((H - C) * norms[j] * inv_s);
           kind = kCeiling;
         }
         for (const Segment& s : column_segments_[j]) {
@@ -302,7 +352,7 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
           rgb[0] = rgb[1] = rgb[2] = 0;
           continue;
         }
-        out->depth[idx] = std::min(max_d, std::max(min_d, best / norms[j]));
+        out->depth[idx] = std::min(max_d, std::max(min_d, best * inv_norms[j]));
         const bool object = box >= 0;
         out->instance[idx] = object ? appearance_[box].instance_id : 0;
         out->category[idx] = object ? appearance_[box].category_id : 0;

@@ -83,9 +83,22 @@ class SceneRenderer {
   void RenderGeneric(const Pose3& camera_pose, const map::PinholeIntrinsics& k,
                      const DepthClip& clip, RenderedFrame* out) const;
 
+  // Materials with the pattern period inverted once, looked up per pixel.
+  struct Resolved {
+    std::array<uint8_t, 3> rgb;
+    Pattern pattern;
+    float inv_scale;
+  };
+  static Resolved Resolve(const Material& m);
+  const Resolved& RegionMaterial(const std::vector<Resolved>& per_region, const Resolved& fallback,
+                                 float x, float y) const;
+
   const BoxScene& scene_;
   std::vector<BoxAppearance> appearance_;
   RegionMap regions_;
+  std::vector<Resolved> box_material_, floor_material_, wall_material_;
+  Resolved default_floor_, default_wall_, ceiling_;
+  float region_inv_res_ = 10.0f;
   // Uniform 2-D grid over the scene with the boxes overlapping each cell.
   double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 0.5;
   int32_t grid_w_ = 0, grid_h_ = 0;
