@@ -560,8 +560,10 @@ struct Placer {
         const PlacedObject& h = (*objects)[host];
         const Eigen::Vector2d ext = h.max - h.min;
         if (ext.x() < sh.length || ext.y() < sh.depth) return false;
-        const Eigen::Vector2d lo(rng.Uniform(h.min.x(), h.max.x() - sh.length),
-                                 rng.Uniform(h.min.y(), h.max.y() - sh.depth));
+        // One draw per statement: argument evaluation order differs between compilers.
+        const double lo_x = rng.Uniform(h.min.x(), h.max.x() - sh.length);
+        const double lo_y = rng.Uniform(h.min.y(), h.max.y() - sh.depth);
+        const Eigen::Vector2d lo(lo_x, lo_y);
         r = {lo, lo + Eigen::Vector2d(sh.length, sh.depth)};
         z0 = h.z_max;
         z1 = h.z_max + sh.z_max;
@@ -582,7 +584,9 @@ struct Placer {
         const int32_t k = room_cells[rng.Int(0, static_cast<int32_t>(room_cells.size()) - 1)];
         const bool swap = rng.Chance(0.5);
         const double lx = swap ? sh.depth : sh.length, ly = swap ? sh.length : sh.depth;
-        const Eigen::Vector2d c((k % l.w + rng.Uniform()) * l.s, (k / l.w + rng.Uniform()) * l.s);
+        const double u = rng.Uniform();  // one draw per statement (evaluation order)
+        const double v = rng.Uniform();
+        const Eigen::Vector2d c((k % l.w + u) * l.s, (k / l.w + v) * l.s);
         r = {{c.x() - 0.5 * lx, c.y() - 0.5 * ly}, {c.x() + 0.5 * lx, c.y() + 0.5 * ly}};
       }
       if (sh.mount != Mount::kHung && sh.mount != Mount::kOnTop) {

@@ -232,15 +232,19 @@ __attribute__((always_inline))
 #endif
 inline void
 SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z, float dx, float dy,
-                     uint8_t* rgb) const {
+                     WallCache* cache, uint8_t* rgb) const {
   const Resolved* m;
-  if (face_kind == kFloor) {
+  const bool vertical = face_kind == kFaceX || face_kind == kFaceY;
+  if (cache != nullptr && vertical && cache->box == box) {
+    m = cache->material;  // a vertical face in one column: same (x, y) on every row
+  } else if (face_kind == kFloor) {
     m = &RegionMaterial(floor_material_, default_floor_, x, y);
   } else if (face_kind == kCeiling) {
     m = &ceiling_;
   } else if (appearance_[box].painted_by_room) {
     // Structure: painted in the colour of the room it faces.
     m = &RegionMaterial(wall_material_, default_wall_, x - 0.08f * dx, y - 0.08f * dy);
+    if (cache != nullptr && vertical) *cache = WallCache{box, m};
   } else {
     m = &box_material_[box];
   }
@@ -251,11 +255,13 @@ SceneRenderer::Shade(int32_t box, int face_kind, float x, float y, float z, floa
   } else if (face_kind == kFaceY) {
     v = z;
   }
-  const float f = Lambert(face_kind, dx, dy) * PatternFactor(m->pattern, m->inv_scale, u, v);
-  for (int c = 0; c < 3; ++c) {
-    const int32_t value = static_cast<int32_t>(m->rgb[c] * f);
-    rgb[c] = static_cast<uint8_t>(value > 255 ? 255 : value);
-  }
+  // Brightness in 8.8 fixed point: one float conversion per pixel, integer channels.
+  const int32_t f = static_cast<int32_t>(256.0f * Lambert(face_kind, dx, dy) *
+                                         PatternFactor(m->pattern, m->inv_scale, u, v));
+  const int32_t r = (m->rgb[0] * f) >> 8, g = (m->rgb[1] * f) >> 8, b = (m->rgb[2] * f) >> 8;
+  rgb[0] = static_cast<uint8_t>(r > 255 ? 255 : r);
+  rgb[1] = static_cast<uint8_t>(g > 255 ? 255 : g);
+  rgb[2] = static_cast<uint8_t>(b > 255 ? 255 : b);
 }
 
 void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsics& k, int32_t width,
@@ -281,11 +287,21 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
               max_d = static_cast<float>(clip.max_depth);
   // Columns are processed in blocks so that the per-row writes stay contiguous in memory.
   constexpr int32_t kBlock = 16;
+  // Raw pointers in the pixel loop: vector indexing showed up in instruction counts.
+  uint8_t* const out_rgb = out->rgb.data();
+  float* const out_depth = out->depth.data();
+  int32_t* const out_instance = out->instance.data();
+  int32_t* const out_category = out->category.data();
+  const Box* const box_data = boxes.data();
+  const BoxAppearance* const look = appearance_.data();
   if (column_segments_.size() < static_cast<std::size_t>(kBlock)) column_segments_.resize(kBlock);
   seen_.resize(boxes.size(), -1);
   for (int32_t u0 = 0; u0 < width; u0 += kBlock) {
     const int32_t n_cols = std::min(kBlock, width - u0);
     float dxs[kBlock], dys[kBlock], norms[kBlock], inv_norms[kBlock];
+    WallCache caches[kBlock];
+    const Segment* seg_begin[kBlock];
+    const Segment* seg_end[kBlock];
     for (int32_t j = 0; j < n_cols; ++j) {
       const double a = (u0 + j - k.cx) / k.fx;
       const double norm = std::sqrt(1.0 + a * a);
@@ -300,6 +316,8 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
       }
       CollectSegments(o.x(), o.y(), d.x(), d.y(), stamp_++);
       column_segments_[j].swap(segments_);
+      seg_begin[j] = column_segments_[j].data();
+      seg_end[j] = seg_begin[j] + column_segments_[j].size();
     }
     for (int32_t v = 0; v < height; ++v) {
       const double s_v = (v - k.cy) / k.fy;
@@ -316,9 +334,10 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
           best = static_cast<float>((H - C) * norms[j] * inv_s);
           kind = kCeiling;
         }
-        for (const Segment& s : column_segments_[j]) {
+        for (const Segment* sp = seg_begin[j]; sp != seg_end[j]; ++sp) {
+          const Segment& s = *sp;
           if (s.r_in >= best) break;
-          const Box& b = boxes[s.box];
+          const Box& b = box_data[s.box];
           const double h_in = H - kk * s.r_in;
           float hit = kInf;
           int face = -1;
@@ -345,20 +364,20 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
           }
         }
         const std::size_t idx = static_cast<std::size_t>(v) * width + u0 + j;
-        uint8_t* rgb = &out->rgb[3 * idx];
+        uint8_t* rgb = out_rgb + 3 * idx;
         if (kind < 0) {
-          out->depth[idx] = max_d;
-          out->instance[idx] = out->category[idx] = 0;
+          out_depth[idx] = max_d;
+          out_instance[idx] = out_category[idx] = 0;
           rgb[0] = rgb[1] = rgb[2] = 0;
           continue;
         }
-        out->depth[idx] = std::min(max_d, std::max(min_d, best * inv_norms[j]));
+        out_depth[idx] = std::min(max_d, std::max(min_d, best * inv_norms[j]));
         const bool object = box >= 0;
-        out->instance[idx] = object ? appearance_[box].instance_id : 0;
-        out->category[idx] = object ? appearance_[box].category_id : 0;
+        out_instance[idx] = object ? look[box].instance_id : 0;
+        out_category[idx] = object ? look[box].category_id : 0;
         Shade(box, kind, static_cast<float>(o.x()) + dxs[j] * best,
               static_cast<float>(o.y()) + dys[j] * best, static_cast<float>(H - kk * best), dxs[j],
-              dys[j], rgb);
+              dys[j], &caches[j], rgb);
       }
     }
   }
@@ -423,7 +442,7 @@ void SceneRenderer::RenderGeneric(const Pose3& camera_pose, const map::PinholeIn
       const Eigen::Vector2d d2 = dir.head<2>().normalized();
       Shade(box, kind, static_cast<float>(p.x()), static_cast<float>(p.y()),
             static_cast<float>(p.z()), static_cast<float>(d2.x()), static_cast<float>(d2.y()),
-            &out->rgb[3 * idx]);
+            nullptr, &out->rgb[3 * idx]);
     }
   }
 }

@@ -60,7 +60,10 @@ Status GoalField(const WorldGrid& grid, const Episode& episode, eval::GeodesicFi
   if (sources.empty())
     return Status(StatusCode::kInvalidArgument,
                   "episode " + episode.episode_id + " has no view points");
-  return field->ComputeFromWorld(grid.navigable, sources);
+  eval::GeodesicField computed(SimGeodesicOptions());
+  INTENTNAV_RETURN_IF_ERROR(computed.ComputeFromWorld(grid.navigable, sources));
+  *field = std::move(computed);
+  return Status::Ok();
 }
 
 Status RunDiscreteEpisode(const WorldGrid& grid, const Episode& episode,

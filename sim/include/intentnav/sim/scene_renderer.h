@@ -78,8 +78,13 @@ class SceneRenderer {
   };
   void BuildGrid();
   void CollectSegments(double ox, double oy, double dx, double dy, int32_t stamp);
+  struct Resolved;
+  struct WallCache {
+    int32_t box = -1;
+    const Resolved* material = nullptr;
+  };
   void Shade(int32_t box, int face_kind, float x, float y, float z, float dx, float dy,
-             uint8_t* rgb) const;
+             WallCache* cache, uint8_t* rgb) const;
   void RenderGeneric(const Pose3& camera_pose, const map::PinholeIntrinsics& k,
                      const DepthClip& clip, RenderedFrame* out) const;
 
