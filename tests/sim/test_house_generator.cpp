@@ -294,3 +294,33 @@ TEST(HouseRender, DrawsAnImage) {
 
 }  // namespace
 }  // namespace intentnav::sim
+
+namespace intentnav::sim {
+namespace {
+
+// Golden summary of a few houses: the same on every compiler and standard library (a draw
+// whose order depended on argument evaluation once made gcc and clang build different
+// houses). CI builds with both, so a platform-dependent draw fails one of them.
+TEST(HouseGenerator, GoldenAcrossCompilers) {
+  struct Golden {
+    uint32_t seed;
+    std::size_t boxes, objects, rooms;
+    double coordinate_sum;
+  };
+  const Golden golden[] = {{7u, 186, 50, 9, 6966.084856541},
+                           {100003u, 129, 35, 7, 4965.962690733},
+                           {100020u, 93, 27, 4, 3260.429889016},
+                           {200000u, 98, 33, 6, 3162.593289070}};
+  for (const Golden& g : golden) {
+    const House h = GenerateHouse(g.seed);
+    double sum = 0.0;
+    for (const Box& b : h.scene.boxes()) sum += b.min.sum() + 2.0 * b.max.sum();
+    EXPECT_EQ(h.scene.boxes().size(), g.boxes) << g.seed;
+    EXPECT_EQ(h.objects.size(), g.objects) << g.seed;
+    EXPECT_EQ(h.rooms.size(), g.rooms) << g.seed;
+    EXPECT_NEAR(sum, g.coordinate_sum, 1e-6) << g.seed;
+  }
+}
+
+}  // namespace
+}  // namespace intentnav::sim
