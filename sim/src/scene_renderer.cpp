@@ -287,6 +287,7 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
               max_d = static_cast<float>(clip.max_depth);
   // Columns are processed in blocks so that the per-row writes stay contiguous in memory.
   constexpr int32_t kBlock = 16;
+  column_hits_.resize(static_cast<std::size_t>(kBlock) * height);
   // Raw pointers in the pixel loop: vector indexing showed up in instruction counts.
   uint8_t* const out_rgb = out->rgb.data();
   float* const out_depth = out->depth.data();
@@ -319,50 +320,78 @@ void SceneRenderer::Render(const Pose3& camera_pose, const map::PinholeIntrinsic
       seg_begin[j] = column_segments_[j].data();
       seg_end[j] = seg_begin[j] + column_segments_[j].size();
     }
+    // Per column, rasterise the segments into a per-row depth buffer: each segment's front,
+    // top and bottom faces cover contiguous row ranges, so a column costs O(rows + covered
+    // rows) instead of O(rows x segments).
+    for (int32_t j = 0; j < n_cols; ++j) {
+      ColumnHit* col = column_hits_.data() + static_cast<std::size_t>(j) * height;
+      const double norm = norms[j];
+      for (int32_t v = 0; v < height; ++v) {
+        const double s_v = (v - k.cy) / k.fy;
+        ColumnHit& h = col[v];
+        h.box = -1;
+        if (s_v > 0 && H > 0) {
+          h.r = static_cast<float>(H * norm / s_v);
+          h.kind = kFloor;
+        } else if (s_v < 0 && H < C) {
+          h.r = static_cast<float>((H - C) * norm / s_v);
+          h.kind = kCeiling;
+        } else {
+          h.r = kInf;
+          h.kind = -1;
+        }
+      }
+      // Row of the ray whose height at range r is z: v = cy + fy * norm * (H - z) / r.
+      const double a = k.fy * norm;
+      auto row_of = [&](double z, double r) { return k.cy + a * (H - z) / r; };
+      auto clamp_rows = [&](double lo, double hi, int32_t* v0, int32_t* v1) {
+        *v0 = static_cast<int32_t>(std::max(0.0, std::ceil(lo - 1e-9)));
+        *v1 =
+            static_cast<int32_t>(std::min(static_cast<double>(height - 1), std::floor(hi + 1e-9)));
+      };
+      for (const Segment* sp = seg_begin[j]; sp != seg_end[j]; ++sp) {
+        const Segment& s = *sp;
+        const Box& b = box_data[s.box];
+        const double z0 = b.min.z(), z1 = b.max.z();
+        int32_t v0, v1;
+        if (s.r_in > 0.0f) {
+          // Front face at r_in: heights z0..z1.
+          clamp_rows(row_of(z1, s.r_in), row_of(z0, s.r_in), &v0, &v1);
+          for (int32_t v = v0; v <= v1; ++v) {
+            if (s.r_in < col[v].r) col[v] = ColumnHit{s.r_in, static_cast<int16_t>(s.face), s.box};
+          }
+        }
+        if (z1 < H) {
+          // Top face seen from above: rows whose ray drops to z1 between r_in and r_out.
+          clamp_rows(row_of(z1, s.r_out), s.r_in > 0.0f ? row_of(z1, s.r_in) : height, &v0, &v1);
+          for (int32_t v = v0; v <= v1; ++v) {
+            const double kk = (v - k.cy) / a;  // = s_v / norm
+            if (kk <= 0) continue;
+            const float r = static_cast<float>((H - z1) / kk);
+            if (r >= s.r_in && r <= s.r_out && r < col[v].r) col[v] = ColumnHit{r, kFaceTop, s.box};
+          }
+        }
+        if (z0 > H) {
+          // Bottom face seen from below.
+          clamp_rows(s.r_in > 0.0f ? row_of(z0, s.r_in) : -1.0, row_of(z0, s.r_out), &v0, &v1);
+          for (int32_t v = v0; v <= v1; ++v) {
+            const double kk = (v - k.cy) / a;
+            if (kk >= 0) continue;
+            const float r = static_cast<float>((H - z0) / kk);
+            if (r >= s.r_in && r <= s.r_out && r < col[v].r)
+              col[v] = ColumnHit{r, kFaceBottom, s.box};
+          }
+        }
+      }
+    }
     for (int32_t v = 0; v < height; ++v) {
       const double s_v = (v - k.cy) / k.fy;
-      const double inv_s = s_v != 0.0 ? 1.0 / s_v : 0.0;
       for (int32_t j = 0; j < n_cols; ++j) {
-        const double kk = s_v * inv_norms[j];  // height drop per metre of horizontal range
-        float best = kInf;
-        int kind = -1;
-        int32_t box = -1;
-        if (kk > 0 && H > 0) {
-          best = static_cast<float>(H * norms[j] * inv_s);
-          kind = kFloor;
-        } else if (kk < 0 && H < C) {
-          best = static_cast<float>((H - C) * norms[j] * inv_s);
-          kind = kCeiling;
-        }
-        for (const Segment* sp = seg_begin[j]; sp != seg_end[j]; ++sp) {
-          const Segment& s = *sp;
-          if (s.r_in >= best) break;
-          const Box& b = box_data[s.box];
-          const double h_in = H - kk * s.r_in;
-          float hit = kInf;
-          int face = -1;
-          if (h_in >= b.min.z() && h_in <= b.max.z()) {
-            hit = s.r_in;
-            face = s.face;
-          } else if (h_in > b.max.z() && kk > 0) {
-            const double rt = (H - b.max.z()) / kk;
-            if (rt <= s.r_out) {
-              hit = static_cast<float>(rt);
-              face = kFaceTop;
-            }
-          } else if (h_in < b.min.z() && kk < 0) {
-            const double rb = (H - b.min.z()) / kk;
-            if (rb <= s.r_out) {
-              hit = static_cast<float>(rb);
-              face = kFaceBottom;
-            }
-          }
-          if (hit < best) {
-            best = hit;
-            kind = face;
-            box = s.box;
-          }
-        }
+        const ColumnHit& h = column_hits_[static_cast<std::size_t>(j) * height + v];
+        const float best = h.r;
+        const int kind = h.kind;
+        const int32_t box = h.box;
+        const double kk = s_v * inv_norms[j];
         const std::size_t idx = static_cast<std::size_t>(v) * width + u0 + j;
         uint8_t* rgb = out_rgb + 3 * idx;
         if (kind < 0) {

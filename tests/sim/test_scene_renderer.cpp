@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "intentnav/sim/house.h"
 #include "intentnav/sim/scene_renderer.h"
 #include "support/test_scenes.h"
 
@@ -87,6 +88,27 @@ TEST(SceneRenderer, MatchesPerPixelRayCastingOnTheApartment) {
       differ += std::fabs(truth[i] - f.depth[i]) > 1e-3f;
     EXPECT_LT(differ, static_cast<int>(truth.size() / 1000)) << "pixels off: " << differ;
   }
+}
+
+TEST(SceneRenderer, MatchesPerPixelRayCastingInAProceduralHouse) {
+  // Furniture with tops, legs and shelves: the column rasteriser must pick the nearest face
+  // on every row, as the per-pixel caster does.
+  const House house = GenerateHouse(100003);
+  SceneRenderer r(house.scene);
+  int checked = 0;
+  for (double yaw = -3.0; yaw < 3.1; yaw += 1.0) {
+    const Pose3 cam = CameraPose(testing::BodyPose(10.6, 5.0, yaw));
+    const RenderedFrame f = RenderAt(&r, cam);
+    std::vector<float> truth;
+    house.scene.RenderDepth(cam, DefaultIntrinsics(), 640, 480, 100.0, &truth);
+    int differ = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      differ += std::fabs(truth[i] - f.depth[i]) > 1e-3f;
+    EXPECT_LT(differ, static_cast<int>(truth.size() / 500))
+        << "yaw " << yaw << ": pixels off " << differ;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);
 }
 
 TEST(SceneRenderer, TiltedCameraUsesTheGenericPathWithTheSameResult) {

@@ -112,6 +112,12 @@ class SceneRenderer {
   int32_t stamp_ = 0;
   std::vector<Segment> segments_;
   std::vector<std::vector<Segment>> column_segments_;
+  struct ColumnHit {
+    float r;       // horizontal range of the nearest surface on this row
+    int16_t kind;  // face kind, -1 for none
+    int32_t box;   // -1 for floor / ceiling
+  };
+  std::vector<ColumnHit> column_hits_;  // kBlock columns x height rows
 };
 
 }  // namespace intentnav::sim
