@@ -124,6 +124,36 @@ TEST(SceneRenderer, TiltedCameraUsesTheGenericPathWithTheSameResult) {
   EXPECT_LT(differ, static_cast<int>(truth.size() / 1000));
 }
 
+TEST(BoxSceneLidar, RangesMatchTheGeometry) {
+  // Sensor 0.5 m up at (1, 0.5) in a room with inner faces x in [-2, 4], y in [-2, 2]: every
+  // return lies on a wall, the floor or the ceiling, and the horizontal beam straight ahead
+  // measures 3 m.
+  BoxScene s(2.6);
+  testing::AddRoom(&s, -2, -2, 4, 2);
+  LidarModel m;
+  m.channels = 9;
+  m.min_elevation = -0.4;
+  m.max_elevation = 0.4;  // channel 4 is horizontal
+  m.azimuth_steps = 720;
+  std::vector<float> pts;
+  const Pose3 sensor = PoseFromXyzRpy(1.0, 0.5, 0.5, 0, 0, 0);
+  s.RenderLidar(sensor, m, &pts);
+  ASSERT_EQ(pts.size(), 3u * 9 * 720);  // a closed room: every beam returns
+  bool ahead = false;
+  for (std::size_t i = 0; i < pts.size(); i += 3) {
+    const Eigen::Vector3d w = sensor * Eigen::Vector3d(pts[i], pts[i + 1], pts[i + 2]);
+    const bool on_wall = std::fabs(w.x() + 2) < 1e-6 || std::fabs(w.x() - 4) < 1e-6 ||
+                         std::fabs(w.y() + 2) < 1e-6 || std::fabs(w.y() - 2) < 1e-6;
+    const bool on_floor_or_ceiling = std::fabs(w.z()) < 1e-6 || std::fabs(w.z() - 2.6) < 1e-6;
+    EXPECT_TRUE(on_wall || on_floor_or_ceiling) << w.transpose();
+    if (std::fabs(pts[i + 1]) < 1e-9 && std::fabs(pts[i + 2]) < 1e-9 && pts[i] > 0) {
+      EXPECT_NEAR(pts[i], 3.0, 1e-6);
+      ahead = true;
+    }
+  }
+  EXPECT_TRUE(ahead);
+}
+
 TEST(SceneRenderer, DepthIsClippedLikeHabitat) {
   BoxScene s(2.6);
   s.AddBox({8.0, -50, 0}, {8.1, 50, 2.6}, "wall");
