@@ -13,6 +13,8 @@ add_library(intentnav_core OBJECT
   src/runtime/pose_history.cpp
   src/runtime/navigator.cpp
   src/eval/geodesic_field.cpp
+  src/candidates/geometry_feature.cpp
+  src/policy/prompt.cpp
   src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC

@@ -18,12 +18,14 @@ add_executable(intentnav_unit_tests
   sim/test_agent_episodes.cpp
   sim/test_detector_noise.cpp
   sim/test_episode_runner.cpp
+  policy/test_prompt.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
   opencv_core GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
-  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  INTENTNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
 
