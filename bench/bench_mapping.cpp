@@ -9,6 +9,7 @@
 #include "intentnav/frontier/frontier_extractor.h"
 #include "intentnav/map/depth_integrator.h"
 #include "intentnav/map/lidar_integrator.h"
+#include "intentnav/render/bev_renderer.h"
 #include "intentnav/sim/box_scene.h"
 
 namespace {
@@ -153,4 +154,34 @@ void BM_DepthPreprocessOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_DepthPreprocessOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
+namespace {
+// The 448^2 policy image of the mapped apartment (budget 0.5 ms).
+void BM_BevRender448(benchmark::State& state) {
+  const map::BevMap& m = MappedApartment();
+  const map::CellRect w = m.LocalWindow();
+  std::vector<uint8_t> flags(w.area());
+  m.ReadFlags(w, flags.data(), w.cols);
+  frontier::FrontierExtractor fx;
+  std::vector<frontier::Frontier> found;
+  (void)fx.Extract(m, w, &found);
+  render::BevScene scene;
+  scene.flags = flags.data();
+  scene.agent = {224, 224};
+  scene.agent_yaw = 0.3;
+  for (const auto& f : found) {
+    scene.frontiers.push_back(
+        {static_cast<double>(f.cell.row - w.row0), static_cast<double>(f.cell.col - w.col0)});
+  }
+  for (int i = 0; i < 200; ++i) scene.trajectory.push_back({224.0 + 0.3 * i, 150.0 + 0.4 * i});
+  scene.target = render::PixelPosition{200, 260};
+  render::BevRenderer renderer;
+  cv::Mat img;
+  for (auto _ : state) {
+    const Status s = renderer.Render(scene, &img);
+    benchmark::DoNotOptimize(s.ok());
+  }
+}
+BENCHMARK(BM_BevRender448)->Unit(benchmark::kMillisecond)->UseRealTime();
+}  // namespace
+
 BENCHMARK_MAIN();

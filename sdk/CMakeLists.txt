@@ -15,8 +15,9 @@ add_library(intentnav_core OBJECT
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/policy/prompt.cpp
+  src/render/bev_renderer.cpp
   src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc yaml-cpp Threads::Threads)
+target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)

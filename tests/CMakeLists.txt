@@ -19,6 +19,7 @@ add_executable(intentnav_unit_tests
   sim/test_detector_noise.cpp
   sim/test_episode_runner.cpp
   policy/test_prompt.cpp
+  render/test_bev_renderer.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
