@@ -14,7 +14,9 @@ add_library(intentnav_core OBJECT
   src/runtime/navigator.cpp
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
+  src/candidates/visual_memory.cpp
   src/policy/prompt.cpp
+  src/policy/selector.cpp
   src/render/bev_renderer.cpp
   src/eval/episode_metrics.cpp
 )

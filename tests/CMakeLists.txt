@@ -20,6 +20,8 @@ add_executable(intentnav_unit_tests
   sim/test_episode_runner.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
+  candidates/test_visual_memory.cpp
+  policy/test_selector.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks

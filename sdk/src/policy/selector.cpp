@@ -1,0 +1,161 @@
+#include "intentnav/policy/selector.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace intentnav::policy {
+namespace {
+
+bool HasTarget(const SelectorInput& in) {
+  return !in.candidates.empty() && in.candidates.back().type == CandidateType::kTarget;
+}
+
+void OneHot(std::size_t n, std::size_t k, std::vector<double>* p) {
+  p->assign(n, 0.0);
+  (*p)[k] = 1.0;
+}
+
+// Index of the frontier minimising cost(c); frontiers are all but a trailing target.
+template <typename Cost>
+std::size_t ArgminFrontier(const SelectorInput& in, Cost cost) {
+  const std::size_t n = in.candidates.size() - (HasTarget(in) ? 1 : 0);
+  std::size_t best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = cost(in.candidates[i]);
+    if (c < best_cost) {  // ties keep the earlier (larger) frontier
+      best_cost = c;
+      best = i;
+    }
+  }
+  return best;
+}
+
+class RandomSelector final : public Selector {
+ public:
+  const char* name() const override { return "random"; }
+  Status Select(const SelectorInput& in, std::vector<double>* p) override {
+    INTENTNAV_RETURN_IF_ERROR(ValidateSelectorInput(in));
+    const std::size_t n = in.candidates.size();
+    if (HasTarget(in)) {
+      OneHot(n, n - 1, p);
+    } else {
+      p->assign(n, 1.0 / static_cast<double>(n));
+    }
+    return Status::Ok();
+  }
+};
+
+class NearestSelector final : public Selector {
+ public:
+  const char* name() const override { return "nearest"; }
+  Status Select(const SelectorInput& in, std::vector<double>* p) override {
+    INTENTNAV_RETURN_IF_ERROR(ValidateSelectorInput(in));
+    const std::size_t n = in.candidates.size();
+    if (HasTarget(in) || n == 0) {
+      OneHot(n, n - 1, p);
+      return Status::Ok();
+    }
+    OneHot(n,
+           ArgminFrontier(in,
+                          [&](const SelectorCandidate& c) {
+                            return std::isnan(c.geodesic) ? (c.world - in.agent).norm()
+                                                          : c.geodesic;
+                          }),
+           p);
+    return Status::Ok();
+  }
+};
+
+class HeadingSelector final : public Selector {
+ public:
+  const char* name() const override { return "heading"; }
+  Status Select(const SelectorInput& in, std::vector<double>* p) override {
+    INTENTNAV_RETURN_IF_ERROR(ValidateSelectorInput(in));
+    const std::size_t n = in.candidates.size();
+    if (HasTarget(in)) {
+      OneHot(n, n - 1, p);
+      return Status::Ok();
+    }
+    OneHot(n,
+           ArgminFrontier(in,
+                          [](const SelectorCandidate& c) {
+                            return std::fabs(std::atan2(c.feature[1], c.feature[2]));
+                          }),
+           p);
+    return Status::Ok();
+  }
+};
+
+}  // namespace
+
+Status ValidateSelectorInput(const SelectorInput& in) {
+  if (in.candidates.empty())
+    return Status(StatusCode::kInvalidArgument, "no candidates to select from");
+  if (in.candidates.size() > static_cast<std::size_t>(kMaxCandidateIds)) {
+    return Status(StatusCode::kInvalidArgument, "more than 32 candidates");
+  }
+  if (!in.agent.allFinite() || !std::isfinite(in.agent_yaw)) {
+    return Status(StatusCode::kNonFinite, "agent pose is not finite");
+  }
+  for (std::size_t i = 0; i < in.candidates.size(); ++i) {
+    const SelectorCandidate& c = in.candidates[i];
+    if (!c.world.allFinite() || !std::isfinite(c.feature[0]) || !std::isfinite(c.feature[1]) ||
+        !std::isfinite(c.feature[2]) || std::isinf(c.geodesic)) {
+      return Status(StatusCode::kNonFinite, "candidate " + std::to_string(i) + " is not finite");
+    }
+    if (c.type == CandidateType::kTarget && i + 1 != in.candidates.size()) {
+      return Status(StatusCode::kInvalidArgument, "the target must be the last candidate");
+    }
+  }
+  return Status::Ok();
+}
+
+Status MakeSelector(const std::string& name, uint32_t /*seed*/, std::unique_ptr<Selector>* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
+  if (name == "random") {
+    *out = std::make_unique<RandomSelector>();
+  } else if (name == "nearest") {
+    *out = std::make_unique<NearestSelector>();
+  } else if (name == "heading") {
+    *out = std::make_unique<HeadingSelector>();
+  } else {
+    return Status(StatusCode::kInvalidArgument,
+                  "unknown selector '" + name + "' (random, nearest, heading)");
+  }
+  return Status::Ok();
+}
+
+Status Decide(const std::vector<double>& p, std::mt19937* rng, int* index) {
+  if (rng == nullptr || index == nullptr)
+    return Status(StatusCode::kNullArgument, "rng or index is NULL");
+  if (p.empty()) return Status(StatusCode::kInvalidArgument, "no probabilities");
+  double sum = 0.0;
+  for (double v : p) {
+    if (!std::isfinite(v)) return Status(StatusCode::kNonFinite, "probability is not finite");
+    if (v < 0.0) return Status(StatusCode::kInvalidArgument, "negative probability");
+    sum += v;
+  }
+  if (std::fabs(sum - 1.0) > 1e-6)
+    return Status(StatusCode::kInvalidArgument, "probabilities do not sum to 1");
+  // Portable draw in [0, 1) from one raw 32-bit output.
+  const double u = static_cast<double>((*rng)()) / 4294967296.0;
+  double acc = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    acc += p[i];
+    if (u < acc) {
+      *index = static_cast<int>(i);
+      return Status::Ok();
+    }
+  }
+  // Rounding left u above the last partial sum: take the last candidate with mass.
+  for (std::size_t i = p.size(); i-- > 0;) {
+    if (p[i] > 0.0) {
+      *index = static_cast<int>(i);
+      return Status::Ok();
+    }
+  }
+  return Status(StatusCode::kInternal, "no probability mass");
+}
+
+}  // namespace intentnav::policy
