@@ -22,6 +22,7 @@ add_executable(intentnav_unit_tests
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
   policy/test_selector.cpp
+  planning/test_grid_planner.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks

@@ -1,0 +1,47 @@
+// Grid planning on the BEV map: traversable cells are explored free cells farther than the
+// robot radius from any occupied cell (unknown space is not traversable unless enabled), A*
+// paths (8-connected, no corner cutting, octile heuristic) and geodesic distance fields
+// (the eval module's Dijkstra on the same mask).
+#pragma once
+
+#include <vector>
+
+#include "intentnav/core/status.h"
+#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/map/grid_geometry.h"
+
+namespace intentnav::planning {
+
+struct PlannerOptions {
+  double robot_radius = 0.18;        // m; obstacles are inflated by it
+  bool unknown_traversable = false;  // plan through unexplored space
+  double snap_radius = 0.5;          // m; start / goal moved to the nearest traversable cell
+};
+
+class GridPlanner {
+ public:
+  explicit GridPlanner(const PlannerOptions& options = {}) : options_(options) {}
+
+  // flags: window.rows x window.cols CellFlag bits (map::kOccupied, map::kExplored).
+  Status SetMap(const uint8_t* flags, const map::CellRect& window, double resolution);
+
+  bool Traversable(map::CellIndex cell) const;
+  // Nearest traversable cell within snap_radius (kNotReady when there is none).
+  Status Snap(map::CellIndex cell, map::CellIndex* out) const;
+
+  // Shortest path (cells, start and goal included) and its length in metres; start and goal
+  // are snapped first. kNotReady when the goal cannot be reached.
+  Status PlanPath(map::CellIndex start, map::CellIndex goal, std::vector<map::CellIndex>* path,
+                  double* length) const;
+
+  // Geodesic distances from `source` (snapped) to every cell of the window.
+  Status DistanceField(map::CellIndex source, eval::GeodesicField* field) const;
+
+  const eval::GridMask& traversable() const { return traversable_; }
+
+ private:
+  PlannerOptions options_;
+  eval::GridMask traversable_;
+};
+
+}  // namespace intentnav::planning

@@ -1,0 +1,142 @@
+#include "intentnav/planning/grid_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "intentnav/map/cell_flags.h"
+
+namespace intentnav::planning {
+namespace {
+
+eval::GeodesicFieldOptions StrictCorners() {
+  eval::GeodesicFieldOptions o;
+  o.strict_corners = true;  // a disc cannot pass between two diagonal obstacles
+  return o;
+}
+
+}  // namespace
+
+Status GridPlanner::SetMap(const uint8_t* flags, const map::CellRect& window, double resolution) {
+  if (flags == nullptr) return Status(StatusCode::kNullArgument, "planner flags are NULL");
+  if (window.rows <= 0 || window.cols <= 0 || window.area() > (1u << 26)) {
+    return Status(StatusCode::kSizeMismatch, "planner window must be 1..2^26 cells");
+  }
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    return Status(StatusCode::kInvalidArgument, "planner resolution must be positive");
+  }
+  eval::GridMask occupancy;
+  occupancy.window = window;
+  occupancy.resolution = resolution;
+  occupancy.cells.resize(window.area());
+  for (std::size_t i = 0; i < occupancy.cells.size(); ++i)
+    occupancy.cells[i] = (flags[i] & map::kOccupied) ? 255 : 0;
+  eval::GridMask clear;
+  INTENTNAV_RETURN_IF_ERROR(eval::NavigableFromOccupancy(occupancy, options_.robot_radius, &clear));
+  if (!options_.unknown_traversable) {
+    for (std::size_t i = 0; i < clear.cells.size(); ++i) {
+      if (!(flags[i] & map::kExplored)) clear.cells[i] = 0;
+    }
+  }
+  traversable_ = std::move(clear);
+  return Status::Ok();
+}
+
+bool GridPlanner::Traversable(map::CellIndex c) const {
+  const map::CellRect& w = traversable_.window;
+  if (traversable_.cells.empty() || !w.Contains(c)) return false;
+  return traversable_.cells[static_cast<std::size_t>(c.row - w.row0) * w.cols + (c.col - w.col0)] !=
+         0;
+}
+
+Status GridPlanner::Snap(map::CellIndex cell, map::CellIndex* out) const {
+  if (traversable_.cells.empty()) return Status(StatusCode::kNotReady, "planner has no map");
+  const int32_t r = static_cast<int32_t>(std::ceil(options_.snap_radius / traversable_.resolution));
+  int64_t best = INT64_MAX;
+  for (int32_t dr = -r; dr <= r; ++dr) {
+    for (int32_t dc = -r; dc <= r; ++dc) {
+      const int64_t d2 = static_cast<int64_t>(dr) * dr + static_cast<int64_t>(dc) * dc;
+      if (d2 > static_cast<int64_t>(r) * r || d2 >= best) continue;
+      if (Traversable({cell.row + dr, cell.col + dc})) {
+        best = d2;
+        *out = {cell.row + dr, cell.col + dc};
+      }
+    }
+  }
+  if (best == INT64_MAX)
+    return Status(StatusCode::kNotReady, "no traversable cell near the requested cell");
+  return Status::Ok();
+}
+
+Status GridPlanner::PlanPath(map::CellIndex start, map::CellIndex goal,
+                             std::vector<map::CellIndex>* path, double* length) const {
+  if (path == nullptr) return Status(StatusCode::kNullArgument, "path output is NULL");
+  map::CellIndex s, g;
+  INTENTNAV_RETURN_IF_ERROR(Snap(start, &s));
+  INTENTNAV_RETURN_IF_ERROR(Snap(goal, &g));
+  const map::CellRect& w = traversable_.window;
+  const double res = traversable_.resolution, diag = std::sqrt(2.0) * res;
+  auto index = [&](map::CellIndex c) {
+    return static_cast<std::size_t>(c.row - w.row0) * w.cols + (c.col - w.col0);
+  };
+  auto heuristic = [&](map::CellIndex c) {
+    const double dr = std::abs(c.row - g.row), dc = std::abs(c.col - g.col);
+    return res * (std::max(dr, dc) - std::min(dr, dc)) + diag * std::min(dr, dc);
+  };
+  std::vector<double> cost(w.area(), std::numeric_limits<double>::infinity());
+  std::vector<int64_t> parent(w.area(), -1);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[index(s)] = 0.0;
+  open.emplace(heuristic(s), index(s));
+  static constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  static constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+  const std::size_t goal_index = index(g);
+  while (!open.empty()) {
+    const auto [f, i] = open.top();
+    open.pop();
+    const map::CellIndex c{static_cast<int32_t>(i / w.cols) + w.row0,
+                           static_cast<int32_t>(i % w.cols) + w.col0};
+    if (f > cost[i] + heuristic(c) + 1e-12) continue;  // stale entry
+    if (i == goal_index) break;
+    for (int k = 0; k < 8; ++k) {
+      const map::CellIndex n{c.row + kDr[k], c.col + kDc[k]};
+      if (!Traversable(n)) continue;
+      double step = res;
+      if (k >= 4) {
+        if (!Traversable({c.row + kDr[k], c.col}) || !Traversable({c.row, c.col + kDc[k]}))
+          continue;
+        step = diag;
+      }
+      const std::size_t j = index(n);
+      if (cost[i] + step < cost[j]) {
+        cost[j] = cost[i] + step;
+        parent[j] = static_cast<int64_t>(i);
+        open.emplace(cost[j] + heuristic(n), j);
+      }
+    }
+  }
+  if (!std::isfinite(cost[goal_index]))
+    return Status(StatusCode::kNotReady, "goal is not reachable");
+  std::vector<map::CellIndex> out;
+  for (int64_t i = static_cast<int64_t>(goal_index); i >= 0; i = parent[i]) {
+    out.push_back(
+        {static_cast<int32_t>(i / w.cols) + w.row0, static_cast<int32_t>(i % w.cols) + w.col0});
+  }
+  std::reverse(out.begin(), out.end());
+  *path = std::move(out);
+  if (length) *length = cost[goal_index];
+  return Status::Ok();
+}
+
+Status GridPlanner::DistanceField(map::CellIndex source, eval::GeodesicField* field) const {
+  if (field == nullptr) return Status(StatusCode::kNullArgument, "field output is NULL");
+  map::CellIndex s;
+  INTENTNAV_RETURN_IF_ERROR(Snap(source, &s));
+  eval::GeodesicField computed(StrictCorners());
+  INTENTNAV_RETURN_IF_ERROR(computed.Compute(traversable_, {s}));
+  *field = std::move(computed);
+  return Status::Ok();
+}
+
+}  // namespace intentnav::planning
