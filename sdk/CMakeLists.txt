@@ -15,6 +15,7 @@ add_library(intentnav_core OBJECT
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/candidates/visual_memory.cpp
+  src/candidates/candidate_set.cpp
   src/policy/prompt.cpp
   src/policy/selector.cpp
   src/render/bev_renderer.cpp

@@ -21,6 +21,7 @@ add_executable(intentnav_unit_tests
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
+  candidates/test_candidate_set.cpp
   policy/test_selector.cpp
   planning/test_grid_planner.cpp
 )

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "intentnav/candidates/candidate_set.h"
+#include "intentnav/map/cell_flags.h"
+#include "intentnav/planning/grid_planner.h"
+
+namespace intentnav::candidates {
+namespace {
+
+frontier::Frontier At(double x, double y, uint32_t size = 10) {
+  frontier::Frontier f;
+  f.position = Eigen::Vector2d(x, y);
+  f.cell = map::GridGeometry(0.05).WorldToCell(x, y);
+  f.size = size;
+  return f;
+}
+
+CandidateSetInput Input(const std::vector<frontier::Frontier>* fs) {
+  CandidateSetInput in;
+  in.frontiers = fs;
+  in.crop = map::CenteredWindow(map::GridGeometry(0.05).WorldToCell(0.01, -0.01), 448);
+  in.agent = Eigen::Vector2d(0.01, -0.01);  // inside cell (0, 0): the crop centre
+  in.agent_yaw = M_PI / 2;                  // north
+  return in;
+}
+
+TEST(CandidateSet, FrontiersInOrderThenTargetWithGeometry) {
+  const std::vector<frontier::Frontier> fs = {At(0.025, 5.575), At(3.025, -0.025), At(-2.0, -2.0)};
+  CandidateSetInput in = Input(&fs);
+  in.target = Eigen::Vector2d(1.0, 1.0);
+  std::vector<Candidate> set;
+  ASSERT_TRUE(BuildCandidateSet(in, &set).ok());
+  ASSERT_EQ(set.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(set[i].id, i);
+  EXPECT_EQ(set[3].type, policy::CandidateType::kTarget);
+  // First frontier 5.6 m north = 112 px up from the agent pixel (224, 224): straight ahead.
+  EXPECT_DOUBLE_EQ(set[0].pixel.row, 224 - 112);
+  EXPECT_DOUBLE_EQ(set[0].pixel.col, 224);
+  EXPECT_NEAR(set[0].feature[0], 112.0 / 448.0, 1e-12);
+  EXPECT_NEAR(set[0].feature[1], 0.0, 1e-12);
+  EXPECT_NEAR(set[0].feature[2], 1.0, 1e-12);
+  // Second: due east = 90 deg right of a north heading.
+  EXPECT_NEAR(set[1].feature[1], -1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(set[0].geodesic));  // no field given
+}
+
+TEST(CandidateSet, CapAndCropBorder) {
+  std::vector<frontier::Frontier> fs;
+  for (int i = 0; i < 40; ++i) fs.push_back(At(0.5 * i - 10, 1.0));
+  CandidateSetInput in = Input(&fs);
+  in.target = Eigen::Vector2d(0.5, 0.5);
+  std::vector<Candidate> set;
+  ASSERT_TRUE(BuildCandidateSet(in, &set).ok());
+  ASSERT_EQ(set.size(), 32u);  // 31 frontiers + the target
+  EXPECT_EQ(set[30].world, fs[30].position);
+  EXPECT_EQ(set[31].type, policy::CandidateType::kTarget);
+  // A frontier 30 m east lies beyond the 22.4 m crop: drawn on the crop's east border.
+  const std::vector<frontier::Frontier> far = {At(30.0, 0.0)};
+  CandidateSetInput f = Input(&far);
+  ASSERT_TRUE(BuildCandidateSet(f, &set).ok());
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_FALSE(set[0].inside_crop);
+  EXPECT_NEAR(set[0].pixel.col, 447.0, 1e-9);
+  EXPECT_NEAR(set[0].pixel.row, 224.0, 0.6);
+  EXPECT_NEAR(set[0].feature[0], 600.0 / 448.0, 0.01);  // the true distance
+}
+
+TEST(CandidateSet, UnreachableFrontiersAreDropped) {
+  // A 10 m x 10 m explored map split by a wall at x = 2: the frontier beyond it is dropped.
+  const map::CellRect w{-100, -100, 200, 200};
+  std::vector<uint8_t> flags(w.area(), map::kExplored);
+  const map::GridGeometry g(0.05);
+  const int wall_col = g.WorldToCell(2.0, 0.0).col - w.col0;
+  for (int r = 0; r < w.rows; ++r) flags[r * w.cols + wall_col] |= map::kOccupied;
+  planning::GridPlanner planner;
+  ASSERT_TRUE(planner.SetMap(flags.data(), w, 0.05).ok());
+  eval::GeodesicField field;
+  ASSERT_TRUE(planner.DistanceField(g.WorldToCell(0, 0), &field).ok());
+  const std::vector<frontier::Frontier> fs = {At(4.0, 0.0), At(-3.0, 0.0)};
+  CandidateSetInput in = Input(&fs);
+  in.agent_field = &field;
+  std::vector<Candidate> set;
+  ASSERT_TRUE(BuildCandidateSet(in, &set).ok());
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_EQ(set[0].world, fs[1].position);
+  EXPECT_NEAR(set[0].geodesic, 3.0, 0.06);
+}
+
+TEST(CandidateSet, BadInput) {
+  std::vector<Candidate> set;
+  CandidateSetInput in;
+  EXPECT_EQ(BuildCandidateSet(in, &set).code(), StatusCode::kNullArgument);
+  const std::vector<frontier::Frontier> fs;
+  in = Input(&fs);
+  in.max_candidates = 33;
+  EXPECT_EQ(BuildCandidateSet(in, &set).code(), StatusCode::kInvalidArgument);
+  in = Input(&fs);
+  in.target = Eigen::Vector2d(NAN, 0);
+  EXPECT_EQ(BuildCandidateSet(in, &set).code(), StatusCode::kNonFinite);
+}
+
+}  // namespace
+}  // namespace intentnav::candidates
