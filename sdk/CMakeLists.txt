@@ -12,6 +12,7 @@ add_library(intentnav_core OBJECT
   src/frontier/frontier_extractor.cpp
   src/runtime/pose_history.cpp
   src/runtime/navigator.cpp
+  src/runtime/decision_scheduler.cpp
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/candidates/visual_memory.cpp

@@ -10,6 +10,7 @@ add_executable(intentnav_unit_tests
   frontier/test_frontier_extractor.cpp
   runtime/test_pose_history.cpp
   runtime/test_navigator.cpp
+  runtime/test_decision_scheduler.cpp
   config/test_yaml_config.cpp
   eval/test_geodesic_field.cpp
   eval/test_episode_metrics.cpp
