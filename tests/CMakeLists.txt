@@ -25,6 +25,7 @@ add_executable(intentnav_unit_tests
   candidates/test_candidate_set.cpp
   policy/test_selector.cpp
   planning/test_grid_planner.cpp
+  planning/test_path_follower.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
