@@ -22,6 +22,7 @@ add_library(intentnav_core OBJECT
   src/render/bev_renderer.cpp
   src/planning/grid_planner.cpp
   src/planning/path_follower.cpp
+  src/target/target_verifier.cpp
   src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC
