@@ -13,6 +13,7 @@ add_library(intentnav_core OBJECT
   src/runtime/pose_history.cpp
   src/runtime/navigator.cpp
   src/runtime/decision_scheduler.cpp
+  src/runtime/panorama_reprojection.cpp
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/candidates/visual_memory.cpp

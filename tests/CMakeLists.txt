@@ -11,6 +11,7 @@ add_executable(intentnav_unit_tests
   runtime/test_pose_history.cpp
   runtime/test_navigator.cpp
   runtime/test_decision_scheduler.cpp
+  runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
   eval/test_geodesic_field.cpp
   eval/test_episode_metrics.cpp
