@@ -24,6 +24,7 @@ add_library(intentnav_core OBJECT
   src/planning/grid_planner.cpp
   src/planning/path_follower.cpp
   src/target/target_verifier.cpp
+  src/target/lidar_target_locator.cpp
   src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC

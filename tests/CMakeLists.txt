@@ -28,6 +28,7 @@ add_executable(intentnav_unit_tests
   planning/test_grid_planner.cpp
   planning/test_path_follower.cpp
   target/test_target_verifier.cpp
+  target/test_lidar_target_locator.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
