@@ -22,9 +22,7 @@ Pose3 Body(double x, double y, double yaw, double z = 0.0) {
   return PoseFromXyzRpy(x, y, z, 0, 0, yaw);
 }
 Pose3 Camera(const Pose3& body) {
-  Pose3 mount = PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0);
-  mount.linear() = mount.linear() * BodyToOpticalRotation();
-  return body * mount;
+  return body * OpticalFrameOf(PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0));
 }
 
 const sim::BoxScene& Apartment() {

@@ -13,6 +13,18 @@ namespace {
 
 using namespace intentnav;
 
+// Times one 640x480, 79 deg frame from a level camera 0.88 m above (x, y), looking along yaw.
+void TimeFrames(benchmark::State& state, sim::SceneRenderer* renderer, double x, double y,
+                double yaw) {
+  const Pose3 cam = OpticalFrameOf(PoseFromXyzRpy(x, y, 0.88, 0, 0, yaw));
+  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
+  sim::RenderedFrame frame;
+  for (auto _ : state) {
+    renderer->Render(cam, k, 640, 480, sim::DepthClip{}, &frame);
+    benchmark::DoNotOptimize(frame.depth.data());
+  }
+}
+
 void BM_RenderRgbDepthSemantic(benchmark::State& state) {
   const sim::BoxScene scene = sim::MakeApartmentScene();
   std::vector<sim::BoxAppearance> look(scene.boxes().size());
@@ -27,14 +39,7 @@ void BM_RenderRgbDepthSemantic(benchmark::State& state) {
   sim::RegionMap regions;
   regions.default_floor = {{170, 150, 120}, sim::Pattern::kTiles, 0.3f};
   sim::SceneRenderer renderer(scene, look, regions);
-  Pose3 cam = PoseFromXyzRpy(-1.0, -1.0, 0.88, 0, 0, 0.3);
-  cam.linear() = cam.linear() * BodyToOpticalRotation();
-  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
-  sim::RenderedFrame frame;
-  for (auto _ : state) {
-    renderer.Render(cam, k, 640, 480, sim::DepthClip{}, &frame);
-    benchmark::DoNotOptimize(frame.depth.data());
-  }
+  TimeFrames(state, &renderer, -1.0, -1.0, 0.3);
 }
 BENCHMARK(BM_RenderRgbDepthSemantic)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -43,14 +48,7 @@ void BM_RenderHouseFrame(benchmark::State& state) {
   const sim::House house = sim::GenerateHouse(100003);
   const sim::HouseAppearance look = sim::MakeHouseAppearance(house);
   sim::SceneRenderer renderer(house.scene, look.boxes, look.regions);
-  Pose3 cam = PoseFromXyzRpy(8.40, 7.60, 0.88, 0, 0, -2.55);
-  cam.linear() = cam.linear() * BodyToOpticalRotation();
-  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
-  sim::RenderedFrame frame;
-  for (auto _ : state) {
-    renderer.Render(cam, k, 640, 480, sim::DepthClip{}, &frame);
-    benchmark::DoNotOptimize(frame.depth.data());
-  }
+  TimeFrames(state, &renderer, 8.40, 7.60, -2.55);
   state.counters["boxes"] = static_cast<double>(house.scene.boxes().size());
 }
 BENCHMARK(BM_RenderHouseFrame)->Unit(benchmark::kMillisecond)->UseRealTime();

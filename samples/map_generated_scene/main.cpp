@@ -141,10 +141,9 @@ int main(int argc, char** argv) {
   const std::vector<Pose3> tour = Tour();
   const int width = 640, height = 480;
   const double hfov = 79.0 * M_PI / 180.0;
-  const double fx = 0.5 * width / std::tan(0.5 * hfov);
-  const intentnav::map::PinholeIntrinsics k{fx, fx, 0.5 * (width - 1), 0.5 * (height - 1)};
-  Pose3 mount = intentnav::PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0);
-  mount.linear() = mount.linear() * intentnav::BodyToOpticalRotation();
+  const intentnav::map::PinholeIntrinsics k =
+      intentnav::map::IntrinsicsFromHfov(width, height, hfov);
+  const Pose3 mount = intentnav::OpticalFrameOf(intentnav::PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0));
   const Pose3 lidar_body_offset = intentnav::PoseFromXyzRpy(0, 0, 0.5, 0, 0, 0);
 
   std::printf("IntentNav %s: mapping the apartment (%zu boxes) along %zu poses with %s\n",

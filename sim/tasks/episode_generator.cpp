@@ -96,7 +96,7 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
       cand.goals.push_back(std::move(gi));
     }
     if (cand.goals.empty()) continue;
-    cand.field = eval::GeodesicField(SimGeodesicOptions());
+    cand.field = eval::GeodesicField(eval::NoCornerCutting());
     INTENTNAV_RETURN_IF_ERROR(cand.field.ComputeFromWorld(grid.navigable, all));
     candidates.push_back(std::move(cand));
   }

@@ -60,7 +60,7 @@ Status GoalField(const WorldGrid& grid, const Episode& episode, eval::GeodesicFi
   if (sources.empty())
     return Status(StatusCode::kInvalidArgument,
                   "episode " + episode.episode_id + " has no view points");
-  eval::GeodesicField computed(SimGeodesicOptions());
+  eval::GeodesicField computed(eval::NoCornerCutting());
   INTENTNAV_RETURN_IF_ERROR(computed.ComputeFromWorld(grid.navigable, sources));
   *field = std::move(computed);
   return Status::Ok();

@@ -92,11 +92,9 @@ int RenderCommand(uint32_t seed, const std::string& prefix, double x, double y, 
   if (std::isfinite(yaw)) at.yaw = yaw;
   const HouseAppearance look = MakeHouseAppearance(house);
   SceneRenderer renderer(house.scene, look.boxes, look.regions);
-  Pose3 cam = PoseFromXyzRpy(at.position.x(), at.position.y(), 0.88, 0, 0, at.yaw);
-  cam.linear() = cam.linear() * BodyToOpticalRotation();
-  const map::PinholeIntrinsics k =
-      map::PinholeIntrinsics{320.0 / std::tan(0.5 * 79.0 * M_PI / 180.0),
-                             320.0 / std::tan(0.5 * 79.0 * M_PI / 180.0), 319.5, 239.5};
+  const Pose3 cam =
+      OpticalFrameOf(PoseFromXyzRpy(at.position.x(), at.position.y(), 0.88, 0, 0, at.yaw));
+  const map::PinholeIntrinsics k = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
   RenderedFrame f;
   renderer.Render(cam, k, 640, 480, DepthClip{}, &f);
   std::mt19937 rng(seed);

@@ -22,9 +22,7 @@ inline map::PinholeIntrinsics DefaultIntrinsics() {
 // Body at (x, y, 0) with heading yaw; camera 0.88 m above it looking along the heading.
 inline Pose3 BodyPose(double x, double y, double yaw) { return PoseFromXyzRpy(x, y, 0, 0, 0, yaw); }
 inline Pose3 CameraPose(const Pose3& body) {
-  Pose3 mount = PoseFromXyzRpy(0, 0, kCameraHeight, 0, 0, 0);
-  mount.linear() = mount.linear() * BodyToOpticalRotation();
-  return body * mount;
+  return body * OpticalFrameOf(PoseFromXyzRpy(0, 0, kCameraHeight, 0, 0, 0));
 }
 
 // Renders the scene from `body` and integrates the frame into the map.

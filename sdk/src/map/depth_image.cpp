@@ -48,14 +48,4 @@ Status ValidateDepthImage(const DepthImageView& image, const PinholeIntrinsics& 
   return Status::Ok();
 }
 
-PinholeIntrinsics IntrinsicsFromHfov(int32_t width, int32_t height, double hfov) {
-  PinholeIntrinsics k;
-  k.fx = 0.5 * width / std::tan(0.5 * hfov);
-  k.fy = k.fx;  // square pixels
-  // OpenCV convention: pixel centres sit on integer coordinates.
-  k.cx = 0.5 * (width - 1);
-  k.cy = 0.5 * (height - 1);
-  return k;
-}
-
 }  // namespace intentnav::map

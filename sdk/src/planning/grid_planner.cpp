@@ -7,16 +7,6 @@
 #include "intentnav/map/cell_flags.h"
 
 namespace intentnav::planning {
-namespace {
-
-eval::GeodesicFieldOptions StrictCorners() {
-  eval::GeodesicFieldOptions o;
-  o.strict_corners = true;  // a disc cannot pass between two diagonal obstacles
-  return o;
-}
-
-}  // namespace
-
 Status GridPlanner::SetMap(const uint8_t* flags, const map::CellRect& window, double resolution) {
   if (flags == nullptr) return Status(StatusCode::kNullArgument, "planner flags are NULL");
   if (window.rows <= 0 || window.cols <= 0 || window.area() > (1u << 26)) {
@@ -133,7 +123,7 @@ Status GridPlanner::DistanceField(map::CellIndex source, eval::GeodesicField* fi
   if (field == nullptr) return Status(StatusCode::kNullArgument, "field output is NULL");
   map::CellIndex s;
   INTENTNAV_RETURN_IF_ERROR(Snap(source, &s));
-  eval::GeodesicField computed(StrictCorners());
+  eval::GeodesicField computed(eval::NoCornerCutting());
   INTENTNAV_RETURN_IF_ERROR(computed.Compute(traversable_, {s}));
   *field = std::move(computed);
   return Status::Ok();

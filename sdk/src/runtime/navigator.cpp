@@ -14,8 +14,7 @@ Navigator::Navigator(const NavigatorOptions& options)
       depth_(options.depth),
       lidar_(options.lidar),
       frontiers_(options.frontier) {
-  camera_mount_ = options.camera_mount.ToPose();
-  camera_mount_.linear() = camera_mount_.linear() * BodyToOpticalRotation();
+  camera_mount_ = OpticalFrameOf(options.camera_mount.ToPose());
   lidar_mount_ = options.lidar_mount.ToPose();
 }
 

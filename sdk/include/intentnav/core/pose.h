@@ -50,6 +50,13 @@ inline Eigen::Matrix3d BodyToOpticalRotation() {
   return r;
 }
 
+// Optical-frame pose of a camera whose body frame (x forward, y left, z up) is `camera_body`.
+inline Pose3 OpticalFrameOf(const Pose3& camera_body) {
+  Pose3 optical = camera_body;
+  optical.linear() = camera_body.linear() * BodyToOpticalRotation();
+  return optical;
+}
+
 inline bool IsFinite(const Pose3& pose) { return pose.matrix().allFinite(); }
 
 }  // namespace intentnav

@@ -37,6 +37,14 @@ struct GeodesicFieldOptions {
   bool strict_corners = false;
 };
 
+// The rule for disc-shaped agents moving in straight segments: no diagonal step past a
+// blocked cell's corner. Used by the planner and the simulator's episode geodesics.
+inline GeodesicFieldOptions NoCornerCutting() {
+  GeodesicFieldOptions o;
+  o.strict_corners = true;
+  return o;
+}
+
 class GeodesicField {
  public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 // Depth image vocabulary: a non-owning view of caller memory plus pinhole intrinsics.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -32,7 +33,12 @@ struct PinholeIntrinsics {
 // Checks pointer, dimensions, stride, encoding and intrinsics; never inspects pixels.
 Status ValidateDepthImage(const DepthImageView& image, const PinholeIntrinsics& intrinsics);
 
-// Intrinsics of a centred pinhole camera with the given horizontal field of view (rad).
-PinholeIntrinsics IntrinsicsFromHfov(int32_t width, int32_t height, double hfov);
+// Intrinsics of a centred pinhole camera with the given horizontal field of view (rad),
+// square pixels, pixel centres on integer coordinates (OpenCV). Header-only so the simulator
+// and C API samples share it without linking the core.
+inline PinholeIntrinsics IntrinsicsFromHfov(int32_t width, int32_t height, double hfov) {
+  const double f = 0.5 * width / std::tan(0.5 * hfov);
+  return PinholeIntrinsics{f, f, 0.5 * (width - 1), 0.5 * (height - 1)};
+}
 
 }  // namespace intentnav::map

@@ -20,14 +20,6 @@ struct WorldGrid {
   bool Navigable(double x, double y) const;
 };
 
-// Geodesic options of the simulator: no diagonal step past a blocked cell's corner, since a
-// disc agent moving in straight segments cannot squeeze through a corner contact either.
-inline eval::GeodesicFieldOptions SimGeodesicOptions() {
-  eval::GeodesicFieldOptions o;
-  o.strict_corners = true;
-  return o;
-}
-
 // Rasterises every box with z_min < body.height over [min, max] (plus a 1 m blocked rim so
 // the outside of the window is never navigable) and erodes by the radius.
 Status BuildWorldGrid(const BoxScene& scene, const Eigen::Vector2d& min, const Eigen::Vector2d& max,
