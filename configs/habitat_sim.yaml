@@ -27,3 +27,25 @@ frontier:
   min_robot_distance: 0.7
   merge_distance: 1.0
   max_count: 32
+selection:
+  selector: nearest        # random | nearest | heading (a plug-in or learned model replaces it)
+  sweep_angle: 6.2831853   # 12-step panoramic start (12 x 30 deg)
+scheduler:
+  reach_distance: 0.5      # frontier waypoint reached -> new decision
+  period: 5.0              # s between decisions otherwise
+  stop_distance: 0.25      # verified target reached -> STOP
+target:
+  detection_threshold: 0.3
+  acceptance_threshold: 0.4
+  buffer_frames: 3
+  min_positives: 2
+  max_shift: 1.0
+  category_max_shift: {toilet: 1.5, plant: 2.0, tv_monitor: 2.0}
+  aliases: {sofa: [couch], plant: [potted_plant], tv_monitor: [tv]}
+  n_miss: 5
+planner:
+  robot_radius: 0.18
+  # FCL check of the final path: the A* inflation already keeps the 0.18 m disc clear of
+  # occupied cell centres; the footprint (slightly smaller, so grazing diagonals pass) catches
+  # what the inflation approximates away (cell corners).
+  footprint: {shape: cylinder, radius: 0.17, height: 0.88}

@@ -12,3 +12,6 @@ camera:
   mount: {x: 0.05, y: 0.0, z: 0.5, roll: 0.0, pitch: 0.0, yaw: 0.0}
 pose_history:
   capacity: 1024
+planner:
+  robot_radius: 0.30
+  footprint: {shape: cylinder, radius: 0.25, height: 1.32, margin: 0.03}

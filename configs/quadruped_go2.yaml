@@ -9,3 +9,6 @@ lidar:
   mount: {x: 0.28, y: 0.0, z: 0.0, roll: 0.0, pitch: 0.0, yaw: 0.0}
 camera:
   mount: {x: 0.3, y: 0.0, z: 0.1, roll: 0.0, pitch: 0.0, yaw: 0.0}
+planner:
+  robot_radius: 0.40
+  footprint: {shape: box, length: 0.70, width: 0.31, height: 0.40, margin: 0.05}

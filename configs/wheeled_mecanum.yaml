@@ -21,3 +21,6 @@ frontier:
 pose_history:
   capacity: 512
   max_extrapolation: 0.1
+planner:
+  robot_radius: 0.35
+  footprint: {shape: box, length: 0.62, width: 0.56, height: 0.5, margin: 0.03}

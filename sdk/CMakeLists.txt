@@ -14,6 +14,8 @@ add_library(intentnav_core OBJECT
   src/runtime/navigator.cpp
   src/runtime/decision_scheduler.cpp
   src/runtime/panorama_reprojection.cpp
+  src/runtime/latency_stats.cpp
+  src/runtime/waypoint_follower.cpp
   src/eval/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/candidates/visual_memory.cpp
@@ -23,6 +25,7 @@ add_library(intentnav_core OBJECT
   src/render/bev_renderer.cpp
   src/planning/grid_planner.cpp
   src/planning/path_follower.cpp
+  src/planning/footprint_checker.cpp
   src/target/target_verifier.cpp
   src/target/lidar_target_locator.cpp
   src/eval/episode_metrics.cpp
@@ -30,3 +33,18 @@ add_library(intentnav_core OBJECT
 target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)
+
+# FCL 0.7 (Debian libfcl-dev) for footprint collision checks. Its CMake config exports the
+# imported target `fcl` (dragging in ccd, octomap, Eigen); GLOBAL so capi/ and tests/ can link
+# what intentnav_core passes on. pkg-config is the fallback for installs without the config;
+# its cflags are not used because they carry -std=c++11.
+find_package(fcl 0.7 QUIET GLOBAL)
+if(NOT TARGET fcl)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(FCL_PC REQUIRED fcl>=0.7)
+  add_library(fcl INTERFACE IMPORTED GLOBAL)
+  target_include_directories(fcl INTERFACE ${FCL_PC_INCLUDE_DIRS})
+  target_link_libraries(fcl INTERFACE ${FCL_PC_LINK_LIBRARIES})
+endif()
+# PRIVATE: no public header includes FCL; the link dependency still reaches both libraries.
+target_link_libraries(intentnav_core PRIVATE fcl)

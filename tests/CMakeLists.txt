@@ -10,6 +10,7 @@ add_executable(intentnav_unit_tests
   frontier/test_frontier_extractor.cpp
   runtime/test_pose_history.cpp
   runtime/test_navigator.cpp
+  runtime/test_navigator_loop.cpp
   runtime/test_decision_scheduler.cpp
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
@@ -27,6 +28,7 @@ add_executable(intentnav_unit_tests
   policy/test_selector.cpp
   planning/test_grid_planner.cpp
   planning/test_path_follower.cpp
+  planning/test_footprint_checker.cpp
   target/test_target_verifier.cpp
   target/test_lidar_target_locator.cpp
 )

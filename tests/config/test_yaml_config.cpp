@@ -91,6 +91,53 @@ TEST(YamlConfig, ErrorsNameTheKey) {
   EXPECT_EQ(s.code(), StatusCode::kConfigInvalidValue);
 }
 
+TEST(YamlConfig, DecisionLoopSectionsAreRead) {
+  NavigatorOptions o;
+  ASSERT_EQ(Parse("selection: {selector: heading, seed: 7, sweep_angle: 0}\n"
+                  "scheduler: {reach_distance: 0.6, period: 4.0, stop_distance: 0.3}\n"
+                  "target: {categories: [chair, stool], aliases: {chair: [seat, armchair]},\n"
+                  "         category_max_shift: {stool: 1.2}, n_miss: 7,\n"
+                  "         detection_threshold: 0.25, acceptance_threshold: 0.5}\n"
+                  "planner: {robot_radius: 0.3, footprint: {shape: box, length: 0.7, width: 0.5}}\n"
+                  "memory: {stored_width: 160, max_entries: 64}\n"
+                  "camera: {hfov: 1.5}\n",
+                  &o),
+            StatusCode::kOk);
+  EXPECT_EQ(o.selection.selector, "heading");
+  EXPECT_EQ(o.selection.seed, 7u);
+  EXPECT_EQ(o.selection.sweep_angle, 0.0);
+  EXPECT_DOUBLE_EQ(o.scheduler.period, 4.0);
+  EXPECT_EQ(o.target.categories, (std::vector<std::string>{"chair", "stool"}));
+  EXPECT_EQ(o.target.aliases.at("chair"), (std::vector<std::string>{"seat", "armchair"}));
+  EXPECT_EQ(o.target.aliases.count("sofa"), 0u);  // the map is replaced, not merged
+  EXPECT_DOUBLE_EQ(o.target.category_max_shift.at("stool"), 1.2);
+  EXPECT_EQ(o.target.n_miss, 7);
+  EXPECT_DOUBLE_EQ(o.planner.robot_radius, 0.3);
+  EXPECT_EQ(o.footprint.shape, planning::FootprintShape::kBox);
+  EXPECT_DOUBLE_EQ(o.footprint.length, 0.7);
+  EXPECT_EQ(o.memory.stored_width, 160);
+  EXPECT_DOUBLE_EQ(o.camera_hfov, 1.5);
+}
+
+TEST(YamlConfig, DecisionLoopErrorsNameTheKey) {
+  auto message = [](const std::string& text) {
+    NavigatorOptions o;
+    return ParseNavigatorOptions(text, &o).message();
+  };
+  EXPECT_NE(message("selection: {selector: greedy}").find("selection.selector"), std::string::npos);
+  EXPECT_NE(message("target: {categories: chair}").find("target.categories"), std::string::npos);
+  EXPECT_NE(message("target: {aliases: {chair: 3}}").find("target.aliases.chair"),
+            std::string::npos);
+  EXPECT_NE(message("target: {acceptance_threshold: 0.1}").find("target.acceptance_threshold"),
+            std::string::npos);
+  EXPECT_NE(message("planner: {footprint: {shape: blob}}").find("planner.footprint.shape"),
+            std::string::npos);
+  EXPECT_NE(message("planner: {footprint: {wheels: 4}}").find("planner.footprint.wheels"),
+            std::string::npos);
+  EXPECT_NE(message("scheduler: {period: 0}").find("scheduler.period"), std::string::npos);
+  EXPECT_NE(message("memory: {jpeg_quality: 101}").find("memory.jpeg_quality"), std::string::npos);
+}
+
 TEST(YamlConfig, FailedParseLeavesTheOutputUntouched) {
   NavigatorOptions o;
   o.map.robot_radius = 0.3;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -42,6 +43,45 @@ class Section {
     return Status::Ok();
   }
 
+  // A sequence of strings, e.g. [chair, bed].
+  Status GetStrings(const char* key, std::vector<std::string>* value) {
+    seen_.insert(key);
+    if (!node_ || node_.IsNull()) return Status::Ok();
+    const YAML::Node child = node_[key];
+    if (!child) return Status::Ok();
+    return ReadStrings(child, Key(key), value);
+  }
+
+  // A mapping of string -> T (T a scalar or a sequence of strings).
+  template <typename T>
+  Status GetMap(const char* key, std::map<std::string, T>* value) {
+    seen_.insert(key);
+    if (!node_ || node_.IsNull()) return Status::Ok();
+    const YAML::Node child = node_[key];
+    if (!child) return Status::Ok();
+    if (!child.IsMap())
+      return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a mapping");
+    std::map<std::string, T> out;
+    for (const auto& kv : child) {
+      const std::string k = kv.first.Scalar();
+      const std::string name = Key(key) + "." + k;
+      if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+        INTENTNAV_RETURN_IF_ERROR(ReadStrings(kv.second, name, &out[k]));
+      } else {
+        if (!kv.second.IsScalar())
+          return Status(StatusCode::kConfigInvalidValue, name + ": expected a scalar");
+        try {
+          out[k] = kv.second.as<T>();
+        } catch (const YAML::Exception&) {
+          return Status(StatusCode::kConfigInvalidValue,
+                        name + ": '" + kv.second.Scalar() + "' is not a valid " + TypeName<T>());
+        }
+      }
+    }
+    *value = std::move(out);
+    return Status::Ok();
+  }
+
   Status GetMount(const char* key, runtime::SensorMount* mount) {
     Section s = Sub(key);
     INTENTNAV_RETURN_IF_ERROR(s.Check());
@@ -79,6 +119,19 @@ class Section {
     if constexpr (std::is_integral_v<T>) return "integer";
     if constexpr (std::is_floating_point_v<T>) return "number";
     return "string";
+  }
+  static Status ReadStrings(const YAML::Node& n, const std::string& name,
+                            std::vector<std::string>* value) {
+    if (!n.IsSequence())
+      return Status(StatusCode::kConfigInvalidValue, name + ": expected a list of strings");
+    std::vector<std::string> out;
+    for (const auto& item : n) {
+      if (!item.IsScalar() || item.Scalar().empty())
+        return Status(StatusCode::kConfigInvalidValue, name + ": expected non-empty strings");
+      out.push_back(item.Scalar());
+    }
+    *value = std::move(out);
+    return Status::Ok();
   }
   std::string Name() const { return path_.empty() ? "<root>" : path_; }
   std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
@@ -122,6 +175,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   Section c = top.Sub("camera");
   INTENTNAV_RETURN_IF_ERROR(c.Check());
   INTENTNAV_RETURN_IF_ERROR(c.GetMount("mount", &o->camera_mount));
+  INTENTNAV_RETURN_IF_ERROR(c.Get("hfov", &o->camera_hfov));
   INTENTNAV_RETURN_IF_ERROR(c.Finish());
 
   Section l = top.Sub("lidar");
@@ -158,6 +212,76 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(f.Get("border_margin", &o->frontier.border_margin));
   INTENTNAV_RETURN_IF_ERROR(f.Get("seed_search_radius", &o->frontier.seed_search_radius));
   INTENTNAV_RETURN_IF_ERROR(f.Finish());
+
+  Section sel = top.Sub("selection");
+  INTENTNAV_RETURN_IF_ERROR(sel.Check());
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("selector", &o->selection.selector));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("seed", &o->selection.seed));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("sweep_angle", &o->selection.sweep_angle));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("detection_sync", &o->selection.detection_sync));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("field_margin", &o->selection.field_margin));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("trajectory_points", &o->selection.trajectory_points));
+  INTENTNAV_RETURN_IF_ERROR(sel.Finish());
+
+  Section sc = top.Sub("scheduler");
+  INTENTNAV_RETURN_IF_ERROR(sc.Check());
+  INTENTNAV_RETURN_IF_ERROR(sc.Get("reach_distance", &o->scheduler.reach_distance));
+  INTENTNAV_RETURN_IF_ERROR(sc.Get("period", &o->scheduler.period));
+  INTENTNAV_RETURN_IF_ERROR(sc.Get("stop_distance", &o->scheduler.stop_distance));
+  INTENTNAV_RETURN_IF_ERROR(sc.Finish());
+
+  Section t = top.Sub("target");
+  INTENTNAV_RETURN_IF_ERROR(t.Check());
+  INTENTNAV_RETURN_IF_ERROR(t.GetStrings("categories", &o->target.categories));
+  INTENTNAV_RETURN_IF_ERROR(t.GetMap("aliases", &o->target.aliases));
+  INTENTNAV_RETURN_IF_ERROR(t.GetMap("category_max_shift", &o->target.category_max_shift));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("detection_threshold", &o->target.detection_threshold));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("acceptance_threshold", &o->target.acceptance_threshold));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("buffer_frames", &o->target.buffer_frames));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("min_positives", &o->target.min_positives));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("voxel", &o->target.voxel));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("min_component_voxels", &o->target.min_component_voxels));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("max_below_agent", &o->target.max_below_agent));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("step", &o->target.step));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("max_shift", &o->target.max_shift));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("n_miss", &o->target.n_miss));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("occlusion_margin", &o->target.occlusion_margin));
+  INTENTNAV_RETURN_IF_ERROR(t.Finish());
+
+  Section pl = top.Sub("planner");
+  INTENTNAV_RETURN_IF_ERROR(pl.Check());
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("robot_radius", &o->planner.robot_radius));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("unknown_traversable", &o->planner.unknown_traversable));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("close_explored", &o->planner.close_explored));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("snap_radius", &o->planner.snap_radius));
+  Section fp = pl.Sub("footprint");
+  INTENTNAV_RETURN_IF_ERROR(fp.Check());
+  std::string shape = o->footprint.shape == planning::FootprintShape::kBox ? "box" : "cylinder";
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("shape", &shape));
+  if (shape == "box") {
+    o->footprint.shape = planning::FootprintShape::kBox;
+  } else if (shape == "cylinder") {
+    o->footprint.shape = planning::FootprintShape::kCylinder;
+  } else {
+    return Status(StatusCode::kConfigInvalidValue,
+                  "planner.footprint.shape: '" + shape + "' is not 'box' or 'cylinder'");
+  }
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("length", &o->footprint.length));
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("width", &o->footprint.width));
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("radius", &o->footprint.radius));
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("height", &o->footprint.height));
+  INTENTNAV_RETURN_IF_ERROR(fp.Get("margin", &o->footprint.margin));
+  INTENTNAV_RETURN_IF_ERROR(fp.Finish());
+  INTENTNAV_RETURN_IF_ERROR(pl.Finish());
+
+  Section vm = top.Sub("memory");
+  INTENTNAV_RETURN_IF_ERROR(vm.Check());
+  INTENTNAV_RETURN_IF_ERROR(vm.Get("key_resolution", &o->memory.key_resolution));
+  INTENTNAV_RETURN_IF_ERROR(vm.Get("stored_width", &o->memory.stored_width));
+  INTENTNAV_RETURN_IF_ERROR(vm.Get("jpeg_quality", &o->memory.jpeg_quality));
+  INTENTNAV_RETURN_IF_ERROR(vm.Get("max_entries", &o->memory.max_entries));
+  INTENTNAV_RETURN_IF_ERROR(vm.Get("max_bytes", &o->memory.max_bytes));
+  INTENTNAV_RETURN_IF_ERROR(vm.Finish());
 
   Section p = top.Sub("pose_history");
   INTENTNAV_RETURN_IF_ERROR(p.Check());
@@ -255,6 +379,81 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
               "pose_history.capacity", "in [2, 100000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_extrapolation, 0.0, 10.0),
                                     "pose_history.max_extrapolation", "in [0, 10] s"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(o.camera_hfov, 0.1, M_PI - 0.01), "camera.hfov", "in [0.1, pi) rad"));
+  const auto& se = o.selection;
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(se.selector == "random" || se.selector == "nearest" || se.selector == "heading",
+              "selection.selector", "random, nearest or heading"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_angle, 0.0, 4.0 * M_PI),
+                                    "selection.sweep_angle", "in [0, 4 pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_tolerance, 0.0, M_PI),
+                                    "selection.sweep_tolerance", "in [0, pi] rad"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(se.detection_sync, 0.0, 10.0), "selection.detection_sync", "in [0, 10] s"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(se.field_margin, 0.0, 50.0), "selection.field_margin", "in [0, 50] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(se.trajectory_points >= 2 && se.trajectory_points <= 1000000,
+                                    "selection.trajectory_points", "in [2, 1000000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(se.trajectory_spacing, 0.0, 10.0),
+                                    "selection.trajectory_spacing", "in [0, 10] m"));
+  const auto& sc = o.scheduler;
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(sc.reach_distance, 0.0, 10.0), "scheduler.reach_distance", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(sc.period, 0.01, 3600.0), "scheduler.period", "in [0.01, 3600] s"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(sc.stop_distance, 0.0, 10.0), "scheduler.stop_distance", "in [0, 10] m"));
+  const auto& t = o.target;
+  INTENTNAV_RETURN_IF_ERROR(Require(!t.categories.empty(), "target.categories", "non-empty"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.detection_threshold, 0.0, 1.0), "target.detection_threshold", "in [0, 1]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(t.acceptance_threshold, t.detection_threshold, 1.0),
+                                    "target.acceptance_threshold", "in [detection_threshold, 1]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(t.buffer_frames >= 1 && t.buffer_frames <= 100,
+                                    "target.buffer_frames", "in [1, 100]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(t.min_positives >= 1 && t.min_positives <= t.buffer_frames,
+                                    "target.min_positives", "in [1, buffer_frames]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.voxel, 0.005, 1.0), "target.voxel", "in [0.005, 1] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(t.min_component_voxels >= 1 && t.min_component_voxels <= 100000,
+                                    "target.min_component_voxels", "in [1, 100000]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.max_below_agent, 0.0, 10.0), "target.max_below_agent", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(t.step, 0.01, 1.0), "target.step", "in [0.01, 1] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.max_shift, 0.0, 10.0), "target.max_shift", "in [0, 10] m"));
+  for (const auto& [k, v] : t.category_max_shift) {
+    INTENTNAV_RETURN_IF_ERROR(
+        Require(Between(v, 0.0, 10.0), "target.category_max_shift", "in [0, 10] m per category"));
+  }
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(t.n_miss >= 1 && t.n_miss <= 1000, "target.n_miss", "in [1, 1000]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.occlusion_margin, 0.0, 10.0), "target.occlusion_margin", "in [0, 10] m"));
+  const auto& pl = o.planner;
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(pl.robot_radius, 0.0, 2.0), "planner.robot_radius", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(pl.snap_radius, 0.0, 5.0), "planner.snap_radius", "in [0, 5] m"));
+  const auto& fp = o.footprint;
+  for (double v : {fp.length, fp.width, fp.radius, fp.height}) {
+    INTENTNAV_RETURN_IF_ERROR(
+        Require(Between(v, 1e-3, 10.0), "planner.footprint", "sizes in [0.001, 10] m"));
+  }
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(fp.margin, 0.0, 1.0), "planner.footprint.margin", "in [0, 1] m"));
+  const auto& vm = o.memory;
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(vm.key_resolution, 0.05, 10.0), "memory.key_resolution", "in [0.05, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(vm.stored_width >= 16 && vm.stored_width <= 4096,
+                                    "memory.stored_width", "in [16, 4096] px"));
+  INTENTNAV_RETURN_IF_ERROR(Require(vm.jpeg_quality >= 1 && vm.jpeg_quality <= 100,
+                                    "memory.jpeg_quality", "in [1, 100]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(vm.max_entries >= 1 && vm.max_entries <= 1000000,
+                                    "memory.max_entries", "in [1, 1000000]"));
+  INTENTNAV_RETURN_IF_ERROR(Require(vm.max_bytes >= 1024 && vm.max_bytes <= (std::size_t{1} << 32),
+                                    "memory.max_bytes", "in [1 KiB, 4 GiB]"));
   for (const auto* mount : {&o.camera_mount, &o.lidar_mount}) {
     const char* key = mount == &o.camera_mount ? "camera.mount" : "lidar.mount";
     for (double v : {mount->x, mount->y, mount->z, mount->roll, mount->pitch, mount->yaw}) {

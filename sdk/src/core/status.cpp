@@ -42,6 +42,12 @@ const char* StatusCodeName(StatusCode code) {
       return "INDEX_OUT_OF_RANGE";
     case StatusCode::kNotReady:
       return "NOT_READY";
+    case StatusCode::kUnknownCategory:
+      return "UNKNOWN_CATEGORY";
+    case StatusCode::kTimeout:
+      return "TIMEOUT";
+    case StatusCode::kSelectorFailed:
+      return "SELECTOR_FAILED";
   }
   return "UNKNOWN_STATUS";
 }

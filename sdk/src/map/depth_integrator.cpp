@@ -125,11 +125,23 @@ void DepthIntegrator::FillNearField(const CellRect& rect, CellIndex agent, doubl
     }
   }
   cv::Mat window(rect.rows, rect.cols, CV_8UC1, window_.data());
-  for (const BinHit& hit : bins_) {
+  // Fill each bin's wedge up to its nearest hit. One ray per bin leaves gaps wider than a
+  // cell beyond ~1 m (3 deg * 1 m = 5 cm), so rays are spaced at most half a cell apart at
+  // the hit distance.
+  for (int32_t b = 0; b < nbins; ++b) {
+    const BinHit& hit = bins_[b];
     if (hit.dist2 == INT32_MAX) continue;
     ++stats->near_field_bins;
-    cv::LineIterator it(window, cv::Point(ac, ar), cv::Point(hit.cell.col, hit.cell.row), 8);
-    for (int i = 0; i < it.count; ++i, ++it) **it |= kExplored;
+    const double d = std::sqrt(static_cast<double>(hit.dist2));
+    const double hi = left - b * bin, lo = std::max(right, hi - bin);
+    const int rays = std::max(1, static_cast<int>(std::ceil((hi - lo) * d / 0.5)));
+    for (int k = 0; k <= rays; ++k) {
+      const double a = camera_yaw + hi - (hi - lo) * k / rays;
+      const cv::Point end(ac + static_cast<int>(std::lround(d * std::cos(a))),
+                          ar - static_cast<int>(std::lround(d * std::sin(a))));
+      cv::LineIterator it(window, cv::Point(ac, ar), end, 8);
+      for (int i = 0; i < it.count; ++i, ++it) **it |= kExplored;
+    }
   }
 }
 

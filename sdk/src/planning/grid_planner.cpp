@@ -4,6 +4,8 @@
 #include <cmath>
 #include <queue>
 
+#include <opencv2/imgproc.hpp>
+
 #include "intentnav/map/cell_flags.h"
 
 namespace intentnav::planning {
@@ -24,8 +26,18 @@ Status GridPlanner::SetMap(const uint8_t* flags, const map::CellRect& window, do
   eval::GridMask clear;
   INTENTNAV_RETURN_IF_ERROR(eval::NavigableFromOccupancy(occupancy, options_.robot_radius, &clear));
   if (!options_.unknown_traversable) {
+    // Far floor is sampled sparser than the grid (one image row spans > 1 cell beyond ~4 m),
+    // leaving one-cell unexplored stripes across corridors: a 3x3 closing of the explored
+    // layer (as the frontier extractor does) bridges them; larger holes stay unknown.
+    cv::Mat explored(window.rows, window.cols, CV_8UC1);
+    for (std::size_t i = 0; i < clear.cells.size(); ++i)
+      explored.data[i] = (flags[i] & map::kExplored) ? 255 : 0;
+    if (options_.close_explored) {
+      cv::morphologyEx(explored, explored, cv::MORPH_CLOSE,
+                       cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    }
     for (std::size_t i = 0; i < clear.cells.size(); ++i) {
-      if (!(flags[i] & map::kExplored)) clear.cells[i] = 0;
+      if (!explored.data[i]) clear.cells[i] = 0;
     }
   }
   traversable_ = std::move(clear);

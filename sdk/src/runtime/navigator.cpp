@@ -1,29 +1,22 @@
 #include "intentnav/runtime/navigator.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <deque>
+#include <random>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
+
 #include "intentnav/config/yaml_config.h"
+#include "intentnav/core/log.h"
+#include "intentnav/planning/footprint_checker.h"
+#include "intentnav/planning/grid_planner.h"
+#include "intentnav/render/bev_renderer.h"
+#include "intentnav/target/lidar_target_locator.h"
 
 namespace intentnav::runtime {
-
-Navigator::Navigator(const NavigatorOptions& options)
-    : options_(options),
-      poses_(options.pose_history),
-      map_(options.map),
-      depth_(options.depth),
-      lidar_(options.lidar),
-      frontiers_(options.frontier) {
-  camera_mount_ = OpticalFrameOf(options.camera_mount.ToPose());
-  lidar_mount_ = options.lidar_mount.ToPose();
-}
-
-Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Navigator>* out) {
-  if (out == nullptr) return Status(StatusCode::kNullArgument, "output navigator is NULL");
-  INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(options));
-  out->reset(new Navigator(options));
-  return Status::Ok();
-}
 
 namespace {
 
@@ -31,6 +24,14 @@ namespace {
 constexpr double kMaxAbsPosition = 1e6;
 // A camera is mounted on the robot: farther than this from the body is a caller error.
 constexpr double kMaxCameraOffset = 50.0;
+// A blacklisted frontier suppresses frontiers within this distance for the episode.
+constexpr double kBlacklistRadius = 0.75;
+constexpr int32_t kMaxImageSide = 16384;
+
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 Status CheckPosition(const Pose3& pose, const char* what) {
   if (pose.translation().cwiseAbs().maxCoeff() > kMaxAbsPosition) {
@@ -40,18 +41,7 @@ Status CheckPosition(const Pose3& pose, const char* what) {
   return Status::Ok();
 }
 
-}  // namespace
-
-Status Navigator::PushPose(double stamp, const Pose3& body_pose) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (IsFinite(body_pose)) INTENTNAV_RETURN_IF_ERROR(CheckPosition(body_pose, "pose position"));
-  INTENTNAV_RETURN_IF_ERROR(poses_.Push(stamp, body_pose));
-  map_.UpdateAgent(body_pose);
-  return Status::Ok();
-}
-
-Status Navigator::CheckFrameStamp(double stamp, bool has_last, double last,
-                                  const char* sensor) const {
+Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sensor) {
   if (!std::isfinite(stamp)) {
     return Status(StatusCode::kNonFinite, std::string(sensor) + " stamp is not finite");
   }
@@ -63,13 +53,457 @@ Status Navigator::CheckFrameStamp(double stamp, bool has_last, double last,
   return Status::Ok();
 }
 
+// Smallest rectangle holding both, in cells.
+map::CellRect Union(const map::CellRect& a, const map::CellRect& b) {
+  const int32_t r0 = std::min(a.row0, b.row0), c0 = std::min(a.col0, b.col0);
+  const int32_t r1 = std::max(a.row0 + a.rows, b.row0 + b.rows);
+  const int32_t c1 = std::max(a.col0 + a.cols, b.col0 + b.cols);
+  return map::CellRect{r0, c0, r1 - r0, c1 - c0};
+}
+
+map::CellRect Intersect(const map::CellRect& a, const map::CellRect& b) {
+  const int32_t r0 = std::max(a.row0, b.row0), c0 = std::max(a.col0, b.col0);
+  const int32_t r1 = std::min(a.row0 + a.rows, b.row0 + b.rows);
+  const int32_t c1 = std::min(a.col0 + a.cols, b.col0 + b.cols);
+  return map::CellRect{r0, c0, std::max(0, r1 - r0), std::max(0, c1 - c0)};
+}
+
+map::CellRect Around(map::CellIndex c, int32_t margin) {
+  return map::CellRect{c.row - margin, c.col - margin, 2 * margin + 1, 2 * margin + 1};
+}
+
+}  // namespace
+
+struct Navigator::Impl {
+  explicit Impl(const NavigatorOptions& o)
+      : options(o),
+        poses(o.pose_history),
+        map(o.map),
+        depth(o.depth),
+        lidar(o.lidar),
+        frontiers(o.frontier),
+        memory(o.memory),
+        verifier(o.target),
+        scheduler(o.scheduler),
+        planner(o.planner),
+        footprint(o.footprint),
+        rng(o.selection.seed) {
+    camera_mount = OpticalFrameOf(o.camera_mount.ToPose());
+    lidar_mount = o.lidar_mount.ToPose();
+  }
+
+  // ---- configuration and sensors ----
+  NavigatorOptions options;
+  PoseHistory poses;
+  map::BevMap map;
+  map::DepthIntegrator depth;
+  map::LidarIntegrator lidar;
+  frontier::FrontierExtractor frontiers;
+  Pose3 camera_mount;  // body <- optical
+  Pose3 lidar_mount;   // body <- LiDAR
+  bool has_depth = false, has_lidar = false, has_rgb = false;
+  double last_depth_stamp = 0.0, last_lidar_stamp = 0.0, last_rgb_stamp = 0.0;
+  double last_detection_stamp = 0.0;
+  bool has_detections = false;
+
+  // Latest RGB (RGB order) and the depth frame kept for target localisation.
+  cv::Mat rgb;
+  map::PinholeIntrinsics rgb_k;
+  PanoramaReprojector panorama;
+  int32_t panorama_w = 0, panorama_h = 0;
+  std::vector<float> depth_m;
+  int32_t depth_w = 0, depth_h = 0;
+  map::PinholeIntrinsics depth_k;
+  Pose3 depth_camera = Pose3::Identity();
+
+  // ---- episode state ----
+  std::string goal;
+  bool map_dirty = true;
+  std::vector<frontier::Frontier> current_frontiers;
+  candidates::VisualMemory memory;
+  target::TargetVerifier verifier;
+  bool fresh_target = false;
+  DecisionScheduler scheduler;
+  bool sweeping = false;
+  double swept = 0.0, sweep_last_yaw = 0.0;
+  bool force_decision = false;
+  bool exhausted = false, stop_announced = false;
+  std::vector<Eigen::Vector2d> blacklist;
+  std::deque<Eigen::Vector2d> trajectory;
+  uint64_t epoch = 0;  // bumps on SetGoal/Reset so stale selections are discarded
+
+  // ---- planning ----
+  planning::GridPlanner planner;
+  planning::FootprintChecker footprint;
+
+  // ---- selection ----
+  std::shared_ptr<policy::Selector> baseline, plugin;
+  std::mt19937 rng;
+  struct Request {
+    uint64_t id = 0, epoch = 0;
+    double stamp = 0.0;
+    Trigger trigger = Trigger::kNone;
+    std::shared_ptr<policy::Selector> selector;
+    policy::SelectorInput input;
+  };
+  struct Result {
+    uint64_t id = 0, epoch = 0;
+    Status status;
+    std::vector<double> probabilities;
+  };
+  std::optional<Request> pending;
+  std::optional<Result> done;
+  bool in_flight = false;
+  bool stop_worker = false;
+  std::condition_variable work_cv, done_cv;
+  std::thread worker;
+  uint64_t next_decision = 1;
+  DecisionRecord last;  // the latest requested decision (probabilities once resolved)
+  bool has_last = false;
+  uint64_t followed = 0;  // decision whose waypoint is followed
+  WaypointCallback callback;
+
+  LatencyStats latency;
+
+  // ---- helpers (mutex held) ----
+  Eigen::Vector2d Agent() const { return map.agent_pose().translation().head<2>(); }
+  double AgentYaw() const { return YawOf(map.agent_pose()); }
+  const map::GridGeometry& geometry() const { return map.geometry(); }
+
+  map::CellRect FrontierWindow() const {
+    return options.frontier_window == MapWindow::kLocal ? map.LocalWindow() : map.GlobalWindow();
+  }
+
+  void RecordTrajectory(const Eigen::Vector2d& p) {
+    if (!trajectory.empty() &&
+        (trajectory.back() - p).norm() < options.selection.trajectory_spacing)
+      return;
+    trajectory.push_back(p);
+    while (trajectory.size() > options.selection.trajectory_points) trajectory.pop_front();
+  }
+
+  bool Blacklisted(const Eigen::Vector2d& p) const {
+    for (const Eigen::Vector2d& b : blacklist)
+      if ((b - p).norm() < kBlacklistRadius) return true;
+    return false;
+  }
+
+  // Frontiers of the configured window; birth frames of new memory keys from the latest RGB.
+  Status RefreshFrontiers() {
+    if (!map_dirty) return Status::Ok();
+    const auto t0 = Clock::now();
+    std::vector<frontier::Frontier> f;
+    INTENTNAV_RETURN_IF_ERROR(frontiers.Extract(map, FrontierWindow(), &f));
+    f.erase(std::remove_if(f.begin(), f.end(),
+                           [&](const frontier::Frontier& x) { return Blacklisted(x.position); }),
+            f.end());
+    if (has_rgb && !goal.empty()) {
+      for (const frontier::Frontier& x : f) {
+        INTENTNAV_RETURN_IF_ERROR(
+            memory.RememberFrontier(x.position.x(), x.position.y(), rgb, last_rgb_stamp));
+      }
+    }
+    current_frontiers = std::move(f);
+    map_dirty = false;
+    latency.Add(LatencyModule::kFrontiers, MsSince(t0));
+    return Status::Ok();
+  }
+
+  // The planner's map of `rect` (clipped to the global window).
+  Status LoadPlanner(const map::CellRect& rect, std::vector<uint8_t>* flags) {
+    flags->resize(rect.area());
+    map.ReadFlags(rect, flags->data(), static_cast<std::size_t>(rect.cols));
+    INTENTNAV_RETURN_IF_ERROR(planner.SetMap(flags->data(), rect, options.map.resolution));
+    return Status::Ok();
+  }
+
+  // A window around the agent and `points`, with a margin, inside the global window.
+  map::CellRect FieldWindow(const std::vector<Eigen::Vector2d>& points) const {
+    const int32_t margin =
+        static_cast<int32_t>(std::ceil(options.selection.field_margin / options.map.resolution));
+    map::CellRect r = Around(map.agent_cell(), margin);
+    for (const Eigen::Vector2d& p : points)
+      r = Union(r, Around(geometry().WorldToCell(p.x(), p.y()), margin));
+    return Intersect(r, map.GlobalWindow());
+  }
+
+  Status Render(const std::vector<candidates::Candidate>& cands, bool draw_ids,
+                cv::Mat* out) const {
+    const map::CellRect crop = map.LocalWindow();
+    std::vector<uint8_t> flags(crop.area());
+    map.ReadFlags(crop, flags.data(), static_cast<std::size_t>(crop.cols));
+    render::BevScene scene;
+    scene.flags = flags.data();
+    scene.size = crop.cols;
+    const map::CellIndex a = map.agent_cell();
+    scene.agent = {a.row - crop.row0 + 0.5, a.col - crop.col0 + 0.5};
+    scene.agent_yaw = AgentYaw();
+    scene.camera_hfov = options.camera_hfov;
+    scene.camera_yaw_offset = options.camera_mount.yaw;
+    scene.trajectory.reserve(trajectory.size());
+    const double r = options.map.resolution;
+    for (const Eigen::Vector2d& p : trajectory) {
+      scene.trajectory.push_back({-p.y() / r - crop.row0, p.x() / r - crop.col0});
+    }
+    for (const candidates::Candidate& c : cands) {
+      if (c.type == policy::CandidateType::kTarget) {
+        scene.target = c.pixel;
+      } else {
+        scene.frontiers.push_back(c.pixel);
+      }
+    }
+    scene.draw_ids = draw_ids;
+    render::BevRenderer renderer;
+    return renderer.Render(scene, out);
+  }
+
+  // Builds the candidate set, render and prompt of a decision and queues it for the worker.
+  Status RequestDecision(double now, Trigger trigger, bool* queued) {
+    *queued = false;
+    const auto t0 = Clock::now();
+    const std::optional<target::TargetHypothesis>& tgt = verifier.target();
+    std::vector<Eigen::Vector2d> points;
+    for (const frontier::Frontier& f : current_frontiers) points.push_back(f.position);
+    if (tgt) points.push_back(tgt->waypoint);
+    // Geodesic distances from the agent on the planner's traversable mask: unreachable
+    // frontiers are dropped and "nearest" is geodesic.
+    std::vector<uint8_t> flags;
+    INTENTNAV_RETURN_IF_ERROR(LoadPlanner(FieldWindow(points), &flags));
+    eval::GeodesicField field(eval::NoCornerCutting());
+    const bool has_field = planner.DistanceField(map.agent_cell(), &field).ok();
+    candidates::CandidateSetInput in;
+    in.frontiers = &current_frontiers;
+    if (tgt) in.target = tgt->waypoint;
+    in.crop = map.LocalWindow();
+    in.resolution = options.map.resolution;
+    in.agent = Agent();
+    in.agent_yaw = AgentYaw();
+    in.agent_field = has_field ? &field : nullptr;
+    std::vector<candidates::Candidate> cands;
+    INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, &cands));
+    if (cands.empty()) {
+      latency.Add(LatencyModule::kCycle, MsSince(t0));
+      return Status::Ok();
+    }
+    const std::shared_ptr<policy::Selector> selector = plugin ? plugin : baseline;
+    Request req;
+    req.id = next_decision++;
+    req.epoch = epoch;
+    req.stamp = now;
+    req.trigger = trigger;
+    req.selector = selector;
+    policy::SelectorInput& si = req.input;
+    si.goal = goal;
+    si.agent = in.agent;
+    si.agent_yaw = in.agent_yaw;
+    policy::PromptInput pin;
+    pin.goal = goal;
+    const map::CellIndex a = map.agent_cell();
+    pin.agent_row = a.row - in.crop.row0;
+    pin.agent_col = a.col - in.crop.col0;
+    pin.agent_yaw_deg = in.agent_yaw * 180.0 / M_PI;
+    for (const candidates::Candidate& c : cands) {
+      policy::SelectorCandidate sc;
+      sc.type = c.type;
+      sc.world = c.world;
+      sc.feature = c.feature;
+      sc.geodesic = c.geodesic;
+      si.candidates.push_back(sc);
+      policy::PromptCandidate pc;
+      pc.type = c.type;
+      pc.row = static_cast<int>(std::floor(c.pixel.row));
+      pc.col = static_cast<int>(std::floor(c.pixel.col));
+      pc.image = c.id;
+      pin.candidates.push_back(pc);
+    }
+    const auto tr = Clock::now();
+    INTENTNAV_RETURN_IF_ERROR(Render(cands, false, &si.bev));
+    latency.Add(LatencyModule::kRender, MsSince(tr));
+    policy::Prompt prompt;
+    INTENTNAV_RETURN_IF_ERROR(policy::BuildPrompt(pin, &prompt));
+    si.prompt = prompt.text;
+    if (selector->wants_images()) {
+      si.images.resize(cands.size());
+      for (std::size_t i = 0; i < cands.size(); ++i) {
+        // A candidate without a memory image gets an empty Mat.
+        (void)CandidateImageOf(cands[i], &si.images[i]);
+      }
+    }
+    DecisionRecord rec;
+    rec.id = req.id;
+    rec.stamp = now;
+    rec.trigger = trigger;
+    rec.candidates = std::move(cands);
+    rec.bev = si.bev;
+    rec.prompt = std::move(prompt);
+    last = std::move(rec);
+    has_last = true;
+    pending = std::move(req);
+    in_flight = true;
+    fresh_target = false;
+    force_decision = false;
+    *queued = true;
+    latency.Add(LatencyModule::kCycle, MsSince(t0));
+    work_cv.notify_one();
+    return Status::Ok();
+  }
+
+  Status CandidateImageOf(const candidates::Candidate& c, cv::Mat* out) {
+    if (c.type == policy::CandidateType::kTarget) return memory.TargetImage(out);
+    return memory.FrontierImage(c.world.x(), c.world.y(), out);
+  }
+
+  void WorkerLoop(std::mutex* mutex) {
+    std::unique_lock<std::mutex> lock(*mutex);
+    for (;;) {
+      work_cv.wait(lock, [&] { return stop_worker || pending.has_value(); });
+      if (stop_worker) return;
+      Request req = std::move(*pending);
+      pending.reset();
+      lock.unlock();
+      Result res;
+      res.id = req.id;
+      res.epoch = req.epoch;
+      const auto t0 = Clock::now();
+      try {
+        res.status = req.selector->Select(req.input, &res.probabilities);
+      } catch (const std::exception& e) {
+        res.status =
+            Status(StatusCode::kSelectorFailed, std::string("selector threw: ") + e.what());
+      } catch (...) {
+        res.status = Status(StatusCode::kSelectorFailed, "selector threw an unknown exception");
+      }
+      const double ms = MsSince(t0);
+      lock.lock();
+      latency.Add(LatencyModule::kSelection, ms);
+      done = std::move(res);
+      in_flight = false;
+      done_cv.notify_all();
+    }
+  }
+
+  // Applies a finished selection; returns the selector's failure, if any.
+  Status ApplyDone(double now, bool* applied, std::vector<WaypointEvent>* events) {
+    *applied = false;
+    if (!done) return Status::Ok();
+    Result res = std::move(*done);
+    done.reset();
+    if (res.epoch != epoch || !has_last || res.id != last.id) return Status::Ok();
+    if (!res.status.ok()) {
+      return Status(StatusCode::kSelectorFailed,
+                    std::string("selector failed: ") + res.status.message());
+    }
+    if (res.probabilities.size() != last.candidates.size()) {
+      return Status(StatusCode::kSelectorFailed,
+                    "selector returned " + std::to_string(res.probabilities.size()) +
+                        " probabilities for " + std::to_string(last.candidates.size()) +
+                        " candidates");
+    }
+    int chosen = -1;
+    const Status s = policy::Decide(res.probabilities, &rng, &chosen);
+    if (!s.ok()) {
+      return Status(StatusCode::kSelectorFailed,
+                    "selector returned an invalid distribution: " + s.message());
+    }
+    const candidates::Candidate& c = last.candidates[static_cast<std::size_t>(chosen)];
+    Waypoint w;
+    w.position = c.world;
+    w.is_target = c.type == policy::CandidateType::kTarget;
+    INTENTNAV_RETURN_IF_ERROR(scheduler.OnDecision(now, w));
+    last.probabilities = std::move(res.probabilities);
+    last.chosen = chosen;
+    followed = last.id;
+    exhausted = false;
+    *applied = true;
+    events->push_back({WaypointEventKind::kNewWaypoint, now, w, last.id});
+    return Status::Ok();
+  }
+
+  // Copies a depth frame as float metres for target localisation.
+  void KeepDepth(const DepthFrame& f, const Pose3& camera) {
+    const int32_t w = f.image.width, h = f.image.height;
+    depth_m.resize(static_cast<std::size_t>(w) * h);
+    const std::size_t elem = f.image.encoding == map::DepthEncoding::kFloat32Metres ? 4 : 2;
+    const std::size_t stride =
+        f.image.stride_bytes ? f.image.stride_bytes : static_cast<std::size_t>(w) * elem;
+    const auto* base = static_cast<const uint8_t*>(f.image.data);
+    for (int32_t v = 0; v < h; ++v) {
+      float* out = depth_m.data() + static_cast<std::size_t>(v) * w;
+      if (f.image.encoding == map::DepthEncoding::kFloat32Metres) {
+        const auto* row = reinterpret_cast<const float*>(base + v * stride);
+        for (int32_t u = 0; u < w; ++u) out[u] = std::isfinite(row[u]) && row[u] > 0 ? row[u] : 0.f;
+      } else {
+        const auto* row = reinterpret_cast<const uint16_t*>(base + v * stride);
+        for (int32_t u = 0; u < w; ++u) out[u] = row[u] * 0.001f;
+      }
+    }
+    depth_w = w;
+    depth_h = h;
+    depth_k = f.intrinsics;
+    depth_camera = camera;
+  }
+};
+
+Navigator::Navigator(const NavigatorOptions& options)
+    : impl_(std::make_unique<Impl>(options)), options_(options) {}
+
+Navigator::~Navigator() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    impl_->stop_worker = true;
+  }
+  impl_->work_cv.notify_all();
+  if (impl_->worker.joinable()) impl_->worker.join();
+}
+
+Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Navigator>* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "output navigator is NULL");
+  INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(options));
+  INTENTNAV_RETURN_IF_ERROR(planning::FootprintChecker::Validate(options.footprint));
+  std::unique_ptr<policy::Selector> baseline;
+  INTENTNAV_RETURN_IF_ERROR(
+      policy::MakeSelector(options.selection.selector, options.selection.seed, &baseline));
+  std::unique_ptr<Navigator> nav(new Navigator(options));
+  nav->impl_->baseline = std::move(baseline);
+  Impl* impl = nav->impl_.get();
+  std::mutex* mutex = &nav->mutex_;
+  try {
+    impl->worker = std::thread([impl, mutex] { impl->WorkerLoop(mutex); });
+  } catch (const std::system_error& e) {
+    return Status(StatusCode::kInternal,
+                  std::string("cannot start the selector thread: ") + e.what());
+  }
+  *out = std::move(nav);
+  return Status::Ok();
+}
+
+// ---------------------------------------------------------------------------------------
+// Ingest
+
+Status Navigator::PushPose(double stamp, const Pose3& body_pose) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (IsFinite(body_pose)) INTENTNAV_RETURN_IF_ERROR(CheckPosition(body_pose, "pose position"));
+  INTENTNAV_RETURN_IF_ERROR(s.poses.Push(stamp, body_pose));
+  const double yaw = YawOf(body_pose);
+  if (s.sweeping) {
+    s.swept += std::abs(WrapAngle(yaw - s.sweep_last_yaw));
+    s.sweep_last_yaw = yaw;
+  }
+  s.map.UpdateAgent(body_pose);
+  s.RecordTrajectory(body_pose.translation().head<2>());
+  s.map_dirty = true;
+  return Status::Ok();
+}
+
 Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
   INTENTNAV_RETURN_IF_ERROR(map::ValidateDepthImage(frame.image, frame.intrinsics));
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, has_depth_, last_depth_stamp_, "depth"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_depth, s.last_depth_stamp, "depth"));
   Pose3 body;
-  INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));
-  Pose3 camera = body * camera_mount_;
+  INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(frame.stamp, &body));
+  Pose3 camera = body * s.camera_mount;
   if (frame.has_camera_pose) {
     if (!IsFinite(frame.camera_pose)) {
       return Status(StatusCode::kNonFinite, "depth camera pose contains NaN or inf");
@@ -80,27 +514,342 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
                     "depth camera pose is more than 50 m from the body pose at the frame stamp");
     }
   }
+  const auto t0 = Clock::now();
   INTENTNAV_RETURN_IF_ERROR(
-      depth_.Integrate(frame.image, frame.intrinsics, camera, body, &map_, stats));
-  has_depth_ = true;
-  last_depth_stamp_ = frame.stamp;
+      s.depth.Integrate(frame.image, frame.intrinsics, camera, body, &s.map, stats));
+  s.latency.Add(LatencyModule::kMapUpdate, MsSince(t0));
+  s.KeepDepth(frame, camera);
+  s.has_depth = true;
+  s.last_depth_stamp = frame.stamp;
+  s.map_dirty = true;
   return Status::Ok();
 }
 
 Status Navigator::PushLidar(const LidarFrame& frame, map::LidarIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, has_lidar_, last_lidar_stamp_, "LiDAR"));
+  Impl& s = *impl_;
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_lidar, s.last_lidar_stamp, "LiDAR"));
   Pose3 body;
-  INTENTNAV_RETURN_IF_ERROR(poses_.Lookup(frame.stamp, &body));
-  INTENTNAV_RETURN_IF_ERROR(lidar_.Integrate(frame.scan, body * lidar_mount_, body, &map_, stats));
-  has_lidar_ = true;
-  last_lidar_stamp_ = frame.stamp;
+  INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(frame.stamp, &body));
+  const auto t0 = Clock::now();
+  INTENTNAV_RETURN_IF_ERROR(
+      s.lidar.Integrate(frame.scan, body * s.lidar_mount, body, &s.map, stats));
+  s.latency.Add(LatencyModule::kMapUpdate, MsSince(t0));
+  s.has_lidar = true;
+  s.last_lidar_stamp = frame.stamp;
+  s.map_dirty = true;
   return Status::Ok();
 }
 
-map::CellRect Navigator::WindowLocked(MapWindow window) const {
-  return window == MapWindow::kLocal ? map_.LocalWindow() : map_.GlobalWindow();
+Status Navigator::PushRgb(const RgbFrame& f) {
+  if (f.data == nullptr) return Status(StatusCode::kNullArgument, "RGB data is NULL");
+  if (f.width <= 0 || f.height <= 0 || f.width > kMaxImageSide || f.height > kMaxImageSide) {
+    return Status(StatusCode::kSizeMismatch, "RGB size " + std::to_string(f.width) + "x" +
+                                                 std::to_string(f.height) + " is outside 1..16384");
+  }
+  if (f.encoding != PixelEncoding::kRgb8 && f.encoding != PixelEncoding::kBgr8) {
+    return Status(StatusCode::kUnsupportedEncoding, "RGB encoding must be RGB8 or BGR8");
+  }
+  const std::size_t packed = static_cast<std::size_t>(f.width) * 3;
+  const std::size_t stride = f.stride_bytes ? f.stride_bytes : packed;
+  if (stride < packed) {
+    return Status(StatusCode::kSizeMismatch, "RGB stride " + std::to_string(stride) +
+                                                 " is below width * 3 = " + std::to_string(packed));
+  }
+  if (f.panorama && f.width != 2 * f.height) {
+    return Status(StatusCode::kSizeMismatch, "an equirectangular panorama must be 2:1");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(f.stamp, s.has_rgb, s.last_rgb_stamp, "RGB"));
+  // Wrap, then convert / reproject into a new buffer: the caller's memory is not kept.
+  const cv::Mat wrapped(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.data), stride);
+  cv::Mat view;
+  if (f.panorama) {
+    if (s.panorama_w != f.width || s.panorama_h != f.height) {
+      PanoramaReprojector p;
+      INTENTNAV_RETURN_IF_ERROR(p.Configure(f.width, f.height, s.options.panorama));
+      s.panorama = std::move(p);
+      s.panorama_w = f.width;
+      s.panorama_h = f.height;
+    }
+    INTENTNAV_RETURN_IF_ERROR(s.panorama.Reproject(wrapped, &view));
+  } else {
+    view = wrapped;
+  }
+  cv::Mat rgb;
+  if (f.encoding == PixelEncoding::kBgr8) {
+    cv::cvtColor(view, rgb, cv::COLOR_BGR2RGB);
+  } else {
+    rgb = view.clone();
+  }
+  s.rgb = std::move(rgb);
+  if (f.panorama) {
+    s.rgb_k = s.panorama.intrinsics();
+  } else if (f.intrinsics.fx > 0.0 && f.intrinsics.fy > 0.0) {
+    s.rgb_k = f.intrinsics;
+  } else {
+    s.rgb_k = map::IntrinsicsFromHfov(f.width, f.height, s.options.camera_hfov);
+  }
+  s.has_rgb = true;
+  s.last_rgb_stamp = f.stamp;
+  return Status::Ok();
 }
+
+Status Navigator::PushDetections(double stamp, const std::vector<target::Detection>& dets) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  INTENTNAV_RETURN_IF_ERROR(
+      CheckFrameStamp(stamp, s.has_detections, s.last_detection_stamp, "detection"));
+  if (s.goal.empty()) return Status(StatusCode::kNotReady, "no goal set");
+  for (const target::Detection& d : dets) {
+    if (!std::isfinite(d.confidence) || d.confidence < 0.0 || d.confidence > 1.0) {
+      return Status(StatusCode::kInvalidArgument, "detection confidence must be in [0, 1]");
+    }
+    if (d.x1 <= d.x0 || d.y1 <= d.y0 || d.x0 < 0 || d.y0 < 0) {
+      return Status(StatusCode::kInvalidArgument, "detection box is empty or negative");
+    }
+    if (!d.mask.empty() && d.mask.size() != static_cast<std::size_t>(d.x1 - d.x0) * (d.y1 - d.y0)) {
+      return Status(StatusCode::kSizeMismatch, "detection mask does not match its box");
+    }
+  }
+  Pose3 body;
+  INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(stamp, &body));
+  target::TargetEvent event = target::TargetEvent::kNone;
+  const bool depth_in_sync =
+      s.has_depth && std::abs(stamp - s.last_depth_stamp) <= s.options.selection.detection_sync;
+  // Reachability for the navigable shift: the planner's mask around the agent, loaded lazily
+  // (only a frame that accepts a target needs it).
+  std::vector<uint8_t> flags;
+  std::optional<eval::GeodesicField> field;
+  Status lazy;
+  const target::ReachableFn reachable = [&](double x, double y) {
+    if (!field) {
+      const map::CellRect rect = s.FieldWindow({Eigen::Vector2d(x, y)});
+      field.emplace(eval::NoCornerCutting());
+      lazy = s.LoadPlanner(rect, &flags);
+      if (lazy.ok()) lazy = s.planner.DistanceField(s.map.agent_cell(), &*field);
+    }
+    return lazy.ok() && std::isfinite(field->DistanceAt(x, y));
+  };
+  if (depth_in_sync) {
+    if (s.depth_w > 0 && std::any_of(dets.begin(), dets.end(), [&](const target::Detection& d) {
+          return d.x1 > s.depth_w || d.y1 > s.depth_h;
+        })) {
+      return Status(StatusCode::kSizeMismatch, "detection box exceeds the depth image");
+    }
+    target::TargetFrame tf;
+    tf.stamp = stamp;
+    tf.depth = s.depth_m.data();
+    tf.width = s.depth_w;
+    tf.height = s.depth_h;
+    tf.intrinsics = s.depth_k;
+    tf.camera_pose = s.depth_camera;
+    tf.agent_pose = body;
+    INTENTNAV_RETURN_IF_ERROR(s.verifier.Update(tf, dets, reachable, &event));
+  } else if (s.has_lidar) {
+    // LiDAR-only robots (appendix D): the best matching box's bearing, ray cast in the map.
+    if (!s.has_rgb) return Status(StatusCode::kNotReady, "no RGB frame for the detections");
+    target::RayCastFrame rf;
+    rf.stamp = stamp;
+    rf.width = s.rgb.cols;
+    rf.intrinsics = s.rgb_k;
+    rf.camera_pose = body * s.camera_mount;
+    rf.agent_pose = body;
+    const target::RayCastFn locate = [&](double u, Eigen::Vector2d* hit) {
+      bool found = false;
+      const Status st =
+          target::LocateByRayCast(s.map, rf.intrinsics, rf.camera_pose, u, {}, hit, &found);
+      return st.ok() && found;
+    };
+    INTENTNAV_RETURN_IF_ERROR(s.verifier.UpdateByRayCast(rf, dets, locate, reachable, &event));
+  } else {
+    return Status(StatusCode::kNotReady,
+                  "no depth frame within " + std::to_string(s.options.selection.detection_sync) +
+                      " s of the detections and no LiDAR map to ray cast in");
+  }
+  if (!lazy.ok()) Log(LogLevel::kWarn, "target reachability: " + lazy.message());
+  if (event == target::TargetEvent::kAccepted) {
+    s.fresh_target = true;
+    if (s.has_rgb) INTENTNAV_RETURN_IF_ERROR(s.memory.RememberTarget(s.rgb, stamp));
+  } else if (event == target::TargetEvent::kRemoved) {
+    s.memory.ClearTarget();
+    const std::optional<Waypoint>& w = s.scheduler.waypoint();
+    if (w && w->is_target) s.force_decision = true;
+  }
+  s.has_detections = true;
+  s.last_detection_stamp = stamp;
+  return Status::Ok();
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode
+
+Status Navigator::SetGoal(const std::string& category) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  const std::vector<std::string>& known = s.options.target.categories;
+  if (std::find(known.begin(), known.end(), category) == known.end()) {
+    return Status(StatusCode::kUnknownCategory,
+                  "goal '" + category + "' is not a configured ObjectNav category");
+  }
+  INTENTNAV_RETURN_IF_ERROR(s.verifier.SetGoal(category));
+  s.goal = category;
+  s.memory.Clear();
+  s.scheduler.Reset();
+  s.fresh_target = false;
+  s.force_decision = false;
+  s.exhausted = false;
+  s.stop_announced = false;
+  s.blacklist.clear();
+  s.has_last = false;
+  s.followed = 0;
+  s.done.reset();
+  s.pending.reset();
+  ++s.epoch;
+  s.sweeping = s.options.selection.sweep_angle > 0.0;
+  s.swept = 0.0;
+  if (s.map.has_agent()) s.sweep_last_yaw = s.AgentYaw();
+  s.map_dirty = true;
+  return Status::Ok();
+}
+
+Status Navigator::Reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  s.poses = PoseHistory(s.options.pose_history);
+  s.map = map::BevMap(s.options.map);
+  s.verifier = target::TargetVerifier(s.options.target);
+  s.memory.Clear();
+  s.scheduler.Reset();
+  s.goal.clear();
+  s.has_depth = s.has_lidar = s.has_rgb = s.has_detections = false;
+  s.rgb.release();
+  s.depth_w = s.depth_h = 0;
+  s.current_frontiers.clear();
+  s.trajectory.clear();
+  s.blacklist.clear();
+  s.sweeping = false;
+  s.fresh_target = s.force_decision = s.exhausted = s.stop_announced = false;
+  s.has_last = false;
+  s.followed = 0;
+  s.done.reset();
+  s.pending.reset();
+  s.rng.seed(s.options.selection.seed);
+  ++s.epoch;
+  s.map_dirty = true;
+  return Status::Ok();
+}
+
+Status Navigator::SetSelector(std::unique_ptr<policy::Selector> selector) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  impl_->plugin = std::shared_ptr<policy::Selector>(std::move(selector));
+  return Status::Ok();
+}
+
+void Navigator::SetWaypointCallback(WaypointCallback callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  impl_->callback = std::move(callback);
+}
+
+Status Navigator::Update(double now, UpdateResult* result) {
+  if (result == nullptr) return Status(StatusCode::kNullArgument, "update result is NULL");
+  if (!std::isfinite(now)) return Status(StatusCode::kNonFinite, "update time is not finite");
+  std::vector<WaypointEvent> events;
+  WaypointCallback callback;
+  Status status;
+  UpdateResult r;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Impl& s = *impl_;
+    if (s.goal.empty()) {
+      *result = r;
+      return Status::Ok();
+    }
+    if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+    const Eigen::Vector2d agent = s.Agent();
+    bool applied = false;
+    status = s.ApplyDone(now, &applied, &events);
+    r.new_decision = applied;
+    if (status.ok()) status = s.RefreshFrontiers();
+    if (s.sweeping &&
+        s.swept >= s.options.selection.sweep_angle - s.options.selection.sweep_tolerance) {
+      s.sweeping = false;
+    }
+    if (status.ok() && !s.sweeping && !s.in_flight && !s.scheduler.ShouldStop(agent)) {
+      Trigger trigger = Trigger::kNone;
+      status = s.scheduler.Check(now, agent, s.fresh_target, &trigger);
+      if (status.ok() && s.force_decision) trigger = Trigger::kRequested;
+      if (status.ok() && trigger != Trigger::kNone) {
+        bool queued = false;
+        status = s.RequestDecision(now, trigger, &queued);
+        if (status.ok()) {
+          r.trigger = trigger;
+          if (!queued && !s.scheduler.waypoint()) {
+            if (!s.exhausted) events.push_back({WaypointEventKind::kExhausted, now, {}, 0});
+            s.exhausted = true;
+          } else if (!queued && trigger == Trigger::kRequested) {
+            s.force_decision = false;
+            if (!s.exhausted) events.push_back({WaypointEventKind::kExhausted, now, {}, 0});
+            s.exhausted = true;
+          }
+        }
+      }
+    }
+    if (!status.ok() && status.code() != StatusCode::kSelectorFailed) return status;
+    const std::optional<Waypoint>& w = s.scheduler.waypoint();
+    r.has_waypoint = w.has_value() && !s.exhausted;
+    if (w) r.waypoint = *w;
+    r.decision = s.followed;
+    r.candidates = s.has_last ? static_cast<int32_t>(s.last.candidates.size()) : 0;
+    if (s.sweeping) {
+      r.state = NavState::kSweeping;
+    } else if (s.scheduler.ShouldStop(agent)) {
+      r.state = NavState::kStop;
+      if (!s.stop_announced) events.push_back({WaypointEventKind::kStop, now, *w, s.followed});
+      s.stop_announced = true;
+    } else if (s.exhausted) {
+      r.state = NavState::kExhausted;
+    } else if (w) {
+      r.state = NavState::kNavigating;
+    } else {
+      r.state = NavState::kDeciding;
+    }
+    callback = s.callback;
+  }
+  // Outside the lock: the callback may call back into the navigator.
+  if (callback) {
+    for (const WaypointEvent& e : events) callback(e);
+  }
+  *result = r;
+  return status;
+}
+
+Status Navigator::WaitForDecision(double timeout) {
+  if (!std::isfinite(timeout) || timeout < 0.0)
+    return Status(StatusCode::kInvalidArgument, "timeout must be finite and >= 0");
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool idle = impl_->done_cv.wait_for(lock, std::chrono::duration<double>(timeout),
+                                            [&] { return !impl_->in_flight; });
+  if (!idle) return Status(StatusCode::kTimeout, "the selector is still running");
+  return Status::Ok();
+}
+
+Status Navigator::RequestDecision(bool blacklist_current) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (s.goal.empty()) return Status(StatusCode::kNotReady, "no goal set");
+  const std::optional<Waypoint>& w = s.scheduler.waypoint();
+  if (blacklist_current && w && !w->is_target) {
+    s.blacklist.push_back(w->position);
+    s.map_dirty = true;
+  }
+  s.force_decision = true;
+  return Status::Ok();
+}
+
+// ---------------------------------------------------------------------------------------
+// Queries
 
 Status Navigator::Window(MapWindow window, map::CellRect* rect) const {
   if (rect == nullptr) return Status(StatusCode::kNullArgument, "window output is NULL");
@@ -108,8 +857,8 @@ Status Navigator::Window(MapWindow window, map::CellRect* rect) const {
     return Status(StatusCode::kInvalidArgument, "unknown map window");
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!map_.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
-  *rect = WindowLocked(window);
+  if (!impl_->map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  *rect = window == MapWindow::kLocal ? impl_->map.LocalWindow() : impl_->map.GlobalWindow();
   return Status::Ok();
 }
 
@@ -123,27 +872,138 @@ Status Navigator::ReadLayer(MapWindow window, map::Layer layer, uint8_t* dst,
     return Status(StatusCode::kInvalidArgument, "unknown map layer");
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!map_.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
-  const map::CellRect rect = WindowLocked(window);
+  const map::BevMap& m = impl_->map;
+  if (!m.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  const map::CellRect rect = window == MapWindow::kLocal ? m.LocalWindow() : m.GlobalWindow();
   if (stride < static_cast<std::size_t>(rect.cols)) {
     return Status(StatusCode::kBufferTooSmall, "layer stride " + std::to_string(stride) +
                                                    " is below the window width " +
                                                    std::to_string(rect.cols));
   }
-  map_.ReadLayer(rect, layer, dst, stride);
+  m.ReadLayer(rect, layer, dst, stride);
   return Status::Ok();
 }
 
 Status Navigator::ExtractFrontiers(std::vector<frontier::Frontier>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "frontier output is NULL");
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!map_.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
-  return frontiers_.Extract(map_, WindowLocked(options_.frontier_window), out);
+  Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  s.map_dirty = true;  // an explicit query always re-extracts
+  INTENTNAV_RETURN_IF_ERROR(s.RefreshFrontiers());
+  *out = s.current_frontiers;
+  return Status::Ok();
+}
+
+Status Navigator::LastDecision(DecisionRecord* out) const {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "decision output is NULL");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!impl_->has_last) return Status(StatusCode::kNotReady, "no decision yet");
+  *out = impl_->last;
+  return Status::Ok();
+}
+
+Status Navigator::CandidateImage(int32_t index, cv::Mat* rgb) const {
+  if (rgb == nullptr) return Status(StatusCode::kNullArgument, "image output is NULL");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (!s.has_last) return Status(StatusCode::kNotReady, "no decision yet");
+  if (index < 0 || index >= static_cast<int32_t>(s.last.candidates.size())) {
+    return Status(StatusCode::kIndexOutOfRange, "candidate " + std::to_string(index) + " of " +
+                                                    std::to_string(s.last.candidates.size()));
+  }
+  return s.CandidateImageOf(s.last.candidates[static_cast<std::size_t>(index)], rgb);
+}
+
+Status Navigator::RenderBev(bool draw_ids, cv::Mat* rgb) const {
+  if (rgb == nullptr) return Status(StatusCode::kNullArgument, "image output is NULL");
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  static const std::vector<candidates::Candidate> kNone;
+  return s.Render(s.has_last ? s.last.candidates : kNone, draw_ids, rgb);
+}
+
+std::optional<target::TargetHypothesis> Navigator::target() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return impl_->verifier.target();
+}
+
+Status Navigator::PlanPath(const Eigen::Vector2d& goal, std::vector<Eigen::Vector2d>* path) const {
+  if (path == nullptr) return Status(StatusCode::kNullArgument, "path output is NULL");
+  if (!goal.allFinite()) return Status(StatusCode::kNonFinite, "path goal is not finite");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  std::vector<uint8_t> flags;
+  const map::CellRect rect = s.FieldWindow({goal});
+  const map::CellIndex goal_cell = s.geometry().WorldToCell(goal.x(), goal.y());
+  if (!rect.Contains(goal_cell)) {
+    return Status(StatusCode::kNotReady, "path goal is outside the global map window");
+  }
+  INTENTNAV_RETURN_IF_ERROR(s.LoadPlanner(rect, &flags));
+  std::vector<map::CellIndex> cells;
+  double length = 0.0;
+  INTENTNAV_RETURN_IF_ERROR(s.planner.PlanPath(s.map.agent_cell(), goal_cell, &cells, &length));
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(cells.size() + 1);
+  out.push_back(s.Agent());
+  for (std::size_t i = 1; i < cells.size(); ++i) out.push_back(s.geometry().CellCentre(cells[i]));
+  // The footprint along the path (FCL): cut before the first colliding pose, never the start.
+  INTENTNAV_RETURN_IF_ERROR(
+      s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false));
+  int first = -1;
+  INTENTNAV_RETURN_IF_ERROR(s.footprint.FirstCollision(out, &first));
+  if (first == 0) {
+    // The robot already touches an obstacle (a grazing wall): check the rest of the path.
+    std::vector<Eigen::Vector2d> rest(out.begin() + 1, out.end());
+    int next = -1;
+    if (!rest.empty()) INTENTNAV_RETURN_IF_ERROR(s.footprint.FirstCollision(rest, &next));
+    first = next < 0 ? -1 : next + 1;
+  }
+  if (first > 0) out.resize(static_cast<std::size_t>(first));
+  *path = std::move(out);
+  return Status::Ok();
+}
+
+Status Navigator::FootprintCollides(const Eigen::Vector2d& position, double yaw,
+                                    bool* collides) const {
+  if (collides == nullptr) return Status(StatusCode::kNullArgument, "collision output is NULL");
+  if (!position.allFinite() || !std::isfinite(yaw))
+    return Status(StatusCode::kNonFinite, "footprint pose is not finite");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  const map::CellIndex c = s.geometry().WorldToCell(position.x(), position.y());
+  const map::CellRect rect = Around(c, 64);
+  std::vector<uint8_t> flags(rect.area());
+  s.map.ReadFlags(rect, flags.data(), static_cast<std::size_t>(rect.cols));
+  INTENTNAV_RETURN_IF_ERROR(
+      s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false));
+  return s.footprint.Collides(position, yaw, collides);
+}
+
+LatencyReport Navigator::Latency() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return impl_->latency.Report();
+}
+
+void Navigator::ResetLatency() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  impl_->latency.Reset();
 }
 
 std::size_t Navigator::map_memory_bytes() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return map_.grid().memory_bytes();
+  return impl_->map.grid().memory_bytes();
+}
+
+std::size_t Navigator::memory_bytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Impl& s = *impl_;
+  return s.map.grid().memory_bytes() + s.memory.bytes() +
+         s.trajectory.size() * sizeof(Eigen::Vector2d) + s.poses.size() * sizeof(StampedPose) +
+         s.depth_m.capacity() * sizeof(float) + s.rgb.total() * s.rgb.elemSize();
 }
 
 }  // namespace intentnav::runtime

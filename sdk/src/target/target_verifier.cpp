@@ -145,28 +145,63 @@ Status TargetVerifier::Localise(const TargetFrame& f, const Detection& det,
   const Eigen::Vector3d agent = f.agent_pose.translation();
   const Eigen::Vector3d p = WaypointOf(*largest, agent);
   if (p.z() < agent.z() - options_.max_below_agent) return Status::Ok();  // below the agent
-  // Navigable point: retreat toward the agent, then radial rings, within the shift limit.
-  const auto it = options_.category_max_shift.find(goal_);
-  const double max_shift =
-      it != options_.category_max_shift.end() ? it->second : options_.max_shift;
-  const Eigen::Vector2d p2 = p.head<2>(), a2 = agent.head<2>();
-  const double to_agent = (a2 - p2).norm();
-  std::optional<Eigen::Vector2d> found;
-  for (double s = 0.0; s <= std::min(max_shift, to_agent) + 1e-9 && !found; s += options_.step) {
-    const Eigen::Vector2d q = to_agent > 1e-9 ? p2 + (a2 - p2) * (s / to_agent) : p2;
-    if (reachable(q.x(), q.y())) found = q;
-  }
-  for (double ring = options_.step; ring <= max_shift + 1e-9 && !found; ring += options_.step) {
-    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * ring / options_.step)));
-    for (int k = 0; k < n && !found; ++k) {
-      const double ang = 2.0 * M_PI * k / n;
-      const Eigen::Vector2d q = p2 + ring * Eigen::Vector2d(std::cos(ang), std::sin(ang));
-      if (reachable(q.x(), q.y())) found = q;
-    }
-  }
+  const std::optional<Eigen::Vector2d> found =
+      NavigablePoint(p.head<2>(), agent.head<2>(), reachable);
   if (!found) return Status::Ok();
   *out = TargetHypothesis{p, *found, f.stamp, 0};
   return Status::Ok();
+}
+
+std::optional<Eigen::Vector2d> TargetVerifier::NavigablePoint(const Eigen::Vector2d& p2,
+                                                              const Eigen::Vector2d& a2,
+                                                              const ReachableFn& reachable) const {
+  // Retreat toward the agent, then radial rings, within the category's shift limit.
+  const auto it = options_.category_max_shift.find(goal_);
+  const double max_shift =
+      it != options_.category_max_shift.end() ? it->second : options_.max_shift;
+  const double to_agent = (a2 - p2).norm();
+  for (double s = 0.0; s <= std::min(max_shift, to_agent) + 1e-9; s += options_.step) {
+    const Eigen::Vector2d q = to_agent > 1e-9 ? p2 + (a2 - p2) * (s / to_agent) : p2;
+    if (reachable(q.x(), q.y())) return q;
+  }
+  for (double ring = options_.step; ring <= max_shift + 1e-9; ring += options_.step) {
+    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * ring / options_.step)));
+    for (int k = 0; k < n; ++k) {
+      const double ang = 2.0 * M_PI * k / n;
+      const Eigen::Vector2d q = p2 + ring * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+      if (reachable(q.x(), q.y())) return q;
+    }
+  }
+  return std::nullopt;
+}
+
+Status TargetVerifier::CheckDetections(const std::vector<Detection>& detections) const {
+  for (const Detection& d : detections) {
+    if (!std::isfinite(d.confidence) || d.x1 < d.x0 || d.y1 < d.y0) {
+      return Status(StatusCode::kInvalidArgument, "detection with a bad box or confidence");
+    }
+    if (!d.mask.empty() && d.mask.size() != static_cast<std::size_t>(d.x1 - d.x0) * (d.y1 - d.y0)) {
+      return Status(StatusCode::kSizeMismatch, "detection mask does not match its box");
+    }
+  }
+  return Status::Ok();
+}
+
+const Detection* TargetVerifier::Best(const std::vector<Detection>& detections) const {
+  const Detection* best = nullptr;
+  for (const Detection& d : detections) {
+    if (d.confidence < options_.detection_threshold || !Matches(d.label)) continue;
+    if (!best || d.confidence > best->confidence) best = &d;
+  }
+  return best;
+}
+
+bool TargetVerifier::Confirmed(int positive) {
+  buffer_.push_back(positive);
+  while (static_cast<int>(buffer_.size()) > options_.buffer_frames) buffer_.pop_front();
+  int sum = 0;
+  for (int b : buffer_) sum += b;
+  return sum >= options_.min_positives && positive && !target_;
 }
 
 Status TargetVerifier::Update(const TargetFrame& f, const std::vector<Detection>& detections,
@@ -182,20 +217,9 @@ Status TargetVerifier::Update(const TargetFrame& f, const std::vector<Detection>
   }
   if (!(f.intrinsics.fx > 0) || !(f.intrinsics.fy > 0))
     return Status(StatusCode::kInvalidArgument, "bad intrinsics");
-  for (const Detection& d : detections) {
-    if (!std::isfinite(d.confidence) || d.x1 < d.x0 || d.y1 < d.y0) {
-      return Status(StatusCode::kInvalidArgument, "detection with a bad box or confidence");
-    }
-    if (!d.mask.empty() && d.mask.size() != static_cast<std::size_t>(d.x1 - d.x0) * (d.y1 - d.y0)) {
-      return Status(StatusCode::kSizeMismatch, "detection mask does not match its box");
-    }
-  }
+  INTENTNAV_RETURN_IF_ERROR(CheckDetections(detections));
   // Best matching proposal of this frame.
-  const Detection* best = nullptr;
-  for (const Detection& d : detections) {
-    if (d.confidence < options_.detection_threshold || !Matches(d.label)) continue;
-    if (!best || d.confidence > best->confidence) best = &d;
-  }
+  const Detection* best = Best(detections);
   const int positive = best && best->confidence >= options_.acceptance_threshold ? 1 : 0;
   // Persistence of an accepted target: misses count only when it should have been seen.
   if (target_) {
@@ -205,17 +229,59 @@ Status TargetVerifier::Update(const TargetFrame& f, const std::vector<Detection>
       if (event) *event = TargetEvent::kRemoved;
     }
   }
-  buffer_.push_back(positive);
-  while (static_cast<int>(buffer_.size()) > options_.buffer_frames) buffer_.pop_front();
-  int sum = 0;
-  for (int b : buffer_) sum += b;
-  if (sum < options_.min_positives || !positive || target_) return Status::Ok();
+  if (!Confirmed(positive)) return Status::Ok();
   std::optional<TargetHypothesis> h;
   INTENTNAV_RETURN_IF_ERROR(Localise(f, *best, reachable, &h));
   if (h) {
     target_ = h;
     if (event) *event = TargetEvent::kAccepted;
   }
+  return Status::Ok();
+}
+
+Status TargetVerifier::UpdateByRayCast(const RayCastFrame& f,
+                                       const std::vector<Detection>& detections,
+                                       const RayCastFn& locate, const ReachableFn& reachable,
+                                       TargetEvent* event) {
+  if (event) *event = TargetEvent::kNone;
+  if (goal_.empty()) return Status(StatusCode::kNotReady, "no goal set");
+  if (!locate || !reachable)
+    return Status(StatusCode::kNullArgument, "ray cast or reachable query is NULL");
+  if (f.width <= 0) return Status(StatusCode::kSizeMismatch, "frame width must be positive");
+  if (!std::isfinite(f.stamp) || !IsFinite(f.camera_pose) || !IsFinite(f.agent_pose))
+    return Status(StatusCode::kNonFinite, "frame stamp or poses are not finite");
+  if (!(f.intrinsics.fx > 0) || !(f.intrinsics.fy > 0))
+    return Status(StatusCode::kInvalidArgument, "bad intrinsics");
+  INTENTNAV_RETURN_IF_ERROR(CheckDetections(detections));
+  const Detection* best = Best(detections);
+  const int positive = best && best->confidence >= options_.acceptance_threshold ? 1 : 0;
+  if (target_) {
+    // Expected visible: projects into the image and the ray along its column is not blocked
+    // well before it.
+    const Eigen::Vector3d pc = f.camera_pose.inverse() * target_->object;
+    bool visible = false;
+    if (pc.z() > 0.0) {
+      const double u = f.intrinsics.fx * pc.x() / pc.z() + f.intrinsics.cx;
+      Eigen::Vector2d hit;
+      const Eigen::Vector2d cam = f.camera_pose.translation().head<2>();
+      const double range = (target_->object.head<2>() - cam).norm();
+      visible = u >= 0.0 && u < f.width &&
+                (!locate(u, &hit) || (hit - cam).norm() >= range - options_.occlusion_margin);
+    }
+    if (visible) target_->missed = positive ? 0 : target_->missed + 1;
+    if (target_->missed >= options_.n_miss) {
+      target_.reset();
+      if (event) *event = TargetEvent::kRemoved;
+    }
+  }
+  if (!Confirmed(positive)) return Status::Ok();
+  Eigen::Vector2d hit;
+  if (!locate(0.5 * (best->x0 + best->x1), &hit)) return Status::Ok();
+  const Eigen::Vector3d agent = f.agent_pose.translation();
+  const std::optional<Eigen::Vector2d> found = NavigablePoint(hit, agent.head<2>(), reachable);
+  if (!found) return Status::Ok();
+  target_ = TargetHypothesis{Eigen::Vector3d(hit.x(), hit.y(), agent.z()), *found, f.stamp, 0};
+  if (event) *event = TargetEvent::kAccepted;
   return Status::Ok();
 }
 

@@ -27,6 +27,9 @@ enum class StatusCode : int {
   kInternal = 16,
   kIndexOutOfRange = 17,
   kNotReady = 18,
+  kUnknownCategory = 19,  // a goal or label the configuration does not know
+  kTimeout = 20,
+  kSelectorFailed = 21,  // a selector returned an error or an invalid distribution
 };
 
 // Stable, upper-case name of a code ("INVALID_ARGUMENT").

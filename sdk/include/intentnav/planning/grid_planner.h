@@ -15,6 +15,7 @@ namespace intentnav::planning {
 struct PlannerOptions {
   double robot_radius = 0.18;        // m; obstacles are inflated by it
   bool unknown_traversable = false;  // plan through unexplored space
+  bool close_explored = true;        // 3x3 closing of the explored layer (sparse far floor)
   double snap_radius = 0.5;          // m; start / goal moved to the nearest traversable cell
 };
 

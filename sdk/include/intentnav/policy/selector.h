@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "intentnav/candidates/geometry_feature.h"
 #include "intentnav/core/status.h"
@@ -34,12 +35,20 @@ struct SelectorInput {
   Eigen::Vector2d agent = Eigen::Vector2d::Zero();  // m
   double agent_yaw = 0.0;                           // rad
   std::vector<SelectorCandidate> candidates;        // at most 32
+  // What a VLM sees (filled by the Navigator): the BEV render (RGB 448 x 448), the appendix G
+  // prompt, and one memory image per candidate when the selector wants_images().
+  cv::Mat bev;
+  std::string prompt;
+  std::vector<cv::Mat> images;
 };
 
 class Selector {
  public:
   virtual ~Selector() = default;
   virtual const char* name() const = 0;
+  // Whether SelectorInput::images should be decoded for this selector (costly: one JPEG
+  // decode per candidate per decision).
+  virtual bool wants_images() const { return false; }
   // probabilities: one per candidate, non-negative, summing to 1.
   virtual Status Select(const SelectorInput& input, std::vector<double>* probabilities) = 0;
 };

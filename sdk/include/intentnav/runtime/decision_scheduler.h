@@ -18,7 +18,8 @@ struct SchedulerOptions {
   double stop_distance = 0.25;  // m: target waypoint reached -> STOP
 };
 
-enum class Trigger { kNone = 0, kFirst, kReachedWaypoint, kPeriodic, kNewTarget };
+// kRequested: forced by the caller (RequestDecision), e.g. the waypoint proved unreachable.
+enum class Trigger { kNone = 0, kFirst, kReachedWaypoint, kPeriodic, kNewTarget, kRequested };
 
 struct Waypoint {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();

@@ -1,14 +1,31 @@
-// Navigator: the SDK's runtime object. Validates and timestamps sensor input, looks poses
-// up in the pose history, and feeds the map integrators; answers map and frontier queries.
-// Every public method is thread-safe (one internal mutex) and leaves the state unchanged
-// when it returns an error.
+// Navigator: the SDK's runtime object (DESIGN.md data flow). Validates and timestamps sensor
+// input, looks poses up in the pose history and feeds the map integrators; keeps frontier
+// birth frames in the visual memory; verifies target detections; and on each decision
+// trigger builds the candidate set, renders the BEV, serialises the prompt and hands the
+// selection to a worker thread, so Update() never waits for a selector.
+//
+// Threading: every public method is thread-safe (one state mutex; the selector runs outside
+// it on the worker thread). The waypoint callback runs on the thread calling Update(). Every
+// method leaves the state unchanged when it returns an error.
 #pragma once
 
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
+#include "intentnav/candidates/candidate_set.h"
 #include "intentnav/core/status.h"
+#include "intentnav/policy/prompt.h"
+#include "intentnav/policy/selector.h"
+#include "intentnav/runtime/latency_stats.h"
 #include "intentnav/runtime/navigator_options.h"
 
 namespace intentnav::runtime {
@@ -28,40 +45,144 @@ struct LidarFrame {
   map::LidarScanView scan;
 };
 
+enum class PixelEncoding : int { kRgb8 = 0, kBgr8 = 1 };
+
+struct RgbFrame {
+  double stamp = 0.0;  // s
+  const uint8_t* data = nullptr;
+  int32_t width = 0, height = 0;
+  std::size_t stride_bytes = 0;  // 0: tightly packed
+  PixelEncoding encoding = PixelEncoding::kRgb8;
+  // An equirectangular panorama, reprojected into options().panorama's pinhole view.
+  bool panorama = false;
+  // Pinhole intrinsics of a non-panoramic frame, used to ray cast detection bearings on
+  // LiDAR-only robots; all zero: centred pinhole with options().camera_hfov.
+  map::PinholeIntrinsics intrinsics;
+};
+
+enum class NavState : int {
+  kIdle = 0,        // no goal
+  kSweeping = 1,    // the 12-step panoramic start: turn in place (left)
+  kDeciding = 2,    // waiting for the first decision of the episode
+  kNavigating = 3,  // following `waypoint`
+  kStop = 4,        // the verified target is reached
+  kExhausted = 5,   // no reachable candidate is left
+};
+
+struct UpdateResult {
+  NavState state = NavState::kIdle;
+  bool has_waypoint = false;
+  Waypoint waypoint;                 // the followed waypoint (world, m)
+  uint64_t decision = 0;             // id of the decision that chose it (0: none yet)
+  bool new_decision = false;         // a decision was applied during this call
+  Trigger trigger = Trigger::kNone;  // of the decision requested during this call, if any
+  int32_t candidates = 0;            // in the latest decision
+};
+
+// One decision, as the selector saw it and as it was resolved.
+struct DecisionRecord {
+  uint64_t id = 0;
+  double stamp = 0.0;
+  Trigger trigger = Trigger::kNone;
+  std::vector<candidates::Candidate> candidates;
+  std::vector<double> probabilities;
+  int32_t chosen = -1;
+  cv::Mat bev;  // RGB 448 x 448 render the selector saw
+  policy::Prompt prompt;
+};
+
+enum class WaypointEventKind : int {
+  kNewWaypoint = 0,
+  kTargetAccepted = 1,
+  kTargetLost = 2,
+  kStop = 3,
+  kExhausted = 4
+};
+
+struct WaypointEvent {
+  WaypointEventKind kind = WaypointEventKind::kNewWaypoint;
+  double stamp = 0.0;
+  Waypoint waypoint;
+  uint64_t decision = 0;
+};
+using WaypointCallback = std::function<void(const WaypointEvent&)>;
+
 class Navigator {
  public:
   static Status Create(const NavigatorOptions& options, std::unique_ptr<Navigator>* out);
+  ~Navigator();
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
 
+  // --- ingest -------------------------------------------------------------------------
   Status PushPose(double stamp, const Pose3& body_pose);
   Status PushDepth(const DepthFrame& frame, map::DepthIntegrationStats* stats = nullptr);
   Status PushLidar(const LidarFrame& frame, map::LidarIntegrationStats* stats = nullptr);
+  // The latest RGB frame becomes the birth frame of frontiers first seen after it.
+  Status PushRgb(const RgbFrame& frame);
+  // Detections of the RGB frame at `stamp`; localised with the depth frame nearest in time
+  // (within selection.detection_sync) or, for LiDAR-only robots, by ray casting the box
+  // bearing in the obstacle map.
+  Status PushDetections(double stamp, const std::vector<target::Detection>& detections);
 
+  // --- episode ------------------------------------------------------------------------
+  // Starts a search: clears the target, decisions and visual memory (not the map) and, when
+  // selection.sweep_angle > 0, begins with the panoramic sweep.
+  Status SetGoal(const std::string& category);
+  // Forgets the map, poses, memory and goal (a new episode in a new place).
+  Status Reset();
+  // Replaces the selector (the C plug-in or a learned model). NULL: back to the configured
+  // baseline. A decision in flight is still resolved by the previous selector.
+  Status SetSelector(std::unique_ptr<policy::Selector> selector);
+  void SetWaypointCallback(WaypointCallback callback);
+
+  // Applies a finished selection, checks the decision triggers and, when one fires, hands a
+  // new candidate set to the worker. Never waits for the selector.
+  Status Update(double now, UpdateResult* result);
+  // Blocks until no selection is in flight or `timeout` seconds passed (kTimeout). For
+  // deterministic offline runs: Update(); WaitForDecision(); Update().
+  Status WaitForDecision(double timeout);
+  // Forces a decision at the next Update(). blacklist_current: the followed frontier is
+  // unreachable in practice (the follower gave up); it is not offered again this episode.
+  Status RequestDecision(bool blacklist_current);
+
+  // --- queries ------------------------------------------------------------------------
   Status Window(MapWindow window, map::CellRect* rect) const;
   // One layer of a window as 0 / 255, row-major with `stride` bytes per row.
   Status ReadLayer(MapWindow window, map::Layer layer, uint8_t* dst, std::size_t stride) const;
-  // Frontiers of the configured window; also kept for FrontierCells-style queries.
+  // Frontiers of the configured window (also refreshes the visual memory's birth frames).
   Status ExtractFrontiers(std::vector<frontier::Frontier>* out);
+  // The latest decision (kNotReady before the first).
+  Status LastDecision(DecisionRecord* out) const;
+  // Decoded memory image of candidate `index` of the latest decision (RGB).
+  Status CandidateImage(int32_t index, cv::Mat* rgb) const;
+  // Renders the current local crop with the latest decision's candidates (RGB 448 x 448).
+  Status RenderBev(bool draw_ids, cv::Mat* rgb) const;
+  // The accepted target, if any.
+  std::optional<target::TargetHypothesis> target() const;
+  // A path (world points, agent first) to `goal` on the current map, obstacles inflated by
+  // planner.robot_radius; its poses are checked against the FCL footprint and a colliding
+  // path is cut before the first collision. kNotReady when unreachable.
+  Status PlanPath(const Eigen::Vector2d& goal, std::vector<Eigen::Vector2d>* path) const;
+  // Footprint collision of a pose on the current map (FCL).
+  Status FootprintCollides(const Eigen::Vector2d& position, double yaw, bool* collides) const;
+
+  // Latency of every module since construction or ResetLatency() (Reset() keeps it, so one
+  // navigator reused across episodes reports the whole run).
+  LatencyReport Latency() const;
+  void ResetLatency();
 
   const NavigatorOptions& options() const { return options_; }
   std::size_t map_memory_bytes() const;
+  std::size_t memory_bytes() const;  // map tiles + visual memory + trajectory + pose history
   double resolution() const { return options_.map.resolution; }
 
  private:
   explicit Navigator(const NavigatorOptions& options);
-  map::CellRect WindowLocked(MapWindow window) const;
-  Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sensor) const;
-
-  mutable std::mutex mutex_;
+  struct Impl;
+  mutable std::mutex mutex_;  // guards *impl_; the worker waits on it too
+  std::unique_ptr<Impl> impl_;
   NavigatorOptions options_;
-  PoseHistory poses_;
-  map::BevMap map_;
-  map::DepthIntegrator depth_;
-  map::LidarIntegrator lidar_;
-  frontier::FrontierExtractor frontiers_;
-  Pose3 camera_mount_;  // body <- optical
-  Pose3 lidar_mount_;   // body <- LiDAR
-  bool has_depth_ = false, has_lidar_ = false;
-  double last_depth_stamp_ = 0.0, last_lidar_stamp_ = 0.0;
 };
 
 }  // namespace intentnav::runtime

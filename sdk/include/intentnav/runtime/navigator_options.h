@@ -2,12 +2,20 @@
 // paper's; config/ fills them from YAML and validates them.
 #pragma once
 
+#include <string>
+
+#include "intentnav/candidates/visual_memory.h"
 #include "intentnav/core/pose.h"
 #include "intentnav/frontier/frontier_extractor.h"
 #include "intentnav/map/bev_map.h"
 #include "intentnav/map/depth_integrator.h"
 #include "intentnav/map/lidar_integrator.h"
+#include "intentnav/planning/footprint_checker.h"
+#include "intentnav/planning/grid_planner.h"
+#include "intentnav/runtime/decision_scheduler.h"
+#include "intentnav/runtime/panorama_reprojection.h"
 #include "intentnav/runtime/pose_history.h"
+#include "intentnav/target/target_verifier.h"
 
 namespace intentnav::runtime {
 
@@ -21,6 +29,18 @@ struct SensorMount {
 
 enum class MapWindow : int { kLocal = 0, kGlobal = 1 };
 
+struct SelectionOptions {
+  std::string selector = "nearest";  // random | nearest | heading (a plug-in replaces it)
+  uint32_t seed = 0;                 // drives Decide() and the random baseline
+  double sweep_angle = 2.0 * M_PI;   // rad of the 12-step panoramic start (0 disables it)
+  double sweep_tolerance = 0.26;     // rad: a sweep within this of sweep_angle is complete
+  // Detections are localised with the depth frame closest in time, if within this window.
+  double detection_sync = 0.1;            // s
+  std::size_t trajectory_points = 20000;  // BEV trajectory polyline cap (oldest dropped)
+  double trajectory_spacing = 0.1;        // m between stored trajectory points
+  double field_margin = 2.0;  // m around agent and frontiers of the decision's distance field
+};
+
 struct NavigatorOptions {
   map::BevMapOptions map;
   map::DepthIntegratorOptions depth;
@@ -30,6 +50,14 @@ struct NavigatorOptions {
   SensorMount camera_mount{0.0, 0.0, 0.88, 0.0, 0.0, 0.0};  // Habitat ObjectNav camera height
   SensorMount lidar_mount{};
   MapWindow frontier_window = MapWindow::kGlobal;  // paper appendix D: global avoids crop flicker
+  double camera_hfov = 79.0 * M_PI / 180.0;        // rad, drawn as the BEV's FOV cone
+  PanoramaViewOptions panorama;                    // equirectangular RGB -> pinhole view
+  candidates::VisualMemoryOptions memory;
+  target::TargetOptions target;
+  SchedulerOptions scheduler;
+  planning::PlannerOptions planner;
+  planning::FootprintOptions footprint;
+  SelectionOptions selection;
 };
 
 }  // namespace intentnav::runtime

@@ -29,6 +29,15 @@ struct Detection {
 };
 
 struct TargetOptions {
+  // Goals a navigator accepts (HM3D's 6 and MP3D's 21 ObjectNav categories); anything else
+  // is kUnknownCategory.
+  std::vector<std::string> categories = {
+      "chair",   "table",      "picture",       "cabinet",
+      "cushion", "sofa",       "bed",           "chest_of_drawers",
+      "plant",   "sink",       "toilet",        "stool",
+      "towel",   "tv_monitor", "shower",        "bathtub",
+      "counter", "fireplace",  "gym_equipment", "seating",
+      "clothes"};
   double detection_threshold = 0.3;   // proposals below are ignored
   double acceptance_threshold = 0.4;  // a positive frame needs one matching proposal above
   // Detector labels accepted for a goal category (the goal's own name always is).
@@ -66,6 +75,17 @@ struct TargetFrame {
 // True when (x, y) is navigable and on the agent's navigation island.
 using ReachableFn = std::function<bool(double x, double y)>;
 
+// LiDAR-only localisation (appendix D): the camera geometry of the RGB frame the boxes are in;
+// `locate` ray casts the bearing of image column u in the obstacle map and returns the hit.
+struct RayCastFrame {
+  double stamp = 0.0;
+  int32_t width = 0;  // px of the RGB frame
+  map::PinholeIntrinsics intrinsics;
+  Pose3 camera_pose = Pose3::Identity();  // world <- optical
+  Pose3 agent_pose = Pose3::Identity();   // world <- body
+};
+using RayCastFn = std::function<bool(double u, Eigen::Vector2d* hit)>;
+
 enum class TargetEvent { kNone, kAccepted, kRemoved };
 
 class TargetVerifier {
@@ -75,6 +95,14 @@ class TargetVerifier {
   Status SetGoal(const std::string& category);
   Status Update(const TargetFrame& frame, const std::vector<Detection>& detections,
                 const ReachableFn& reachable, TargetEvent* event = nullptr);
+
+  // The same buffer, thresholds and persistence for robots without metric depth: the target
+  // is the ray-cast hit of the best box's centre column (no height, so no below-agent test);
+  // it should be visible when it projects inside the image and the ray along its bearing is
+  // not blocked more than occlusion_margin before it.
+  Status UpdateByRayCast(const RayCastFrame& frame, const std::vector<Detection>& detections,
+                         const RayCastFn& locate, const ReachableFn& reachable,
+                         TargetEvent* event = nullptr);
 
   const std::optional<TargetHypothesis>& target() const { return target_; }
   void Reset();
@@ -86,6 +114,13 @@ class TargetVerifier {
  private:
   bool Matches(const std::string& label) const;
   bool ExpectedVisible(const TargetFrame& frame, const Eigen::Vector3d& p) const;
+  Status CheckDetections(const std::vector<Detection>& detections) const;
+  const Detection* Best(const std::vector<Detection>& detections) const;
+  // Buffer push; true when this positive frame completes 2 of 3 and no target is held.
+  bool Confirmed(int positive);
+  std::optional<Eigen::Vector2d> NavigablePoint(const Eigen::Vector2d& p,
+                                                const Eigen::Vector2d& agent,
+                                                const ReachableFn& reachable) const;
   Status Localise(const TargetFrame& frame, const Detection& d, const ReachableFn& reachable,
                   std::optional<TargetHypothesis>* out) const;
 

@@ -1,0 +1,492 @@
+// The Navigator's decision loop on an analytic scene: a 6 x 6 m room whose east wall has a
+// 1.2 m doorway onto a corridor, and a chair in the north-west corner.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "intentnav/runtime/navigator.h"
+#include "intentnav/runtime/waypoint_follower.h"
+#include "support/test_scenes.h"
+
+namespace intentnav::runtime {
+namespace {
+
+using testing::BodyPose;
+using testing::CameraPose;
+using testing::DefaultIntrinsics;
+
+const Eigen::Vector3d kChairMin(-2.6, 1.9, 0.0), kChairMax(-2.0, 2.5, 0.9);
+
+sim::BoxScene Scene() {
+  sim::BoxScene s;
+  // Room [-3, 3] x [-3, 3]; east wall with a doorway at y in [-0.6, 0.6].
+  s.AddBox({-3.1, -3.1, 0}, {3.1, -3.0, 2.6}, "wall");
+  s.AddBox({-3.1, 3.0, 0}, {3.1, 3.1, 2.6}, "wall");
+  s.AddBox({-3.1, -3.0, 0}, {-3.0, 3.0, 2.6}, "wall");
+  s.AddBox({3.0, -3.0, 0}, {3.1, -0.6, 2.6}, "wall");
+  s.AddBox({3.0, 0.6, 0}, {3.1, 3.0, 2.6}, "wall");
+  // Corridor east to x = 12.
+  s.AddBox({3.1, -0.7, 0}, {12.0, -0.6, 2.6}, "wall");
+  s.AddBox({3.1, 0.6, 0}, {12.0, 0.7, 2.6}, "wall");
+  s.AddBox({12.0, -0.7, 0}, {12.1, 0.7, 2.6}, "wall");
+  s.AddBox(kChairMin, kChairMax, "chair");
+  return s;
+}
+
+class Rig {
+ public:
+  explicit Rig(NavigatorOptions o = {}) : scene_(Scene()) {
+    EXPECT_TRUE(Navigator::Create(o, &nav_).ok());
+  }
+  Navigator& nav() { return *nav_; }
+  double now() const { return t_; }
+
+  // One observation at (x, y, yaw): pose, depth, RGB (a flat colour) and, when asked, the
+  // chair's detection computed from the rendered depth (pixels within its box's range).
+  void Observe(double x, double y, double yaw, bool detect_chair = false,
+               const cv::Vec3b& colour = {90, 120, 150}) {
+    t_ += 0.25;
+    const Pose3 body = BodyPose(x, y, yaw);
+    ASSERT_TRUE(nav_->PushPose(t_, body).ok());
+    const Pose3 cam = CameraPose(body);
+    scene_.RenderDepth(cam, DefaultIntrinsics(), 640, 480, 10.0, &depth_);
+    DepthFrame f;
+    f.stamp = t_;
+    f.image = {depth_.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
+    f.intrinsics = DefaultIntrinsics();
+    f.has_camera_pose = true;
+    f.camera_pose = cam;
+    ASSERT_TRUE(nav_->PushDepth(f).ok());
+    rgb_.create(480, 640, CV_8UC3);
+    rgb_.setTo(colour);
+    RgbFrame r;
+    r.stamp = t_;
+    r.data = rgb_.data;
+    r.width = 640;
+    r.height = 480;
+    ASSERT_TRUE(nav_->PushRgb(r).ok());
+    std::vector<target::Detection> dets;
+    if (detect_chair) {
+      target::Detection d;
+      if (ChairDetection(cam, &d)) dets.push_back(d);
+    }
+    const Status s = nav_->PushDetections(t_, dets);
+    if (s.code() != StatusCode::kNotReady) ASSERT_TRUE(s.ok()) << s.message();
+  }
+
+  // Update, wait for the selector, update again (deterministic offline use).
+  UpdateResult Step() {
+    UpdateResult r;
+    EXPECT_TRUE(nav_->Update(t_, &r).ok());
+    EXPECT_TRUE(nav_->WaitForDecision(5.0).ok());
+    Status s = nav_->Update(t_, &r);
+    EXPECT_TRUE(s.ok()) << s.message();
+    return r;
+  }
+
+  // SetGoal and the 12-step sweep at (x, y); returns the state after each turn.
+  std::vector<NavState> Sweep(double x, double y, const std::string& goal = "chair") {
+    EXPECT_TRUE(nav_->SetGoal(goal).ok());
+    std::vector<NavState> states;
+    for (int k = 0; k <= 12; ++k) {
+      Observe(x, y, k * M_PI / 6.0);
+      states.push_back(Step().state);
+    }
+    return states;
+  }
+
+ private:
+  bool ChairDetection(const Pose3& cam, target::Detection* d) const {
+    const map::PinholeIntrinsics k = DefaultIntrinsics();
+    int u0 = 640, v0 = 480, u1 = -1, v1 = -1;
+    const Pose3 inv = cam.inverse();
+    double zmin = 1e9, zmax = 0;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d p((i & 1) ? kChairMax.x() : kChairMin.x(),
+                              (i & 2) ? kChairMax.y() : kChairMin.y(),
+                              (i & 4) ? kChairMax.z() : kChairMin.z());
+      const Eigen::Vector3d c = inv * p;
+      if (c.z() <= 0.1) return false;
+      zmin = std::min(zmin, c.z());
+      zmax = std::max(zmax, c.z());
+      const int u = static_cast<int>(k.fx * c.x() / c.z() + k.cx);
+      const int v = static_cast<int>(k.fy * c.y() / c.z() + k.cy);
+      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u + 1),
+      v1 = std::max(v1, v + 1);
+    }
+    u0 = std::max(u0, 0), v0 = std::max(v0, 0), u1 = std::min(u1, 640), v1 = std::min(v1, 480);
+    if (u1 - u0 < 5 || v1 - v0 < 5) return false;
+    d->label = "chair";
+    d->confidence = 0.9;
+    d->x0 = u0, d->y0 = v0, d->x1 = u1, d->y1 = v1;
+    d->mask.assign(static_cast<std::size_t>(u1 - u0) * (v1 - v0), 0);
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u) {
+        const float z = depth_[static_cast<std::size_t>(v) * 640 + u];
+        d->mask[static_cast<std::size_t>(v - v0) * (u1 - u0) + (u - u0)] =
+            z > 0 && z >= zmin - 0.05 && z <= zmax + 0.05;
+      }
+    return true;
+  }
+
+  sim::BoxScene scene_;
+  std::unique_ptr<Navigator> nav_;
+  double t_ = 0.0;
+  std::vector<float> depth_;
+  cv::Mat rgb_;
+};
+
+// A selector that always picks the candidate at `index` (from the end when negative).
+class FixedSelector : public policy::Selector {
+ public:
+  explicit FixedSelector(int index) : index_(index) {}
+  const char* name() const override { return "fixed"; }
+  bool wants_images() const override { return true; }
+  Status Select(const policy::SelectorInput& in, std::vector<double>* p) override {
+    seen = in;
+    const int n = static_cast<int>(in.candidates.size());
+    p->assign(static_cast<std::size_t>(n), 0.0);
+    (*p)[static_cast<std::size_t>(index_ < 0 ? n + index_ : std::min(index_, n - 1))] = 1.0;
+    return Status::Ok();
+  }
+  policy::SelectorInput seen;
+
+ private:
+  int index_;
+};
+
+class GarbageSelector : public policy::Selector {
+ public:
+  explicit GarbageSelector(bool throws) : throws_(throws) {}
+  const char* name() const override { return "garbage"; }
+  Status Select(const policy::SelectorInput& in, std::vector<double>* p) override {
+    if (throws_) throw std::runtime_error("model crashed");
+    p->assign(in.candidates.size(), std::nan(""));
+    return Status::Ok();
+  }
+
+ private:
+  bool throws_;
+};
+
+TEST(NavigatorLoop, SweepsTwelveStepsThenDecidesOnAFrontier) {
+  Rig rig;
+  const std::vector<NavState> states = rig.Sweep(0.0, 0.0);
+  // 12 turns of 30 deg complete the sweep: states 0..11 sweep, the 13th observation decides.
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(states[k], NavState::kSweeping) << k;
+  EXPECT_EQ(states[12], NavState::kNavigating);
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.trigger, Trigger::kFirst);
+  ASSERT_FALSE(d.candidates.empty());
+  ASSERT_GE(d.chosen, 0);
+  // Frontiers are in the corridor (beyond the doorway, the only way out), the nearest chosen.
+  double best = 1e9;
+  for (const candidates::Candidate& c : d.candidates) {
+    EXPECT_EQ(c.type, policy::CandidateType::kFrontier);
+    EXPECT_GT(c.world.x(), 3.0) << c.world.transpose();
+    EXPECT_LT(std::abs(c.world.y()), 0.6) << c.world.transpose();
+    ASSERT_TRUE(std::isfinite(c.geodesic));
+    best = std::min(best, c.geodesic);
+  }
+  EXPECT_DOUBLE_EQ(d.candidates[static_cast<std::size_t>(d.chosen)].geodesic, best);
+  EXPECT_EQ(d.bev.rows, 448);
+  EXPECT_NE(d.prompt.text.find("<id_0>"), std::string::npos);
+  EXPECT_NE(d.prompt.text.find("chair"), std::string::npos);
+  EXPECT_EQ(d.prompt.images.size(), d.candidates.size() + 1);
+}
+
+TEST(NavigatorLoop, WaypointComesFromTheChosenCandidateAndTheCallbackSeesIt) {
+  Rig rig;
+  std::vector<WaypointEvent> events;
+  rig.nav().SetWaypointCallback([&](const WaypointEvent& e) { events.push_back(e); });
+  rig.Sweep(0.0, 0.0);
+  UpdateResult r;
+  ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  ASSERT_TRUE(r.has_waypoint);
+  EXPECT_EQ(r.decision, d.id);
+  EXPECT_EQ(r.waypoint.position, d.candidates[static_cast<std::size_t>(d.chosen)].world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, WaypointEventKind::kNewWaypoint);
+  EXPECT_EQ(events[0].waypoint.position, r.waypoint.position);
+}
+
+TEST(NavigatorLoop, PluginSelectorIsHonouredAndSeesImagesAndPrompt) {
+  Rig rig;
+  auto sel = std::make_unique<FixedSelector>(-1);
+  FixedSelector* raw = sel.get();
+  ASSERT_TRUE(rig.nav().SetSelector(std::move(sel)).ok());
+  rig.Sweep(0.0, 0.0);
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.chosen, static_cast<int>(d.candidates.size()) - 1);
+  EXPECT_EQ(raw->seen.images.size(), d.candidates.size());
+  for (const cv::Mat& m : raw->seen.images) {
+    ASSERT_FALSE(m.empty());  // every frontier has a birth frame
+    EXPECT_EQ(m.cols, 224);
+  }
+  EXPECT_EQ(raw->seen.prompt, d.prompt.text);
+  cv::Mat img;
+  ASSERT_TRUE(rig.nav().CandidateImage(0, &img).ok());
+  const cv::Vec3b px = img.at<cv::Vec3b>(img.rows / 2, img.cols / 2);
+  EXPECT_NEAR(px[0], 90, 6);  // the flat colour survives JPEG
+  EXPECT_NEAR(px[2], 150, 6);
+  EXPECT_EQ(rig.nav().CandidateImage(99, &img).code(), StatusCode::kIndexOutOfRange);
+}
+
+TEST(NavigatorLoop, BadSelectorOutputIsAnErrorAndNoWaypoint) {
+  for (bool throws : {false, true}) {
+    Rig rig;
+    ASSERT_TRUE(rig.nav().SetSelector(std::make_unique<GarbageSelector>(throws)).ok());
+    ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
+    Status last;
+    UpdateResult r;
+    for (int k = 0; k <= 12; ++k) {
+      rig.Observe(0, 0, k * M_PI / 6.0);
+      ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+      ASSERT_TRUE(rig.nav().WaitForDecision(5.0).ok());
+      last = rig.nav().Update(rig.now(), &r);
+    }
+    EXPECT_EQ(last.code(), StatusCode::kSelectorFailed) << last.message();
+    EXPECT_FALSE(r.has_waypoint);
+    EXPECT_EQ(r.state, NavState::kDeciding);
+  }
+}
+
+TEST(NavigatorLoop, SchedulerTriggersPeriodicAndReachedButNeverStopsOnAFrontier) {
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  const uint64_t first = d.id;
+  // Standing still: the next decision comes after 5 s (20 observations of 0.25 s).
+  int steps = 0;
+  while (steps < 40) {
+    rig.Observe(0, 0, 0);
+    rig.Step();
+    ++steps;
+    ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+    if (d.id != first) break;
+  }
+  EXPECT_EQ(d.trigger, Trigger::kPeriodic);
+  EXPECT_EQ(steps, 20);
+  // Teleport onto the waypoint: a reached frontier triggers a new decision, not STOP.
+  UpdateResult r;
+  ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+  const Eigen::Vector2d w = r.waypoint.position;
+  rig.Observe(w.x() - 0.2, w.y(), 0);
+  r = rig.Step();
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.trigger, Trigger::kReachedWaypoint);
+  EXPECT_NE(r.state, NavState::kStop);
+}
+
+TEST(NavigatorLoop, VerifiedTargetBecomesTheLastCandidateAndStopsOnArrival) {
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  // Look at the chair (north-west) with detections: 2 of 3 frames accept it.
+  const double yaw = std::atan2(2.2, -2.3);
+  rig.Observe(0, 0, yaw, true);
+  EXPECT_FALSE(rig.nav().target().has_value());  // one positive frame is not enough
+  rig.Observe(0, 0, yaw, true);
+  ASSERT_TRUE(rig.nav().target().has_value());
+  const UpdateResult r = rig.Step();
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.trigger, Trigger::kNewTarget);
+  ASSERT_FALSE(d.candidates.empty());
+  EXPECT_EQ(d.candidates.back().type, policy::CandidateType::kTarget);
+  EXPECT_EQ(d.chosen, static_cast<int>(d.candidates.size()) - 1);  // nearest commits
+  ASSERT_TRUE(r.has_waypoint);
+  EXPECT_TRUE(r.waypoint.is_target);
+  // The navigable point is within the default 1.0 m shift of the chair and inside the room.
+  const Eigen::Vector2d chair = 0.5 * (kChairMin + kChairMax).head<2>();
+  EXPECT_LT((r.waypoint.position - chair).norm(), 0.45 + 1.0);
+  EXPECT_GT(r.waypoint.position.x(), -3.0 + 0.18);
+  EXPECT_LT(r.waypoint.position.y(), 3.0 - 0.18);
+  // The target's memory image is its first frame.
+  cv::Mat img;
+  EXPECT_TRUE(rig.nav().CandidateImage(static_cast<int>(d.candidates.size()) - 1, &img).ok());
+  // Arrive: STOP.
+  const Eigen::Vector2d w = r.waypoint.position;
+  rig.Observe(w.x(), w.y(), yaw, true);
+  EXPECT_EQ(rig.Step().state, NavState::kStop);
+}
+
+TEST(NavigatorLoop, FollowerDrivesThroughTheDoorwayOnPlannedPaths) {
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  WaypointFollower follower(&rig.nav());
+  // Discrete Habitat actions on the true scene (no collisions checked: paths must be free).
+  Eigen::Vector2d p(0, 0);
+  double yaw = 0;
+  double max_x = 0;
+  for (int i = 0; i < 120; ++i) {
+    const UpdateResult r = rig.Step();
+    planning::DiscreteAction a;
+    ASSERT_TRUE(follower.NextAction(r, p, yaw, &a).ok());
+    if (a == planning::DiscreteAction::kMoveForward)
+      p += 0.25 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    if (a == planning::DiscreteAction::kTurnLeft) yaw += M_PI / 6;
+    if (a == planning::DiscreteAction::kTurnRight) yaw -= M_PI / 6;
+    // Never inside a wall: the room, the doorway or the corridor.
+    const bool in_room = std::abs(p.x()) < 3.0 - 0.1 && std::abs(p.y()) < 3.0 - 0.1;
+    const bool in_corridor = p.x() > 2.5 && p.x() < 12.0 && std::abs(p.y()) < 0.6;
+    ASSERT_TRUE(in_room || in_corridor) << p.transpose() << " at step " << i;
+    max_x = std::max(max_x, p.x());
+    rig.Observe(p.x(), p.y(), yaw);
+  }
+  EXPECT_GT(max_x, 6.0);  // explored down the corridor
+  EXPECT_GT(follower.replans(), 1);
+}
+
+TEST(NavigatorLoop, PlannedPathStaysOnExploredFreeSpace) {
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  std::vector<Eigen::Vector2d> path;
+  ASSERT_TRUE(rig.nav().PlanPath({4.0, 0.0}, &path).ok());
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_NEAR((path.back() - Eigen::Vector2d(4.0, 0.0)).norm(), 0.0, 0.1);
+  for (const Eigen::Vector2d& q : path) {
+    bool hit = true;
+    ASSERT_TRUE(rig.nav().FootprintCollides(q, 0.0, &hit).ok());
+    EXPECT_FALSE(hit) << q.transpose();
+  }
+  // Behind the west wall is never reachable.
+  EXPECT_EQ(rig.nav().PlanPath({-5.0, 0.0}, &path).code(), StatusCode::kNotReady);
+  EXPECT_EQ(rig.nav().PlanPath({std::nan(""), 0.0}, &path).code(), StatusCode::kNonFinite);
+}
+
+TEST(NavigatorLoop, BlacklistedWaypointIsNotOfferedAgain) {
+  // The corridor's end is the only frontier: once the follower gives up on it, nothing is
+  // left to explore and the navigator says so instead of offering it again.
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  UpdateResult r;
+  ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  ASSERT_EQ(d.candidates.size(), 1u);
+  ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+  rig.Observe(0, 0, 0);
+  r = rig.Step();
+  EXPECT_EQ(r.state, NavState::kExhausted);
+  EXPECT_FALSE(r.has_waypoint);
+  std::vector<frontier::Frontier> f;
+  ASSERT_TRUE(rig.nav().ExtractFrontiers(&f).ok());
+  EXPECT_TRUE(f.empty());
+  // A request without blacklisting re-offers the same frontier.
+  Rig again;
+  again.Sweep(0.0, 0.0);
+  ASSERT_TRUE(again.nav().RequestDecision(false).ok());
+  again.Observe(0, 0, 0);
+  r = again.Step();
+  ASSERT_TRUE(again.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.trigger, Trigger::kRequested);
+  EXPECT_EQ(r.state, NavState::kNavigating);
+}
+
+TEST(NavigatorLoop, ClosedRoomIsExhausted) {
+  NavigatorOptions o;
+  std::unique_ptr<Navigator> nav;
+  ASSERT_TRUE(Navigator::Create(o, &nav).ok());
+  sim::BoxScene s;
+  testing::AddRoom(&s, -1.5, -1.5, 1.5, 1.5);
+  ASSERT_TRUE(nav->SetGoal("bed").ok());
+  std::vector<float> depth;
+  UpdateResult r;
+  std::vector<WaypointEvent> events;
+  nav->SetWaypointCallback([&](const WaypointEvent& e) { events.push_back(e); });
+  for (int k = 0; k <= 12; ++k) {
+    const double t = 0.25 * (k + 1);
+    const Pose3 body = BodyPose(0, 0, k * M_PI / 6);
+    ASSERT_TRUE(nav->PushPose(t, body).ok());
+    s.RenderDepth(CameraPose(body), DefaultIntrinsics(), 640, 480, 10.0, &depth);
+    DepthFrame f;
+    f.stamp = t;
+    f.image = {depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
+    f.intrinsics = DefaultIntrinsics();
+    ASSERT_TRUE(nav->PushDepth(f).ok());
+    ASSERT_TRUE(nav->Update(t, &r).ok());
+    ASSERT_TRUE(nav->WaitForDecision(5.0).ok());
+    ASSERT_TRUE(nav->Update(t, &r).ok());
+  }
+  EXPECT_EQ(r.state, NavState::kExhausted);
+  EXPECT_FALSE(r.has_waypoint);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, WaypointEventKind::kExhausted);
+}
+
+TEST(NavigatorLoop, BadInputIsRejectedWithoutSideEffects) {
+  Rig rig;
+  UpdateResult r;
+  EXPECT_EQ(rig.nav().Update(0.0, nullptr).code(), StatusCode::kNullArgument);
+  EXPECT_EQ(rig.nav().Update(std::nan(""), &r).code(), StatusCode::kNonFinite);
+  ASSERT_TRUE(rig.nav().Update(0.0, &r).ok());
+  EXPECT_EQ(r.state, NavState::kIdle);
+  EXPECT_EQ(rig.nav().SetGoal("unicorn").code(), StatusCode::kUnknownCategory);
+  EXPECT_EQ(rig.nav().SetGoal("").code(), StatusCode::kUnknownCategory);
+  ASSERT_TRUE(rig.nav().Update(0.0, &r).ok());
+  EXPECT_EQ(r.state, NavState::kIdle);  // the failed SetGoal changed nothing
+  ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
+  EXPECT_EQ(rig.nav().Update(0.0, &r).code(), StatusCode::kNotReady);  // no pose yet
+  EXPECT_EQ(rig.nav().WaitForDecision(-1).code(), StatusCode::kInvalidArgument);
+  DecisionRecord d;
+  EXPECT_EQ(rig.nav().LastDecision(&d).code(), StatusCode::kNotReady);
+  cv::Mat img;
+  EXPECT_EQ(rig.nav().CandidateImage(0, &img).code(), StatusCode::kNotReady);
+
+  rig.Observe(0, 0, 0);
+  std::vector<uint8_t> px(640 * 480 * 3, 7);
+  RgbFrame f;
+  f.stamp = rig.now();
+  f.width = 640;
+  f.height = 480;
+  EXPECT_EQ(rig.nav().PushRgb(f).code(), StatusCode::kNullArgument);
+  f.data = px.data();
+  f.stride_bytes = 100;
+  EXPECT_EQ(rig.nav().PushRgb(f).code(), StatusCode::kSizeMismatch);
+  f.stride_bytes = 0;
+  f.encoding = static_cast<PixelEncoding>(7);
+  EXPECT_EQ(rig.nav().PushRgb(f).code(), StatusCode::kUnsupportedEncoding);
+  f.encoding = PixelEncoding::kRgb8;
+  f.panorama = true;
+  EXPECT_EQ(rig.nav().PushRgb(f).code(), StatusCode::kSizeMismatch);  // not 2:1
+  f.panorama = false;
+  f.stamp = rig.now() - 1.0;
+  EXPECT_EQ(rig.nav().PushRgb(f).code(), StatusCode::kTimeBackwards);
+
+  target::Detection det;
+  det.label = "chair";
+  det.x0 = 10, det.y0 = 10, det.x1 = 20, det.y1 = 20;
+  det.confidence = 1.5;
+  EXPECT_EQ(rig.nav().PushDetections(rig.now(), {det}).code(), StatusCode::kInvalidArgument);
+  det.confidence = 0.9;
+  det.mask.assign(3, 1);
+  EXPECT_EQ(rig.nav().PushDetections(rig.now(), {det}).code(), StatusCode::kSizeMismatch);
+  det.mask.clear();
+  det.x1 = 700;
+  EXPECT_EQ(rig.nav().PushDetections(rig.now(), {det}).code(), StatusCode::kSizeMismatch);
+  EXPECT_EQ(rig.nav().PushDetections(std::nan(""), {}).code(), StatusCode::kNonFinite);
+  EXPECT_FALSE(rig.nav().target().has_value());
+}
+
+TEST(NavigatorLoop, LatencyIsRecordedPerModule) {
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  const LatencyReport rep = rig.nav().Latency();
+  EXPECT_EQ(rep[LatencyModule::kMapUpdate].count, 13u);
+  EXPECT_GE(rep[LatencyModule::kFrontiers].count, 1u);
+  EXPECT_EQ(rep[LatencyModule::kSelection].count, 1u);
+  EXPECT_EQ(rep[LatencyModule::kRender].count, 1u);
+  EXPECT_GT(rep[LatencyModule::kCycle].mean_ms, 0.0);
+  rig.nav().ResetLatency();
+  EXPECT_EQ(rig.nav().Latency()[LatencyModule::kMapUpdate].count, 0u);
+}
+
+}  // namespace
+}  // namespace intentnav::runtime
