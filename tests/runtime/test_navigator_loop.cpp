@@ -490,3 +490,97 @@ TEST(NavigatorLoop, LatencyIsRecordedPerModule) {
 
 }  // namespace
 }  // namespace intentnav::runtime
+
+namespace intentnav::runtime {
+namespace {
+
+TEST(NavigatorLoop, LidarOnlyRobotLocalisesTheTargetByRayCasting) {
+  // No depth camera: the chair's box bearing is ray cast in the LiDAR obstacle map. The body
+  // frame is 0.5 m above the floor (as on the wheeled base), so floor returns fall below the
+  // obstacle band.
+  NavigatorOptions o;
+  o.lidar.sector = 2.0 * M_PI;
+  o.selection.sweep_angle = 0.0;
+  std::unique_ptr<Navigator> nav;
+  ASSERT_TRUE(Navigator::Create(o, &nav).ok());
+  ASSERT_TRUE(nav->SetGoal("chair").ok());
+  const sim::BoxScene scene = Scene();
+  const Eigen::Vector3d chair = 0.5 * (kChairMin + kChairMax);
+  const double yaw = std::atan2(chair.y(), chair.x());
+  cv::Mat rgb(480, 640, CV_8UC3, cv::Scalar(10, 20, 30));
+  for (int k = 1; k <= 3; ++k) {
+    const double t = 0.25 * k;
+    const Pose3 body = PoseFromXyzRpy(0, 0, 0.5, 0, 0, yaw);
+    ASSERT_TRUE(nav->PushPose(t, body).ok());
+    std::vector<float> pts;
+    scene.RenderLidar(body, sim::LidarModel{}, &pts);
+    LidarFrame lf;
+    lf.stamp = t;
+    lf.scan.points = pts.data();
+    lf.scan.count = pts.size() / 3;
+    ASSERT_TRUE(nav->PushLidar(lf).ok());
+    RgbFrame rf;
+    rf.stamp = t;
+    rf.data = rgb.data;
+    rf.width = 640;
+    rf.height = 480;
+    ASSERT_TRUE(nav->PushRgb(rf).ok());
+    // The chair straight ahead: a box around the image centre column.
+    target::Detection d;
+    d.label = "chair";
+    d.confidence = 0.8;
+    d.x0 = 300, d.x1 = 340, d.y0 = 250, d.y1 = 330;
+    ASSERT_TRUE(nav->PushDetections(t, {d}).ok());
+    EXPECT_EQ(nav->target().has_value(), k >= 2) << k;
+  }
+  const std::optional<target::TargetHypothesis> tgt = nav->target();
+  ASSERT_TRUE(tgt.has_value());
+  // The hit is on the chair's near face along the bearing; the waypoint is reachable nearby.
+  EXPECT_GT(tgt->object.x(), kChairMin.x() - 0.1);
+  EXPECT_LT(tgt->object.x(), kChairMax.x() + 0.1);
+  EXPECT_GT(tgt->object.y(), kChairMin.y() - 0.1);
+  EXPECT_LT((tgt->waypoint - tgt->object.head<2>()).norm(), 1.0 + 1e-6);
+}
+
+TEST(NavigatorLoop, PanoramaIsReprojectedIntoThePinholeView) {
+  // A 2:1 panorama whose forward half is red and rear half blue: the pinhole view looking
+  // forward (yaw offset 0) stores a red birth frame; looking back (offset pi) a blue one.
+  for (double offset : {0.0, M_PI}) {
+    NavigatorOptions o;
+    o.panorama.yaw_offset = offset;
+    o.selection.sweep_angle = 0.0;
+    Rig rig(o);
+    cv::Mat pano(512, 1024, CV_8UC3, cv::Scalar(0, 0, 255));
+    pano(cv::Rect(256, 0, 512, 512)).setTo(cv::Scalar(255, 0, 0));  // centre = forward
+    ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
+    rig.Observe(0, 0, 0);
+    RgbFrame f;
+    f.stamp = rig.now();
+    f.data = pano.data;
+    f.width = 1024;
+    f.height = 512;
+    f.panorama = true;
+    ASSERT_TRUE(rig.nav().PushRgb(f).ok());
+    std::vector<frontier::Frontier> fr;
+    ASSERT_TRUE(rig.nav().ExtractFrontiers(&fr).ok());
+    // New frontiers would take this frame; check the stored view directly through a
+    // plug-in selector's images after a decision.
+    auto sel = std::make_unique<FixedSelector>(0);
+    FixedSelector* raw = sel.get();
+    ASSERT_TRUE(rig.nav().SetSelector(std::move(sel)).ok());
+    ASSERT_TRUE(rig.nav().RequestDecision(false).ok());
+    rig.Step();
+    ASSERT_FALSE(raw->seen.images.empty());
+    const cv::Mat& m = raw->seen.images[0];
+    ASSERT_FALSE(m.empty());
+    const cv::Vec3b px = m.at<cv::Vec3b>(m.rows / 2, m.cols / 2);
+    if (offset == 0.0) {
+      EXPECT_GT(px[0], 200) << "forward view should be red";
+    } else {
+      EXPECT_GT(px[2], 200) << "rear view should be blue";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace intentnav::runtime
