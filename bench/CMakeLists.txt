@@ -3,3 +3,6 @@ target_link_libraries(intentnav_bench_mapping PRIVATE intentnav_static intentnav
 
 add_executable(intentnav_bench_sim_render bench_sim_render.cpp)
 target_link_libraries(intentnav_bench_sim_render PRIVATE intentnav_static intentnav_sim benchmark::benchmark)
+
+add_executable(intentnav_bench_navigator bench_navigator.cpp)
+target_link_libraries(intentnav_bench_navigator PRIVATE intentnav_static intentnav_sim benchmark::benchmark)
