@@ -428,10 +428,10 @@ static void test_version(void) {
   intentnav_navigator* nav = NOT_NULL_SENTINEL;
   printf("version and handshake\n");
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
-  CHECK(intentnav_version() == 100u);
+  CHECK(intentnav_version() == 200u);
   CHECK(INTENTNAV_API_VERSION == INTENTNAV_VERSION_NUMBER);
   CHECK(intentnav_version_string() != NULL);
-  CHECK(strcmp(intentnav_version_string(), "0.1.0") == 0);
+  CHECK(strcmp(intentnav_version_string(), "0.2.0") == 0);
   snprintf(expected, sizeof expected, "%d.%d.%d", INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR,
            INTENTNAV_VERSION_PATCH);
   CHECK(strcmp(intentnav_version_string(), expected) == 0);
@@ -461,9 +461,14 @@ static void test_version(void) {
                       INTENTNAV_ERROR_VERSION_MISMATCH);
   CHECK(nav == NULL);
 
-  /* An older minor (0.0) and a different patch are compatible. */
+  /* An older minor (a caller built against the 0.1 header) and a different patch are
+   * compatible. */
   nav = NULL;
   CHECK_OK(NULL, intentnav_navigator_create(NULL, INTENTNAV_API_VERSION - 100, &nav));
+  CHECK(nav != NULL);
+  intentnav_navigator_destroy(nav);
+  nav = NULL;
+  CHECK_OK(NULL, intentnav_navigator_create(NULL, 100u, &nav));
   CHECK(nav != NULL);
   intentnav_navigator_destroy(nav);
   nav = NULL;
@@ -473,7 +478,7 @@ static void test_version(void) {
 }
 
 static void test_status_names(void) {
-  static const char* const names[19] = {"OK",
+  static const char* const names[22] = {"OK",
                                         "NULL_ARGUMENT",
                                         "INVALID_ARGUMENT",
                                         "NON_FINITE",
@@ -491,10 +496,13 @@ static void test_status_names(void) {
                                         "OUT_OF_MEMORY",
                                         "INTERNAL",
                                         "INDEX_OUT_OF_RANGE",
-                                        "NOT_READY"};
+                                        "NOT_READY",
+                                        "UNKNOWN_CATEGORY",
+                                        "TIMEOUT",
+                                        "SELECTOR_FAILED"};
   int i;
   printf("status names\n");
-  for (i = 0; i < 19; ++i) {
+  for (i = 0; i < 22; ++i) {
     const char* name = intentnav_status_name((intentnav_status)i);
     if (name == NULL || strcmp(name, names[i]) != 0) {
       fprintf(stderr, "  status %d: got \"%s\", expected \"%s\"\n", i, name ? name : "(null)",
@@ -505,10 +513,12 @@ static void test_status_names(void) {
   /* Pinned values. */
   CHECK(INTENTNAV_OK == 0 && INTENTNAV_ERROR_NULL_ARGUMENT == 1 &&
         INTENTNAV_ERROR_TIME_BACKWARDS == 7 && INTENTNAV_ERROR_VERSION_MISMATCH == 12 &&
-        INTENTNAV_ERROR_STRUCT_SIZE == 13 && INTENTNAV_ERROR_NOT_READY == 18);
+        INTENTNAV_ERROR_STRUCT_SIZE == 13 && INTENTNAV_ERROR_NOT_READY == 18 &&
+        INTENTNAV_ERROR_UNKNOWN_CATEGORY == 19 && INTENTNAV_ERROR_TIMEOUT == 20 &&
+        INTENTNAV_ERROR_SELECTOR_FAILED == 21);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_TIME_BACKWARDS), "TIME_BACKWARDS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)-1), "UNKNOWN_STATUS") == 0);
-  CHECK(strcmp(intentnav_status_name((intentnav_status)19), "UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(intentnav_status_name((intentnav_status)22), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)99), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)INT32_MIN), "UNKNOWN_STATUS") == 0);
 }

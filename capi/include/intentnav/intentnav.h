@@ -14,7 +14,9 @@
  *  - Map cells: resolution 0.05 m by default; a cell index (row, col) is global: col grows
  *    with world x, row grows as world y decreases (north-up images).
  *  - Thread safety: every function on one navigator may be called from any thread; calls
- *    on one handle are serialised internally. The log callback runs on the calling thread.
+ *    on one handle are serialised internally. The log callback runs on the calling thread,
+ *    the waypoint callback on the thread calling intentnav_navigator_update, and a selector
+ *    plug-in on the navigator's worker thread.
  */
 #ifndef INTENTNAV_INTENTNAV_H
 #define INTENTNAV_INTENTNAV_H
@@ -30,7 +32,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- versioning ---------- */
 #define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 1
+#define INTENTNAV_VERSION_MINOR 2
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -63,7 +65,10 @@ typedef enum intentnav_status {
   INTENTNAV_ERROR_OUT_OF_MEMORY = 15,
   INTENTNAV_ERROR_INTERNAL = 16, /**< a bug: please report the message */
   INTENTNAV_ERROR_INDEX_OUT_OF_RANGE = 17,
-  INTENTNAV_ERROR_NOT_READY = 18, /**< the call needs data not received yet (a pose) */
+  INTENTNAV_ERROR_NOT_READY = 18,        /**< the call needs data not received yet (a pose) */
+  INTENTNAV_ERROR_UNKNOWN_CATEGORY = 19, /**< a goal the configuration does not know */
+  INTENTNAV_ERROR_TIMEOUT = 20,          /**< a wait ran out before the event */
+  INTENTNAV_ERROR_SELECTOR_FAILED = 21,  /**< a selector failed or gave invalid probabilities */
   /* Reserved: make the enum a full signed 32-bit type, so any int is a valid value. */
   INTENTNAV_STATUS_RESERVED_MIN_ = -2147483647 - 1,
   INTENTNAV_STATUS_RESERVED_MAX_ = 2147483647
@@ -243,6 +248,442 @@ typedef struct intentnav_map_stats {
 
 INTENTNAV_API intentnav_status
 intentnav_navigator_get_map_stats(const intentnav_navigator* navigator, intentnav_map_stats* stats);
+
+/* ---------------------------------------------------------------- RGB and detections -- */
+typedef enum intentnav_pixel_encoding {
+  INTENTNAV_PIXEL_RGB8 = 0, /**< 3 bytes per pixel, R G B */
+  INTENTNAV_PIXEL_BGR8 = 1  /**< 3 bytes per pixel, B G R (OpenCV's order) */
+} intentnav_pixel_encoding;
+
+typedef struct intentnav_rgb_frame {
+  uint32_t struct_size; /**< sizeof(intentnav_rgb_frame) */
+  double stamp;         /**< s */
+  const uint8_t* data;  /**< width x height pixels */
+  int32_t width;
+  int32_t height;
+  size_t stride_bytes; /**< bytes per row; 0 = tightly packed */
+  int32_t encoding;    /**< intentnav_pixel_encoding */
+  int32_t panorama;    /**< non-zero: an equirectangular 2:1 panorama (reprojected to pinhole) */
+  /** Pinhole intrinsics (px) of a non-panoramic frame, used to ray cast detection bearings on
+   *  LiDAR-only robots; all zero: a centred pinhole with the configured camera_hfov. */
+  double fx, fy, cx, cy;
+} intentnav_rgb_frame;
+
+/** Pushes a colour frame; the latest one becomes the birth frame (visual memory) of the
+ *  frontiers first seen after it. The pixels are copied. Stamps may not go backwards.
+ *  \return INTENTNAV_ERROR_UNSUPPORTED_ENCODING for an encoding other than RGB8 / BGR8;
+ *          INTENTNAV_ERROR_SIZE_MISMATCH for a side outside 1..16384, a stride below
+ *          width * 3 or a panorama that is not 2:1; INTENTNAV_ERROR_NON_FINITE for a
+ *          non-finite stamp or intrinsics. */
+INTENTNAV_API intentnav_status intentnav_navigator_push_rgb(intentnav_navigator* navigator,
+                                                            const intentnav_rgb_frame* frame);
+
+/** One object detection of the RGB frame, in its pixels. */
+typedef struct intentnav_detection {
+  uint32_t struct_size; /**< sizeof(intentnav_detection); the same for every element */
+  const char* label;    /**< detector class name, e.g. "chair" (copied) */
+  double confidence;    /**< in [0, 1] */
+  int32_t x0, y0;       /**< box: top-left pixel, inclusive */
+  int32_t x1, y1;       /**< box: bottom-right, exclusive; x1 > x0 and y1 > y0 */
+  /** NULL: the whole box is the object. Otherwise (x1 - x0) * (y1 - y0) bytes, row-major
+   *  inside the box, non-zero where the object is (copied). */
+  const uint8_t* mask;
+} intentnav_detection;
+
+/** Pushes the detections of the RGB frame taken at `stamp` (an empty list, count 0, is a
+ *  frame in which nothing was detected: it counts towards losing an accepted target).
+ *  Detections are localised with the latest depth frame when it is within
+ *  selection.detection_sync (0.1 s) of `stamp`, otherwise by ray casting the box bearing in
+ *  the LiDAR map (using the latest RGB frame's intrinsics).
+ *  \param[in] detections count elements laid out with detections[0].struct_size bytes each;
+ *             may be NULL when count is 0.
+ *  \param[in] count at most 1024.
+ *  \return INTENTNAV_ERROR_NOT_READY without a goal, or without a depth frame within
+ *          selection.detection_sync of `stamp` and no LiDAR map;
+ *          INTENTNAV_ERROR_INVALID_ARGUMENT for a confidence outside [0, 1], a negative,
+ *          empty or inverted box, or a box of more than 2^26 pixels;
+ *          INTENTNAV_ERROR_SIZE_MISMATCH for a box beyond the depth image. */
+INTENTNAV_API intentnav_status
+intentnav_navigator_push_detections(intentnav_navigator* navigator, double stamp,
+                                    const intentnav_detection* detections, size_t count);
+
+/* ---------------------------------------------------------------- decision loop ------- */
+/** Navigator state; the values equal the C++ runtime::NavState. */
+typedef enum intentnav_nav_state {
+  INTENTNAV_STATE_IDLE = 0,       /**< no goal */
+  INTENTNAV_STATE_SWEEPING = 1,   /**< the panoramic start: turn in place (left) */
+  INTENTNAV_STATE_DECIDING = 2,   /**< waiting for the first decision of the episode */
+  INTENTNAV_STATE_NAVIGATING = 3, /**< following the waypoint */
+  INTENTNAV_STATE_STOP = 4,       /**< the verified target is reached */
+  INTENTNAV_STATE_EXHAUSTED = 5   /**< no reachable candidate is left */
+} intentnav_nav_state;
+
+/** Why a decision was requested; the values equal the C++ runtime::Trigger. */
+typedef enum intentnav_trigger {
+  INTENTNAV_TRIGGER_NONE = 0,
+  INTENTNAV_TRIGGER_FIRST = 1,            /**< the first decision of the episode */
+  INTENTNAV_TRIGGER_REACHED_WAYPOINT = 2, /**< the followed frontier was reached */
+  INTENTNAV_TRIGGER_PERIODIC = 3,         /**< the re-decision period elapsed */
+  INTENTNAV_TRIGGER_NEW_TARGET = 4,       /**< a target was freshly accepted */
+  INTENTNAV_TRIGGER_REQUESTED = 5         /**< intentnav_navigator_request_decision */
+} intentnav_trigger;
+
+/** Starts a search for `category` (an ObjectNav goal, e.g. "chair"): clears the target,
+ *  decisions and visual memory (not the map) and begins with the panoramic sweep when
+ *  selection.sweep_angle > 0.
+ *  \return INTENTNAV_ERROR_UNKNOWN_CATEGORY for a category outside target.categories (the
+ *          HM3D and MP3D ObjectNav goals by default). */
+INTENTNAV_API intentnav_status intentnav_navigator_set_goal(intentnav_navigator* navigator,
+                                                            const char* category);
+
+/** Forgets the map, poses, visual memory, goal and the frontiers kept by
+ *  intentnav_navigator_update_frontiers (a new episode in a new place). The selector
+ *  plug-in, the waypoint callback and the latency statistics are kept. */
+INTENTNAV_API intentnav_status intentnav_navigator_reset(intentnav_navigator* navigator);
+
+/** Output of intentnav_navigator_update. */
+typedef struct intentnav_update_result {
+  uint32_t struct_size;    /**< sizeof(intentnav_update_result), set by the caller */
+  int32_t state;           /**< intentnav_nav_state */
+  int32_t has_waypoint;    /**< 1 when waypoint_x/y are valid */
+  int32_t is_target;       /**< 1 when the waypoint is the verified target */
+  double waypoint_x;       /**< m, world */
+  double waypoint_y;       /**< m, world */
+  uint64_t decision;       /**< id of the decision that chose the waypoint (0: none yet) */
+  int32_t new_decision;    /**< 1 when a decision was applied during this call */
+  int32_t trigger;         /**< intentnav_trigger of the decision requested in this call */
+  int32_t candidate_count; /**< candidates of the latest decision */
+} intentnav_update_result;
+
+/** Applies a finished selection, checks the decision triggers and, when one fires, hands a
+ *  new candidate set to the worker thread; never waits for the selector. Waypoint events
+ *  are delivered (intentnav_navigator_set_waypoint_callback) on this thread before it returns.
+ *  Without a goal the state is IDLE and nothing else happens.
+ *  \param[in] now s, the clock of the sensor stamps (finite).
+ *  \param[out] result filled on success and on INTENTNAV_ERROR_SELECTOR_FAILED (the state
+ *              without the failed decision); unchanged on any other error.
+ *  \return INTENTNAV_ERROR_SELECTOR_FAILED, once, on the call that would have applied a
+ *          failed selection (a plug-in returning an error or invalid probabilities): no
+ *          waypoint is taken from it, and later updates check the triggers as usual
+ *          (intentnav_navigator_request_decision forces a new decision);
+ *          INTENTNAV_ERROR_NOT_READY with a goal but no pose yet. */
+INTENTNAV_API intentnav_status intentnav_navigator_update(intentnav_navigator* navigator,
+                                                          double now,
+                                                          intentnav_update_result* result);
+
+/** Blocks until no selection is in flight or `timeout_s` seconds passed. For deterministic
+ *  offline runs: update(); wait_for_decision(); update().
+ *  Must not be called from a selector plug-in.
+ *  \param[in] timeout_s finite (else NON_FINITE), >= 0 (else INVALID_ARGUMENT).
+ *  \return INTENTNAV_ERROR_TIMEOUT when the selection is still running at the timeout. */
+INTENTNAV_API intentnav_status intentnav_navigator_wait_for_decision(intentnav_navigator* navigator,
+                                                                     double timeout_s);
+
+/** Forces a decision at the next update (trigger REQUESTED); NOT_READY without a goal.
+ *  \param[in] blacklist_current non-zero: the followed frontier proved unreachable (the
+ *             follower gave up); it is not offered again in this episode. */
+INTENTNAV_API intentnav_status intentnav_navigator_request_decision(intentnav_navigator* navigator,
+                                                                    int32_t blacklist_current);
+
+/* ---------------------------------------------------------------- last decision ------- */
+typedef enum intentnav_candidate_type {
+  INTENTNAV_CANDIDATE_FRONTIER = 0,
+  INTENTNAV_CANDIDATE_TARGET = 1 /**< the verified target; always the last candidate */
+} intentnav_candidate_type;
+
+/** One candidate of a decision: frontiers in extraction order, then the target. */
+typedef struct intentnav_candidate {
+  uint32_t struct_size;   /**< sizeof(intentnav_candidate) */
+  int32_t id;             /**< position in the set: the prompt's <id_k> token */
+  int32_t type;           /**< intentnav_candidate_type */
+  int32_t inside_crop;    /**< 0: beyond the local crop, drawn on its border */
+  double x;               /**< m, world */
+  double y;               /**< m, world */
+  int32_t row;            /**< global map cell */
+  int32_t col;            /**< global map cell */
+  double pixel_row;       /**< px in the local BEV crop */
+  double pixel_col;       /**< px in the local BEV crop */
+  double feature[3];      /**< eq. 4: distance / crop width, sin and cos of the bearing */
+  double geodesic;        /**< m from the agent; NaN when not computed */
+  uint32_t frontier_size; /**< cells (frontiers only) */
+  int32_t chosen;         /**< 1 for the chosen candidate (0 while unresolved, in a request) */
+  double probability;     /**< the selector's output (0 while unresolved, in a selector request) */
+} intentnav_candidate;
+
+/** Summary of the latest decision. */
+typedef struct intentnav_decision_info {
+  uint32_t struct_size; /**< sizeof(intentnav_decision_info) */
+  int32_t trigger;      /**< intentnav_trigger */
+  uint64_t id;          /**< decision id, as in intentnav_update_result.decision */
+  double stamp;         /**< s, the update time that requested it */
+  int32_t chosen;       /**< index of the chosen candidate; -1 while unresolved or failed */
+  uint32_t candidate_count;
+} intentnav_decision_info;
+
+/** Describes the latest decision. \return INTENTNAV_ERROR_NOT_READY before the first. */
+INTENTNAV_API intentnav_status intentnav_navigator_get_decision(
+    const intentnav_navigator* navigator, intentnav_decision_info* info);
+
+/** \param[out] count candidates of the latest decision.
+ *  \return INTENTNAV_ERROR_NOT_READY before the first decision. */
+INTENTNAV_API intentnav_status
+intentnav_navigator_get_candidate_count(const intentnav_navigator* navigator, size_t* count);
+
+/** Copies candidate `index` of the latest decision.
+ *  \return INTENTNAV_ERROR_NOT_READY before the first decision,
+ *          INTENTNAV_ERROR_INDEX_OUT_OF_RANGE for index >= the candidate count. */
+INTENTNAV_API intentnav_status intentnav_navigator_get_candidate(
+    const intentnav_navigator* navigator, size_t index, intentnav_candidate* candidate);
+
+/** Copies the memory image (the frame in which the candidate was first seen) of candidate
+ *  `index` of the latest decision, RGB8, tightly packed (width * 3 bytes per row).
+ *  \param[in] rgb NULL with capacity 0: only *width and *height are set (a size query).
+ *  \param[in] capacity bytes at rgb; must be >= width * height * 3.
+ *  \return INTENTNAV_ERROR_BUFFER_TOO_SMALL (with *width and *height set) when capacity is
+ *          too small; INTENTNAV_ERROR_NOT_READY before the first decision;
+ *          INTENTNAV_ERROR_INDEX_OUT_OF_RANGE for a bad index or a candidate without image
+ *          (none was stored, e.g. no RGB frame before it was first seen). */
+INTENTNAV_API intentnav_status intentnav_navigator_get_candidate_image(
+    const intentnav_navigator* navigator, size_t index, uint8_t* rgb, size_t capacity,
+    int32_t* width, int32_t* height);
+
+/** Renders the current local crop as the policy sees it (RGB8, 448 x 448 by default,
+ *  tightly packed) with the latest decision's candidates; the agent is a red arrow.
+ *  \param[in] draw_ids non-zero: write each candidate's id next to its dot.
+ *  \param[in] rgb NULL with capacity 0: only *width and *height are set (a size query).
+ *  \return INTENTNAV_ERROR_BUFFER_TOO_SMALL (with *width and *height set) when capacity is
+ *          below width * height * 3; INTENTNAV_ERROR_NOT_READY before the first pose. */
+INTENTNAV_API intentnav_status intentnav_navigator_render_bev(const intentnav_navigator* navigator,
+                                                              int32_t draw_ids, uint8_t* rgb,
+                                                              size_t capacity, int32_t* width,
+                                                              int32_t* height);
+
+/** Renders as intentnav_navigator_render_bev and writes a PNG.
+ *  \return INTENTNAV_ERROR_IO when the file cannot be written. */
+INTENTNAV_API intentnav_status intentnav_navigator_save_bev_png(
+    const intentnav_navigator* navigator, int32_t draw_ids, const char* path);
+
+/** Copies the prompt text of the latest decision (paper appendix G), NUL-terminated.
+ *  \param[in] text NULL with capacity 0: only *length is set (a size query).
+ *  \param[out] length characters, excluding the NUL.
+ *  \return INTENTNAV_ERROR_BUFFER_TOO_SMALL (with *length set) when capacity < *length + 1;
+ *          INTENTNAV_ERROR_NOT_READY before the first decision. */
+INTENTNAV_API intentnav_status intentnav_navigator_get_prompt(const intentnav_navigator* navigator,
+                                                              char* text, size_t capacity,
+                                                              size_t* length);
+
+/* ---------------------------------------------------------------- selector plug-in ---- */
+/** A read-only RGB8 image owned by the library. */
+typedef struct intentnav_image_view {
+  const uint8_t* data; /**< NULL when there is no image */
+  int32_t width;
+  int32_t height;
+  size_t stride_bytes; /**< bytes per row (>= width * 3) */
+} intentnav_image_view;
+
+/** What a selector plug-in sees. Every pointer is valid only during the callback. */
+typedef struct intentnav_selector_request {
+  uint32_t struct_size;   /**< sizeof(intentnav_selector_request) of the library */
+  const char* goal;       /**< the goal category */
+  double agent_x;         /**< m, world */
+  double agent_y;         /**< m, world */
+  double agent_yaw;       /**< rad, CCW from world +x */
+  size_t candidate_count; /**< 1 .. 32; frontiers first, the verified target last */
+  /** candidate_count elements, candidate_stride bytes apart (index them as
+   *  (const intentnav_candidate*)((const char*)candidates + k * candidate_stride)). */
+  const intentnav_candidate* candidates;
+  size_t candidate_stride;
+  const char* prompt;       /**< the appendix G prompt (NUL-terminated) */
+  size_t prompt_length;     /**< characters, excluding the NUL */
+  intentnav_image_view bev; /**< the BEV render the prompt describes (448 x 448 by default) */
+  /** With plugin.wants_images: candidate_count memory images (the <image_ego> of each
+   *  candidate block; data NULL for a candidate without one). Otherwise NULL. */
+  const intentnav_image_view* images;
+} intentnav_selector_request;
+
+/** Selector callback. Runs on the navigator's worker thread, never on the caller's, while
+ *  the navigator is not locked: it may call other functions of the navigator, except
+ *  intentnav_navigator_wait_for_decision (it would wait for itself) and _destroy.
+ *  \param[out] probabilities candidate_count doubles, zero-initialised: write one
+ *              probability per candidate, finite and >= 0, summing to 1 (within 1e-6); the
+ *              decision is drawn from them (argmax for one-hot outputs).
+ *  \return INTENTNAV_OK. Any other status, or non-finite, negative or non-normalised
+ *          probabilities, fail the decision: the intentnav_navigator_update that would have
+ *          applied it returns INTENTNAV_ERROR_SELECTOR_FAILED and its last error names the
+ *          plug-in and the cause. */
+typedef intentnav_status (*intentnav_select_fn)(const intentnav_selector_request* request,
+                                                double* probabilities, void* user_data);
+
+typedef struct intentnav_selector_plugin {
+  uint32_t struct_size; /**< sizeof(intentnav_selector_plugin) */
+  const char* name;     /**< copied; NULL: "c_plugin" */
+  intentnav_select_fn select;
+  void* user_data;      /**< passed to select */
+  int32_t wants_images; /**< non-zero: decode each candidate's memory image (costly) */
+} intentnav_selector_plugin;
+
+/** Replaces the navigator's selector with a C plug-in (copied); NULL restores the configured
+ *  baseline (selection.selector). A decision already in flight is still resolved by the
+ *  previous selector, so keep its user_data valid until intentnav_navigator_wait_for_decision
+ *  returned INTENTNAV_OK after the replacement, or until the navigator is destroyed.
+ *  \return INTENTNAV_ERROR_NULL_ARGUMENT when plugin->select is NULL. */
+INTENTNAV_API intentnav_status intentnav_navigator_set_selector(
+    intentnav_navigator* navigator, const intentnav_selector_plugin* plugin);
+
+/* ---------------------------------------------------------------- waypoint events ----- */
+typedef enum intentnav_waypoint_event_kind {
+  INTENTNAV_EVENT_NEW_WAYPOINT = 0,    /**< a decision chose a new waypoint */
+  INTENTNAV_EVENT_TARGET_ACCEPTED = 1, /**< a target was verified */
+  INTENTNAV_EVENT_TARGET_LOST = 2,     /**< the accepted target was removed */
+  INTENTNAV_EVENT_STOP = 3,            /**< the target is reached */
+  INTENTNAV_EVENT_EXHAUSTED = 4        /**< nothing is left to explore */
+} intentnav_waypoint_event_kind;
+
+typedef struct intentnav_waypoint_event {
+  uint32_t struct_size; /**< sizeof(intentnav_waypoint_event) of the library */
+  int32_t kind;         /**< intentnav_waypoint_event_kind */
+  double stamp;         /**< s, the `now` of the update that emitted it */
+  double x;             /**< m, world: the waypoint */
+  double y;
+  int32_t is_target;
+  uint64_t decision; /**< id of the decision */
+} intentnav_waypoint_event;
+
+/** Waypoint event sink. Runs on the thread calling intentnav_navigator_update, before that
+ *  call returns and while the navigator is not locked (it may call back into the navigator,
+ *  but not destroy it); the event is valid during the callback only. */
+typedef void (*intentnav_waypoint_fn)(const intentnav_waypoint_event* event, void* user_data);
+
+/** Registers the waypoint callback (one per navigator); NULL fn unregisters. */
+INTENTNAV_API intentnav_status intentnav_navigator_set_waypoint_callback(
+    intentnav_navigator* navigator, intentnav_waypoint_fn fn, void* user_data);
+
+/* ---------------------------------------------------------------- planning ------------ */
+/** Plans a path from the agent to (goal_x, goal_y) on the current map (obstacles inflated by
+ *  planner.robot_radius, poses checked against the robot footprint; a colliding path is cut
+ *  before the first collision).
+ *  \param[out] xy capacity_points (x, y) pairs, m, world, agent first; NULL with
+ *              capacity_points 0: only *count is set (a size query).
+ *  \param[out] count points of the path.
+ *  \return INTENTNAV_ERROR_NOT_READY when the goal is unreachable (or before the first
+ *          pose); INTENTNAV_ERROR_BUFFER_TOO_SMALL (with *count) when capacity is too small. */
+INTENTNAV_API intentnav_status intentnav_navigator_plan_path(const intentnav_navigator* navigator,
+                                                             double goal_x, double goal_y,
+                                                             double* xy, size_t capacity_points,
+                                                             size_t* count);
+
+/* ---------------------------------------------------------------- latency ------------- */
+/** Modules timed by the navigator; the values equal the C++ runtime::LatencyModule. */
+typedef enum intentnav_latency_module {
+  INTENTNAV_LATENCY_MAP_UPDATE = 0, /**< one depth or LiDAR frame integrated */
+  INTENTNAV_LATENCY_FRONTIERS = 1,  /**< frontier extraction and birth-frame bookkeeping */
+  INTENTNAV_LATENCY_RENDER = 2,     /**< BEV render of a decision */
+  INTENTNAV_LATENCY_SELECTION = 3,  /**< the selector call on the worker thread */
+  INTENTNAV_LATENCY_CYCLE = 4       /**< one decision cycle on the caller's thread */
+} intentnav_latency_module;
+
+typedef struct intentnav_latency {
+  uint32_t struct_size; /**< sizeof(intentnav_latency) */
+  uint64_t count;       /**< samples */
+  double mean_ms;
+  double std_ms;
+  double median_ms; /**< over a bounded reservoir of samples */
+  double max_ms;
+} intentnav_latency;
+
+/** Latency of one module since creation or intentnav_navigator_reset_latency (a reset of
+ *  the episode keeps it). \return INTENTNAV_ERROR_INVALID_ARGUMENT for an unknown module. */
+INTENTNAV_API intentnav_status intentnav_navigator_get_latency(const intentnav_navigator* navigator,
+                                                               int32_t module,
+                                                               intentnav_latency* latency);
+
+/** Clears the latency statistics of every module. */
+INTENTNAV_API intentnav_status intentnav_navigator_reset_latency(intentnav_navigator* navigator);
+
+/* ---------------------------------------------------------------- waypoint follower --- */
+/** Turns the navigator's decisions into motion: plans a path to the followed waypoint
+ *  (intentnav_navigator_plan_path), follows it and replans when the waypoint changes,
+ *  periodically and when stuck; turns in place while sweeping or deciding, stops on STOP
+ *  or EXHAUSTED. A follower is bound to one navigator, which must outlive it. Errors of
+ *  follower calls are recorded in that navigator's last error
+ *  (intentnav_last_error(navigator)); with a NULL follower, in this thread's. Calls on one
+ *  follower are serialised internally. */
+typedef struct intentnav_follower intentnav_follower;
+
+/** Habitat discrete actions. */
+typedef enum intentnav_action {
+  INTENTNAV_ACTION_STOP = 0,
+  INTENTNAV_ACTION_MOVE_FORWARD = 1,
+  INTENTNAV_ACTION_TURN_LEFT = 2,
+  INTENTNAV_ACTION_TURN_RIGHT = 3
+} intentnav_action;
+
+typedef enum intentnav_follow_outcome {
+  INTENTNAV_FOLLOW_MOVING = 0,     /**< a command toward the waypoint */
+  INTENTNAV_FOLLOW_TURNING = 1,    /**< sweeping or waiting for a decision */
+  INTENTNAV_FOLLOW_STOPPED = 2,    /**< STOP (target reached) or nothing left to explore */
+  INTENTNAV_FOLLOW_UNREACHABLE = 3 /**< no path to the waypoint now: a turn in place */
+} intentnav_follow_outcome;
+
+typedef struct intentnav_follower_options {
+  uint32_t struct_size;     /**< sizeof(intentnav_follower_options) */
+  double lookahead;         /**< m along the path (> 0; default 0.5) */
+  double turn_angle;        /**< rad, the discrete turn step (0 .. pi; default 30 deg) */
+  double goal_tolerance;    /**< m: path end reached (> 0; default 0.25) */
+  double max_speed;         /**< m/s, velocity mode (> 0; default 0.5) */
+  double max_turn_rate;     /**< rad/s (> 0; default 1.0) */
+  double heading_gain;      /**< 1/s (> 0; default 1.5) */
+  int32_t stuck_steps;      /**< commands without progress -> stuck (>= 1; default 8) */
+  double stuck_distance;    /**< m of progress that counts (>= 0; default 0.05) */
+  int32_t replan_period;    /**< commands between replans of one waypoint (>= 1; default 8) */
+  int32_t max_failed_plans; /**< planning failures before a new decision is wanted (>= 1; 3) */
+  double sweep_turn_rate;   /**< rad/s while sweeping, velocity mode (> 0; default 0.8) */
+} intentnav_follower_options;
+
+/** Fills `options` with the defaults (struct_size must be set). */
+INTENTNAV_API intentnav_status
+intentnav_follower_options_default(intentnav_follower_options* options);
+
+/** Creates a follower for `navigator`.
+ *  \param[in] options NULL for the defaults.
+ *  \param[out] out the new follower, NULL on failure.
+ *  \return INTENTNAV_ERROR_INVALID_ARGUMENT / NON_FINITE for an option out of range. */
+INTENTNAV_API intentnav_status intentnav_follower_create(intentnav_navigator* navigator,
+                                                         const intentnav_follower_options* options,
+                                                         intentnav_follower** out);
+/** Destroys a follower; NULL is accepted and ignored. */
+INTENTNAV_API void intentnav_follower_destroy(intentnav_follower* follower);
+
+/** Next discrete action for the agent at (x, y, yaw) given the latest update result. When
+ *  the path to a frontier ends short of it, the follower turns and requests a new decision
+ *  on the navigator (intentnav_navigator_request_decision), which the next update makes.
+ *  \param[in] update as filled by intentnav_navigator_update.
+ *  \param[out] action intentnav_action.
+ *  \param[out] outcome intentnav_follow_outcome; may be NULL. */
+INTENTNAV_API intentnav_status intentnav_follower_next_action(intentnav_follower* follower,
+                                                              const intentnav_update_result* update,
+                                                              double x, double y, double yaw,
+                                                              int32_t* action, int32_t* outcome);
+
+/** Same as body velocities (pure pursuit with limits): vx forward, vy left (m/s), wz (rad/s).
+ *  \param[out] outcome intentnav_follow_outcome; may be NULL. */
+INTENTNAV_API intentnav_status intentnav_follower_next_velocity(
+    intentnav_follower* follower, const intentnav_update_result* update, double x, double y,
+    double yaw, double* vx, double* vy, double* wz, int32_t* outcome);
+
+typedef struct intentnav_follower_info {
+  uint32_t struct_size;       /**< sizeof(intentnav_follower_info) */
+  int32_t wants_new_decision; /**< 1: call intentnav_navigator_request_decision(nav, 1) */
+  int32_t replans;
+  int32_t stuck_events;
+  uint32_t path_points; /**< points of the path being followed */
+} intentnav_follower_info;
+
+INTENTNAV_API intentnav_status intentnav_follower_get_info(const intentnav_follower* follower,
+                                                           intentnav_follower_info* info);
+
+/** Forgets the path and counters (a new episode). */
+INTENTNAV_API intentnav_status intentnav_follower_reset(intentnav_follower* follower);
 
 #ifdef __cplusplus
 }

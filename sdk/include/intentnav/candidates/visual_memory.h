@@ -61,7 +61,9 @@ class VisualMemory {
   };
   struct KeyHash {
     std::size_t operator()(const MemoryKey& k) const {
-      return std::hash<int64_t>()((static_cast<int64_t>(k.ix) << 32) ^ static_cast<uint32_t>(k.iy));
+      // Unsigned shift: shifting a negative int64 left is undefined behaviour.
+      return std::hash<uint64_t>()((static_cast<uint64_t>(static_cast<uint32_t>(k.ix)) << 32) ^
+                                   static_cast<uint32_t>(k.iy));
     }
   };
   Status Encode(const cv::Mat& rgb, std::vector<uint8_t>* jpeg) const;
