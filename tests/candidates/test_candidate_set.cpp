@@ -88,6 +88,30 @@ TEST(CandidateSet, UnreachableFrontiersAreDropped) {
   EXPECT_NEAR(set[0].geodesic, 3.0, 0.06);
 }
 
+TEST(CandidateSet, UnreachableTargetStaysOfferedWithUnknownDistance) {
+  // Same split map: a verified target beyond the wall is kept (last) with a NaN distance, so
+  // selectors that validate their input still accept the set.
+  const map::CellRect w{-100, -100, 200, 200};
+  std::vector<uint8_t> flags(w.area(), map::kExplored);
+  const map::GridGeometry g(0.05);
+  const int wall_col = g.WorldToCell(2.0, 0.0).col - w.col0;
+  for (int r = 0; r < w.rows; ++r) flags[r * w.cols + wall_col] |= map::kOccupied;
+  planning::GridPlanner planner;
+  ASSERT_TRUE(planner.SetMap(flags.data(), w, 0.05).ok());
+  eval::GeodesicField field;
+  ASSERT_TRUE(planner.DistanceField(g.WorldToCell(0, 0), &field).ok());
+  const std::vector<frontier::Frontier> fs = {At(-3.0, 0.0)};
+  CandidateSetInput in = Input(&fs);
+  in.agent_field = &field;
+  in.target = Eigen::Vector2d(4.0, 0.0);
+  std::vector<Candidate> set;
+  ASSERT_TRUE(BuildCandidateSet(in, &set).ok());
+  ASSERT_EQ(set.size(), 2u);
+  EXPECT_EQ(set[1].type, policy::CandidateType::kTarget);
+  EXPECT_TRUE(std::isnan(set[1].geodesic));
+  EXPECT_NEAR(set[0].geodesic, 3.0, 0.06);
+}
+
 TEST(CandidateSet, BadInput) {
   std::vector<Candidate> set;
   CandidateSetInput in;

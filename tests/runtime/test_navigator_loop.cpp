@@ -344,6 +344,41 @@ TEST(NavigatorLoop, FollowerDrivesThroughTheDoorwayOnPlannedPaths) {
   EXPECT_GT(follower.replans(), 1);
 }
 
+TEST(NavigatorLoop, FollowerMarksCollisionsWithWhatDepthCannotSeeAndGoesAround) {
+  // A glass pillar (invisible to depth) of radius 0.3 m at (1.6, 0) stands on the straight
+  // line to the doorway. Forward moves into it do not happen; the follower notices from the
+  // unchanged position, marks the obstacle and replans around it.
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  WaypointFollower follower(&rig.nav());
+  const Eigen::Vector2d pillar(1.6, 0.0);
+  Eigen::Vector2d p(0, 0);
+  double yaw = 0, max_x = 0;
+  int blocked = 0;
+  for (int i = 0; i < 120; ++i) {
+    const UpdateResult r = rig.Step();
+    planning::DiscreteAction a;
+    ASSERT_TRUE(follower.NextAction(r, p, yaw, &a).ok());
+    if (a == planning::DiscreteAction::kMoveForward) {
+      const Eigen::Vector2d q = p + 0.25 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+      if ((q - pillar).norm() < 0.3 + 0.18) {
+        ++blocked;  // no sliding: the agent stays
+      } else {
+        p = q;
+      }
+    }
+    if (a == planning::DiscreteAction::kTurnLeft) yaw += M_PI / 6;
+    if (a == planning::DiscreteAction::kTurnRight) yaw -= M_PI / 6;
+    if (follower.wants_new_decision()) ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    max_x = std::max(max_x, p.x());
+    rig.Observe(p.x(), p.y(), yaw);
+  }
+  EXPECT_GT(blocked, 0);
+  EXPECT_EQ(follower.collisions(), blocked);
+  EXPECT_LT(blocked, 10);  // each bump is remembered, not repeated
+  EXPECT_GT(max_x, 6.0);   // and the corridor is still explored
+}
+
 TEST(NavigatorLoop, PlannedPathStaysOnExploredFreeSpace) {
   Rig rig;
   rig.Sweep(0.0, 0.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace intentnav::candidates {
 namespace {
@@ -26,6 +27,27 @@ PixelPosition CropPixel(const map::CellIndex& cell, const map::CellRect& crop,
 
 }  // namespace
 
+namespace {
+
+// Geodesic distance of `cell`, or of the best cell within `radius` cells plus the straight
+// offset to it (inf when none is reachable).
+double DistanceNear(const eval::GeodesicField& field, const map::CellIndex& cell, int radius,
+                    double resolution) {
+  double best = field.DistanceAtCell(cell);
+  for (int dr = -radius; dr <= radius; ++dr) {
+    for (int dc = -radius; dc <= radius; ++dc) {
+      const int d2 = dr * dr + dc * dc;
+      if (d2 == 0 || d2 > radius * radius) continue;
+      const double d = field.DistanceAtCell({cell.row + dr, cell.col + dc});
+      if (std::isfinite(d))
+        best = std::min(best, d + std::sqrt(static_cast<double>(d2)) * resolution);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 Status BuildCandidateSet(const CandidateSetInput& in, std::vector<Candidate>* out) {
   if (out == nullptr || in.frontiers == nullptr)
     return Status(StatusCode::kNullArgument, "frontiers or output is NULL");
@@ -43,6 +65,10 @@ Status BuildCandidateSet(const CandidateSetInput& in, std::vector<Candidate>* ou
   const PixelPosition agent_px{static_cast<double>(agent_cell.row - in.crop.row0),
                                static_cast<double>(agent_cell.col - in.crop.col0)};
   const int frontier_slots = in.max_candidates - (in.target ? 1 : 0);
+  const int reach_cells =
+      std::isfinite(in.reach_radius) && in.reach_radius > 0.0
+          ? static_cast<int>(std::min(64.0, std::ceil(in.reach_radius / in.resolution)))
+          : 0;
   std::vector<Candidate> set;
   auto add = [&](policy::CandidateType type, const map::CellIndex& cell,
                  const Eigen::Vector2d& world, uint32_t size) -> Status {
@@ -58,19 +84,26 @@ Status BuildCandidateSet(const CandidateSetInput& in, std::vector<Candidate>* ou
                                 static_cast<double>(cell.col - in.crop.col0)};
     INTENTNAV_RETURN_IF_ERROR(
         ComputeGeometryFeature(true_px, agent_px, in.agent_yaw, in.crop.cols, &c.feature));
-    if (in.agent_field) c.geodesic = in.agent_field->DistanceAtCell(cell);
+    if (in.agent_field)
+      c.geodesic = DistanceNear(*in.agent_field, cell, reach_cells, in.resolution);
     set.push_back(c);
     return Status::Ok();
   };
   for (const frontier::Frontier& f : *in.frontiers) {
     if (static_cast<int>(set.size()) >= frontier_slots) break;
-    if (in.agent_field && !std::isfinite(in.agent_field->DistanceAtCell(f.cell)))
+    if (in.agent_field &&
+        !std::isfinite(DistanceNear(*in.agent_field, f.cell, reach_cells, in.resolution)))
       continue;  // unreachable
     INTENTNAV_RETURN_IF_ERROR(add(policy::CandidateType::kFrontier, f.cell, f.position, f.size));
   }
   if (in.target) {
     const map::CellIndex cell = g.WorldToCell(in.target->x(), in.target->y());
     INTENTNAV_RETURN_IF_ERROR(add(policy::CandidateType::kTarget, cell, *in.target, 0));
+    // The target stays offered when the current field cannot reach it (its navigable point
+    // was reachable when it was accepted; the map may have closed a doorway since): its
+    // distance is unknown, not infinite.
+    if (!std::isfinite(set.back().geodesic))
+      set.back().geodesic = std::numeric_limits<double>::quiet_NaN();
   }
   *out = std::move(set);
   return Status::Ok();

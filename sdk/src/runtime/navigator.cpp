@@ -27,6 +27,8 @@ constexpr double kMaxCameraOffset = 50.0;
 // A blacklisted frontier suppresses frontiers within this distance for the episode.
 constexpr double kBlacklistRadius = 0.75;
 constexpr int32_t kMaxImageSide = 16384;
+// Planned poses this close to the agent are not footprint-checked (it already stands there).
+constexpr double kStartSlack = 0.3;  // m
 
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) {
@@ -279,6 +281,7 @@ struct Navigator::Impl {
     in.agent = Agent();
     in.agent_yaw = AgentYaw();
     in.agent_field = has_field ? &field : nullptr;
+    in.reach_radius = options.planner.snap_radius;  // what PlanPath will snap to
     std::vector<candidates::Candidate> cands;
     INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, &cands));
     if (cands.empty()) {
@@ -949,20 +952,46 @@ Status Navigator::PlanPath(const Eigen::Vector2d& goal, std::vector<Eigen::Vecto
   out.reserve(cells.size() + 1);
   out.push_back(s.Agent());
   for (std::size_t i = 1; i < cells.size(); ++i) out.push_back(s.geometry().CellCentre(cells[i]));
-  // The footprint along the path (FCL): cut before the first colliding pose, never the start.
+  // The footprint along the path (FCL): cut before the first colliding pose. Poses within
+  // kStartSlack of the agent are not checked: the robot is already there (hugging a wall it
+  // grazes), and cutting them would leave it with no way out.
   INTENTNAV_RETURN_IF_ERROR(
       s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false));
-  int first = -1;
-  INTENTNAV_RETURN_IF_ERROR(s.footprint.FirstCollision(out, &first));
-  if (first == 0) {
-    // The robot already touches an obstacle (a grazing wall): check the rest of the path.
-    std::vector<Eigen::Vector2d> rest(out.begin() + 1, out.end());
-    int next = -1;
-    if (!rest.empty()) INTENTNAV_RETURN_IF_ERROR(s.footprint.FirstCollision(rest, &next));
-    first = next < 0 ? -1 : next + 1;
+  std::size_t skip = 1;
+  while (skip < out.size() && (out[skip] - out[0]).norm() < kStartSlack) ++skip;
+  if (skip < out.size()) {
+    std::vector<Eigen::Vector2d> rest(out.begin() + static_cast<std::ptrdiff_t>(skip - 1),
+                                      out.end());
+    int first = -1;
+    INTENTNAV_RETURN_IF_ERROR(s.footprint.FirstCollision(rest, &first));
+    if (first >= 0) {
+      const std::size_t keep = std::max<std::size_t>(2, skip - 1 + static_cast<std::size_t>(first));
+      if (keep < out.size()) out.resize(keep);
+    }
   }
-  if (first > 0) out.resize(static_cast<std::size_t>(first));
   *path = std::move(out);
+  return Status::Ok();
+}
+
+Status Navigator::MarkCollision(const Eigen::Vector2d& position, double yaw) {
+  if (!position.allFinite() || !std::isfinite(yaw))
+    return Status(StatusCode::kNonFinite, "collision pose is not finite");
+  if (position.cwiseAbs().maxCoeff() > kMaxAbsPosition)
+    return Status(StatusCode::kInvalidArgument, "collision pose is farther than 1e6 m");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  // A strip one robot radius to each side, from just past the radius to one cell beyond.
+  const double r = s.options.planner.robot_radius, res = s.options.map.resolution;
+  const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw)), side(-ahead.y(), ahead.x());
+  for (double d = r + 0.5 * res; d <= r + 2.0 * res + 1e-9; d += 0.5 * res) {
+    for (double w = -r; w <= r + 1e-9; w += 0.5 * res) {
+      const Eigen::Vector2d p = position + d * ahead + w * side;
+      const map::CellIndex c = s.geometry().WorldToCell(p.x(), p.y());
+      s.map.grid().Set(c, s.map.grid().Get(c) | map::kOccupied | map::kExplored);
+    }
+  }
+  s.map_dirty = true;
   return Status::Ok();
 }
 

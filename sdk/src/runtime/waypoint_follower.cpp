@@ -13,12 +13,26 @@ void WaypointFollower::Reset() {
   decision_ = 0;
   has_path_ = false;
   since_plan_ = replans_ = stuck_events_ = failed_plans_ = 0;
+  last_forward_ = false;
+  collisions_ = blocked_ = 0;
 }
 
-Status WaypointFollower::Prepare(const UpdateResult& u, const Eigen::Vector2d& position,
+Status WaypointFollower::Prepare(const UpdateResult& u, const Eigen::Vector2d& position, double yaw,
                                  FollowOutcome* outcome) {
   if (navigator_ == nullptr) return Status(StatusCode::kNullArgument, "navigator is NULL");
   if (!position.allFinite()) return Status(StatusCode::kNonFinite, "agent position is not finite");
+  // The previous forward command did not move the agent: something the map does not show is
+  // in the way (closer than the depth's minimum range, or too low for the camera).
+  bool collided = false;
+  if (last_forward_ && (position - last_position_).norm() < options_.blocked_distance) {
+    INTENTNAV_RETURN_IF_ERROR(navigator_->MarkCollision(last_position_, last_yaw_));
+    ++collisions_;
+    ++blocked_;
+    collided = true;
+  }
+  last_forward_ = false;
+  last_position_ = position;
+  last_yaw_ = yaw;
   switch (u.state) {
     case NavState::kSweeping:
     case NavState::kDeciding:
@@ -41,10 +55,11 @@ Status WaypointFollower::Prepare(const UpdateResult& u, const Eigen::Vector2d& p
     decision_ = u.decision;
     failed_plans_ = 0;
     stuck_events_ = 0;
+    blocked_ = 0;
   }
   const bool stuck = has_path_ && follower_.stuck();
   if (stuck) ++stuck_events_;
-  if (new_waypoint || !has_path_ || stuck || ++since_plan_ >= options_.replan_period) {
+  if (new_waypoint || !has_path_ || stuck || collided || ++since_plan_ >= options_.replan_period) {
     std::vector<Eigen::Vector2d> path;
     const Status s = navigator_->PlanPath(u.waypoint.position, &path);
     since_plan_ = 0;
@@ -61,7 +76,8 @@ Status WaypointFollower::Prepare(const UpdateResult& u, const Eigen::Vector2d& p
     ++replans_;
   }
   // Repeatedly stuck on the same waypoint counts as unreachable.
-  if (stuck_events_ >= options_.max_failed_plans) failed_plans_ = options_.max_failed_plans;
+  if (stuck_events_ >= options_.max_failed_plans || blocked_ >= options_.max_blocked)
+    failed_plans_ = options_.max_failed_plans;
   *outcome = FollowOutcome::kMoving;
   return Status::Ok();
 }
@@ -72,7 +88,7 @@ Status WaypointFollower::NextAction(const UpdateResult& u, const Eigen::Vector2d
   if (action == nullptr) return Status(StatusCode::kNullArgument, "action output is NULL");
   if (!std::isfinite(yaw)) return Status(StatusCode::kNonFinite, "agent yaw is not finite");
   FollowOutcome o = FollowOutcome::kMoving;
-  INTENTNAV_RETURN_IF_ERROR(Prepare(u, position, &o));
+  INTENTNAV_RETURN_IF_ERROR(Prepare(u, position, yaw, &o));
   planning::DiscreteAction a = planning::DiscreteAction::kTurnLeft;
   if (o == FollowOutcome::kStopped) {
     a = planning::DiscreteAction::kStop;
@@ -89,6 +105,7 @@ Status WaypointFollower::NextAction(const UpdateResult& u, const Eigen::Vector2d
     }
   }
   *action = a;
+  last_forward_ = a == planning::DiscreteAction::kMoveForward;
   if (outcome) *outcome = o;
   return Status::Ok();
 }
@@ -99,7 +116,7 @@ Status WaypointFollower::NextVelocity(const UpdateResult& u, const Eigen::Vector
   if (command == nullptr) return Status(StatusCode::kNullArgument, "command output is NULL");
   if (!std::isfinite(yaw)) return Status(StatusCode::kNonFinite, "agent yaw is not finite");
   FollowOutcome o = FollowOutcome::kMoving;
-  INTENTNAV_RETURN_IF_ERROR(Prepare(u, position, &o));
+  INTENTNAV_RETURN_IF_ERROR(Prepare(u, position, yaw, &o));
   planning::VelocityCommand c;
   if (o == FollowOutcome::kTurning || o == FollowOutcome::kUnreachable) {
     c.wz = options_.sweep_turn_rate;

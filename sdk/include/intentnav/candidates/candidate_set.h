@@ -39,6 +39,9 @@ struct CandidateSetInput {
   Eigen::Vector2d agent = Eigen::Vector2d::Zero();   // m
   double agent_yaw = 0.0;                            // rad
   const eval::GeodesicField* agent_field = nullptr;  // distances from the agent (optional)
+  // A frontier cell borders unknown space and is often inside the obstacle inflation: its
+  // distance is the smallest over the cells within this radius (m) plus the offset to it.
+  double reach_radius = 0.0;
   int max_candidates = policy::kMaxCandidateIds;
 };
 

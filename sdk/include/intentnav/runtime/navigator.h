@@ -164,6 +164,10 @@ class Navigator {
   // planner.robot_radius; its poses are checked against the FCL footprint and a colliding
   // path is cut before the first collision. kNotReady when unreachable.
   Status PlanPath(const Eigen::Vector2d& goal, std::vector<Eigen::Vector2d>* path) const;
+  // A commanded forward move that did not happen (odometry shows no motion): marks an
+  // obstacle strip across the heading just in front of the footprint, so the planner routes
+  // around what depth could not see (closer than its minimum range, or below the camera).
+  Status MarkCollision(const Eigen::Vector2d& position, double yaw);
   // Footprint collision of a pose on the current map (FCL).
   Status FootprintCollides(const Eigen::Vector2d& position, double yaw, bool* collides) const;
 

@@ -15,9 +15,13 @@ namespace intentnav::runtime {
 
 struct WaypointFollowerOptions {
   planning::FollowerOptions follower;
-  int replan_period = 8;         // commands between replans of an unchanged waypoint
-  int max_failed_plans = 3;      // consecutive planning failures before a decision is forced
-  double sweep_turn_rate = 0.8;  // rad/s while sweeping (velocity mode)
+  int replan_period = 8;  // commands between replans of an unchanged waypoint
+  // A forward command after which the agent moved less than this is a collision: the
+  // obstacle is marked on the map (Navigator::MarkCollision) and the path replanned.
+  double blocked_distance = 0.05;  // m
+  int max_blocked = 6;             // collisions on one waypoint before it is given up
+  int max_failed_plans = 3;        // consecutive planning failures before a decision is forced
+  double sweep_turn_rate = 0.8;    // rad/s while sweeping (velocity mode)
 };
 
 enum class FollowOutcome : int {
@@ -41,13 +45,14 @@ class WaypointFollower {
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
   int replans() const { return replans_; }
   int stuck_events() const { return stuck_events_; }
+  int collisions() const { return collisions_; }
   // True when the navigator should be asked for a new decision (the waypoint stayed
   // unreachable max_failed_plans times); cleared by the next new decision.
   bool wants_new_decision() const { return failed_plans_ >= options_.max_failed_plans; }
   void Reset();
 
  private:
-  Status Prepare(const UpdateResult& update, const Eigen::Vector2d& position,
+  Status Prepare(const UpdateResult& update, const Eigen::Vector2d& position, double yaw,
                  FollowOutcome* outcome);
 
   Navigator* navigator_;
@@ -57,6 +62,11 @@ class WaypointFollower {
   uint64_t decision_ = 0;
   bool has_path_ = false;
   int since_plan_ = 0, replans_ = 0, stuck_events_ = 0, failed_plans_ = 0;
+  // Odometry check of the previous command.
+  bool last_forward_ = false;
+  Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();
+  double last_yaw_ = 0.0;
+  int collisions_ = 0, blocked_ = 0;
 };
 
 }  // namespace intentnav::runtime
