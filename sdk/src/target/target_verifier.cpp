@@ -175,6 +175,14 @@ std::optional<Eigen::Vector2d> TargetVerifier::NavigablePoint(const Eigen::Vecto
   return std::nullopt;
 }
 
+Status TargetVerifier::CheckFrame(double stamp, const Pose3& camera, const Pose3& agent,
+                                  const map::PinholeIntrinsics& k) {
+  if (!std::isfinite(stamp) || !IsFinite(camera) || !IsFinite(agent))
+    return Status(StatusCode::kNonFinite, "frame stamp or poses are not finite");
+  if (!(k.fx > 0) || !(k.fy > 0)) return Status(StatusCode::kInvalidArgument, "bad intrinsics");
+  return Status::Ok();
+}
+
 Status TargetVerifier::CheckDetections(const std::vector<Detection>& detections) const {
   for (const Detection& d : detections) {
     if (!std::isfinite(d.confidence) || d.x1 < d.x0 || d.y1 < d.y0) {
@@ -212,11 +220,7 @@ Status TargetVerifier::Update(const TargetFrame& f, const std::vector<Detection>
     return Status(StatusCode::kNullArgument, "depth or reachable query is NULL");
   if (f.width <= 0 || f.height <= 0)
     return Status(StatusCode::kSizeMismatch, "frame size must be positive");
-  if (!std::isfinite(f.stamp) || !IsFinite(f.camera_pose) || !IsFinite(f.agent_pose)) {
-    return Status(StatusCode::kNonFinite, "frame stamp or poses are not finite");
-  }
-  if (!(f.intrinsics.fx > 0) || !(f.intrinsics.fy > 0))
-    return Status(StatusCode::kInvalidArgument, "bad intrinsics");
+  INTENTNAV_RETURN_IF_ERROR(CheckFrame(f.stamp, f.camera_pose, f.agent_pose, f.intrinsics));
   INTENTNAV_RETURN_IF_ERROR(CheckDetections(detections));
   // Best matching proposal of this frame.
   const Detection* best = Best(detections);
@@ -248,10 +252,7 @@ Status TargetVerifier::UpdateByRayCast(const RayCastFrame& f,
   if (!locate || !reachable)
     return Status(StatusCode::kNullArgument, "ray cast or reachable query is NULL");
   if (f.width <= 0) return Status(StatusCode::kSizeMismatch, "frame width must be positive");
-  if (!std::isfinite(f.stamp) || !IsFinite(f.camera_pose) || !IsFinite(f.agent_pose))
-    return Status(StatusCode::kNonFinite, "frame stamp or poses are not finite");
-  if (!(f.intrinsics.fx > 0) || !(f.intrinsics.fy > 0))
-    return Status(StatusCode::kInvalidArgument, "bad intrinsics");
+  INTENTNAV_RETURN_IF_ERROR(CheckFrame(f.stamp, f.camera_pose, f.agent_pose, f.intrinsics));
   INTENTNAV_RETURN_IF_ERROR(CheckDetections(detections));
   const Detection* best = Best(detections);
   const int positive = best && best->confidence >= options_.acceptance_threshold ? 1 : 0;

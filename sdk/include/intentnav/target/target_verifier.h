@@ -114,6 +114,8 @@ class TargetVerifier {
  private:
   bool Matches(const std::string& label) const;
   bool ExpectedVisible(const TargetFrame& frame, const Eigen::Vector3d& p) const;
+  static Status CheckFrame(double stamp, const Pose3& camera, const Pose3& agent,
+                           const map::PinholeIntrinsics& intrinsics);
   Status CheckDetections(const std::vector<Detection>& detections) const;
   const Detection* Best(const std::vector<Detection>& detections) const;
   // Buffer push; true when this positive frame completes 2 of 3 and no target is held.
