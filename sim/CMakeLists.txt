@@ -29,6 +29,21 @@ add_library(intentnav_sim_tasks STATIC
 target_link_libraries(intentnav_sim_tasks PUBLIC intentnav_sim intentnav_static
   PRIVATE nlohmann_json::nlohmann_json)
 
+# The closed-loop benchmark: the SDK's Navigator and WaypointFollower driven through
+# episodes in the houses (one navigator per worker thread), scored with the eval metrics,
+# with final-map PNGs and RGB | BEV videos (OpenCV videoio, MJPG in .avi).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(intentnav_sim_bench STATIC
+  tasks/house_world.cpp
+  tasks/closed_loop.cpp
+  tasks/benchmark.cpp
+  tasks/benchmark_report.cpp
+  tasks/episode_media.cpp
+)
+target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core opencv_videoio
+  Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+
 find_package(CLI11 REQUIRED)
 add_executable(intentnav-sim tools/intentnav_sim_main.cpp)
-target_link_libraries(intentnav-sim PRIVATE intentnav_sim_tasks opencv_imgcodecs opencv_imgproc CLI11::CLI11)
+target_link_libraries(intentnav-sim PRIVATE intentnav_sim_bench intentnav_sim_tasks opencv_imgcodecs
+  opencv_imgproc CLI11::CLI11)

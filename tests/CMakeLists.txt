@@ -21,6 +21,7 @@ add_executable(intentnav_unit_tests
   sim/test_agent_episodes.cpp
   sim/test_detector_noise.cpp
   sim/test_episode_runner.cpp
+  sim/test_closed_loop.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -34,6 +35,7 @@ add_executable(intentnav_unit_tests
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
+  intentnav_sim_bench
   opencv_core GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"

@@ -4,16 +4,25 @@
 //   intentnav-sim episodes --split val --out val.json            ObjectNav episode dataset
 //   intentnav-sim run      --episodes val.json --policy oracle   step agents, record, score
 //   intentnav-sim score    --episodes val.json --replay r.json   score recorded trajectories
+//   intentnav-sim bench    --selector nearest --jobs 2            closed-loop benchmark with the
+//                                                                  SDK's Navigator in the loop
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "intentnav/sim/benchmark.h"
+#include "intentnav/sim/benchmark_report.h"
 #include "intentnav/sim/episode_runner.h"
 #include "intentnav/sim/house.h"
 #include "intentnav/sim/house_appearance.h"
@@ -285,6 +294,72 @@ int ScoreCommand(const std::string& episodes_path, const std::string& replay_pat
   return 0;
 }
 
+// configs/habitat_sim.yaml next to the working directory or the binary (build trees and
+// installs); empty when none is found.
+std::string FindDefaultConfig(const char* argv0) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates = {fs::path("configs") / "habitat_sim.yaml"};
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::absolute(argv0, ec);
+  if (!exe.empty()) {
+    const fs::path dir = exe.parent_path();
+    for (const fs::path& up : {dir.parent_path().parent_path(), dir.parent_path(), dir})
+      candidates.push_back(up / "configs" / "habitat_sim.yaml");
+    candidates.push_back(dir.parent_path() / "share" / "intentnav" / "configs" /
+                         "habitat_sim.yaml");
+  }
+  for (const fs::path& p : candidates) {
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  return {};
+}
+
+int BenchCommand(BenchmarkRequest req) {
+  BenchmarkOptions options;
+  std::vector<Episode> episodes;
+  if (const Status s = PrepareBenchmark(req, &options, &episodes); !s.ok()) return Fail(s);
+  if (options.jobs > 1) cv::setNumThreads(1);  // the workers already use the cores
+  std::fprintf(stderr, "bench: %zu episodes, selector %s, config %s, %d job%s, step %.2f s%s",
+               episodes.size(), req.selector.c_str(),
+               req.config.empty() ? "(built-in defaults)" : req.config.c_str(), options.jobs,
+               options.jobs == 1 ? "" : "s", req.step_seconds,
+               req.sensor_noise ? ", sensor noise on" : "");
+  std::fprintf(stderr, "\n");
+  const bool tty = isatty(fileno(stderr)) != 0;
+  int last_bucket = -1;
+  const auto progress = [&](const BenchmarkProgress& p) {
+    const std::string line = FormatProgressLine(p);
+    if (tty) {
+      std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), p.done == p.total ? "\n" : "");
+    } else {
+      const int bucket = p.total > 0 ? 20 * p.done / p.total : 20;
+      if (bucket == last_bucket && p.done != p.total) return;
+      last_bucket = bucket;
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    std::fflush(stderr);
+  };
+  BenchmarkResult result;
+  if (const Status s = RunBenchmark(episodes, options, &result, progress); !s.ok()) {
+    if (tty) std::fprintf(stderr, "\n");
+    return Fail(s);
+  }
+  std::printf("%s\n%s", FormatResultsTable(result).c_str(), FormatLatencyTable(result).c_str());
+  if (!options.out_dir.empty()) {
+    const std::string json = (std::filesystem::path(options.out_dir) / "results.json").string();
+    if (const Status s = WriteBenchmarkJson(result, &req, json); !s.ok()) return Fail(s);
+    int maps = 0, videos = 0;
+    for (const BenchmarkEpisode& e : result.episodes) {
+      maps += e.map_png.empty() ? 0 : 1;
+      videos += e.video.empty() ? 0 : 1;
+    }
+    std::printf("wrote %s, %d final-map PNGs, %d video%s to %s\n", json.c_str(), maps, videos,
+                videos == 1 ? "" : "s", options.out_dir.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -326,6 +401,42 @@ int main(int argc, char** argv) {
       app.add_subcommand("score", "score recorded trajectories against their episodes");
   score_cmd->add_option("--episodes", episodes, "episode JSON")->required();
   score_cmd->add_option("--replay", replay, "reference_replay JSON")->required();
+  BenchmarkRequest bench;
+  bench.out_dir = "bench-out";
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "closed-loop ObjectNav benchmark with the SDK's Navigator and WaypointFollower");
+  bench_cmd->add_option("--episodes", bench.episodes_file,
+                        "episode JSON (default: generate from --split / --houses)");
+  bench_cmd->add_option("--split", bench.split, "train, val or test (generated episodes)");
+  bench_cmd->add_option("--houses", bench.houses, "first N houses of the split (0: all)")
+      ->capture_default_str();
+  bench_cmd->add_option("--episodes-per-house", bench.episodes_per_house, "episodes per house")
+      ->capture_default_str();
+  bench_cmd->add_option("--selector", bench.selector, "random, nearest or heading")
+      ->capture_default_str();
+  CLI::Option* config_opt = bench_cmd->add_option(
+      "--config", bench.config,
+      "navigator YAML (default: configs/habitat_sim.yaml near the cwd or the binary, else "
+      "built-in defaults)");
+  bench_cmd->add_option("--limit", bench.limit, "first N episodes only (0: all)");
+  bench_cmd->add_option("--seed", bench.seed, "selector, detector and noise seed")
+      ->capture_default_str();
+  bench_cmd
+      ->add_option("--jobs", bench.jobs,
+                   "worker threads (each runs one episode at a time, with its own Navigator)")
+      ->capture_default_str();
+  bench_cmd->add_option("--step", bench.step_seconds, "sim seconds per action")
+      ->capture_default_str();
+  bench_cmd->add_flag("--noise", bench.sensor_noise,
+                      "sensor noise: depth noise and dropout, pose noise");
+  bench_cmd
+      ->add_option("--out", bench.out_dir,
+                   "output folder for results.json, map PNGs and videos ('' for none)")
+      ->capture_default_str();
+  bench_cmd
+      ->add_option("--video-episodes", bench.video_episodes,
+                   "videos (RGB | BEV) of the first K episodes")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   if (*house_cmd) return HouseCommand(seed, out, mpp);
@@ -333,5 +444,9 @@ int main(int argc, char** argv) {
   if (*episodes_cmd) return EpisodesCommand(split, houses, per_house, episodes);
   if (*run_cmd) return RunCommand(episodes, policy, mode, limit, replay);
   if (*score_cmd) return ScoreCommand(episodes, replay);
+  if (*bench_cmd) {
+    if (config_opt->count() == 0) bench.config = FindDefaultConfig(argv[0]);
+    return BenchCommand(bench);
+  }
   return 1;
 }

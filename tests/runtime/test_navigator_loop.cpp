@@ -198,6 +198,27 @@ TEST(NavigatorLoop, SweepsTwelveStepsThenDecidesOnAFrontier) {
   EXPECT_EQ(d.prompt.images.size(), d.candidates.size() + 1);
 }
 
+TEST(NavigatorLoop, ResetNavigatorBehavesLikeAFreshOne) {
+  // A navigator reused after Reset() sweeps and decides exactly as a new one, even when the
+  // previous episode ended facing another way somewhere else.
+  Rig fresh, reused;
+  reused.Sweep(0.0, 0.0);
+  reused.Observe(-1.0, 1.0, 2.0);
+  ASSERT_TRUE(reused.nav().SetGoal("bed").ok());  // a new search begun facing 2 rad
+  reused.Step();
+  ASSERT_TRUE(reused.nav().Reset().ok());
+  const std::vector<NavState> a = fresh.Sweep(1.0, -1.0);
+  const std::vector<NavState> b = reused.Sweep(1.0, -1.0);
+  EXPECT_EQ(a, b);
+  DecisionRecord da, db;
+  ASSERT_TRUE(fresh.nav().LastDecision(&da).ok());
+  ASSERT_TRUE(reused.nav().LastDecision(&db).ok());
+  ASSERT_EQ(da.candidates.size(), db.candidates.size());
+  for (std::size_t i = 0; i < da.candidates.size(); ++i)
+    EXPECT_EQ(da.candidates[i].world, db.candidates[i].world);
+  EXPECT_EQ(da.chosen, db.chosen);
+}
+
 TEST(NavigatorLoop, WaypointComesFromTheChosenCandidateAndTheCallbackSeesIt) {
   Rig rig;
   std::vector<WaypointEvent> events;

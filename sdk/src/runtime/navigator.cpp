@@ -490,7 +490,8 @@ Status Navigator::PushPose(double stamp, const Pose3& body_pose) {
   INTENTNAV_RETURN_IF_ERROR(s.poses.Push(stamp, body_pose));
   const double yaw = YawOf(body_pose);
   if (s.sweeping) {
-    s.swept += std::abs(WrapAngle(yaw - s.sweep_last_yaw));
+    // The first pose of an episode (after Reset) has nothing to turn from.
+    if (s.map.has_agent()) s.swept += std::abs(WrapAngle(yaw - s.sweep_last_yaw));
     s.sweep_last_yaw = yaw;
   }
   s.map.UpdateAgent(body_pose);

@@ -1,0 +1,113 @@
+// The closed-loop ObjectNav benchmark: many episodes through RunClosedLoopEpisode on J
+// worker threads (each with its house world and, per episode, a fresh Navigator, so results
+// do not depend on scheduling; results ordered by episode), aggregated with the SDK's
+// metrics, with the navigator's per-module latency pooled over all episodes and the
+// simulator's own render time. Optional outputs (final map
+// PNG per episode, side-by-side RGB | BEV video of the first episodes) go to an output folder.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "intentnav/eval/episode_metrics.h"
+#include "intentnav/runtime/latency_stats.h"
+#include "intentnav/runtime/navigator_options.h"
+#include "intentnav/sim/closed_loop.h"
+#include "intentnav/sim/episode.h"
+
+namespace intentnav::sim {
+
+// What the CLI asks for, before anything is loaded (all of it checked by PrepareBenchmark).
+struct BenchmarkRequest {
+  std::string episodes_file;  // episode JSON; empty: generate from split / houses / per-house
+  std::string split = "val";  // train | val | test
+  int32_t houses = 4;         // first N houses of the split
+  int32_t episodes_per_house = 5;
+  std::string selector = "nearest";  // random | nearest | heading
+  std::string config;                // navigator YAML; empty: built-in (paper) defaults
+  int32_t limit = 0;                 // first N episodes (0: all)
+  uint32_t seed = 0;                 // selector seed and detector / noise seeds
+  int32_t jobs = 1;                  // worker threads
+  double step_seconds = 0.25;        // sim time per action
+  bool sensor_noise = false;         // depth noise, dropout and pose noise (sensor_noise.h)
+  std::string out_dir;               // empty: write nothing
+  int32_t video_episodes = 1;        // first K episodes get a video (when out_dir is set)
+};
+
+struct BenchmarkOptions {
+  runtime::NavigatorOptions navigator;  // selection.selector is the benchmarked selector
+  ClosedLoopOptions closed_loop;
+  int32_t jobs = 1;
+  std::string out_dir;  // empty: no files
+  int32_t video_episodes = 1;
+  bool write_maps = true;  // final-map PNG per episode (when out_dir is set)
+  double video_fps = 8.0;
+};
+
+struct BenchmarkEpisode {
+  std::string episode_id;
+  std::string scene_id;
+  uint32_t house_seed = 0;
+  std::string object_category;
+  double geodesic_distance = 0.0;  // m, from the episode
+  eval::EpisodeMetrics metrics;
+  int32_t actions = 0;
+  int32_t decisions = 0;
+  int32_t collisions = 0;
+  int32_t forced_decisions = 0;
+  runtime::NavState final_state = runtime::NavState::kIdle;
+  bool target_accepted = false;
+  double wall_seconds = 0.0;
+  double render_ms_mean = 0.0;  // sim render time per frame
+  std::string map_png;          // written files (empty when none)
+  std::string video;
+  std::string error;  // the navigator error that ended the episode early (empty: none)
+};
+
+struct BenchmarkResult {
+  std::string selector;
+  std::vector<BenchmarkEpisode> episodes;  // in input order
+  eval::AggregateMetrics aggregate;
+  double mean_actions = 0.0;
+  double blocked_rate = 0.0;  // blocked forward moves / actions, over all episodes
+  // Navigator::Latency() pooled over the episodes' navigators (count, mean, std and max
+  // exact; the median is the count-weighted mean of the episodes' medians).
+  runtime::LatencyReport latency;
+  runtime::LatencySummary sim_render;  // per frame, exact
+  double wall_seconds = 0.0;
+  int32_t jobs = 1;
+  int32_t errored_episodes = 0;  // ended early by a navigator error (counted as failures)
+};
+
+struct BenchmarkProgress {
+  int32_t done = 0, total = 0;
+  int32_t successes = 0;
+  double elapsed_seconds = 0.0;
+};
+// Called under the benchmark's lock after each finished episode (any worker thread).
+using BenchmarkProgressCallback = std::function<void(const BenchmarkProgress&)>;
+
+// Resolves a request: loads or generates the episodes (limit applied), loads the config,
+// checks the selector name, jobs, step and output folder (created if needed). Errors name
+// the bad input; nothing is run.
+Status PrepareBenchmark(const BenchmarkRequest& request, BenchmarkOptions* options,
+                        std::vector<Episode>* episodes);
+
+// Episodes of the first `houses` houses of a split (GenerateEpisodes with episode seed 0,
+// like `intentnav-sim episodes`).
+Status GenerateSplitEpisodes(const std::string& split, int32_t houses, int32_t per_house,
+                             std::vector<Episode>* out);
+
+Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions& options,
+                    BenchmarkResult* out, const BenchmarkProgressCallback& progress = {});
+
+// Pools latency summaries of disjoint sample sets (see BenchmarkResult::latency).
+runtime::LatencySummary PoolLatency(const std::vector<runtime::LatencySummary>& parts);
+// Summary of raw samples (ms): count, mean, sample std, exact median, max.
+runtime::LatencySummary SummariseSamples(std::vector<double> samples);
+
+const char* NavStateName(runtime::NavState state);
+
+}  // namespace intentnav::sim
