@@ -40,41 +40,11 @@ std::string FileStem(std::size_t index, const std::string& id) {
 
 }  // namespace
 
-const char* NavStateName(runtime::NavState s) {
-  switch (s) {
-    case runtime::NavState::kIdle:
-      return "idle";
-    case runtime::NavState::kSweeping:
-      return "sweeping";
-    case runtime::NavState::kDeciding:
-      return "deciding";
-    case runtime::NavState::kNavigating:
-      return "navigating";
-    case runtime::NavState::kStop:
-      return "stop";
-    case runtime::NavState::kExhausted:
-      return "exhausted";
-  }
-  return "unknown";
-}
-
 Status GenerateSplitEpisodes(const std::string& split, int32_t houses, int32_t per_house,
                              std::vector<Episode>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "episodes output is NULL");
   uint32_t begin = 0, end = 0;
-  if (split == "val") {
-    begin = kValSeedBegin;
-    end = kValSeedEnd;
-  } else if (split == "test") {
-    begin = kTestSeedBegin;
-    end = kTestSeedEnd;
-  } else if (split == "train") {
-    begin = kTrainSeedBegin;
-    end = kTrainSeedEnd;
-  } else {
-    return Status(StatusCode::kInvalidArgument,
-                  "unknown split '" + split + "' (train, val or test)");
-  }
+  INTENTNAV_RETURN_IF_ERROR(SplitSeeds(split, &begin, &end));
   if (houses < 0) return Status(StatusCode::kInvalidArgument, "houses must be >= 0");
   if (per_house < 1 || per_house > 1000)
     return Status(StatusCode::kInvalidArgument, "episodes per house must be in [1, 1000]");

@@ -189,7 +189,7 @@ Status WriteBenchmarkJson(const BenchmarkResult& r, const BenchmarkRequest* req,
                {"decisions", e.decisions},
                {"collisions", e.collisions},
                {"forced_decisions", e.forced_decisions},
-               {"final_state", NavStateName(e.final_state)},
+               {"final_state", runtime::NavStateName(e.final_state)},
                {"target_accepted", e.target_accepted},
                {"wall_seconds", e.wall_seconds},
                {"render_ms_mean", e.render_ms_mean}};

@@ -144,4 +144,23 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
   return Status::Ok();
 }
 
+Status SplitSeeds(const std::string& split, uint32_t* begin, uint32_t* end) {
+  if (begin == nullptr || end == nullptr)
+    return Status(StatusCode::kNullArgument, "seed range output is NULL");
+  if (split == "val") {
+    *begin = kValSeedBegin;
+    *end = kValSeedEnd;
+  } else if (split == "test") {
+    *begin = kTestSeedBegin;
+    *end = kTestSeedEnd;
+  } else if (split == "train") {
+    *begin = kTrainSeedBegin;
+    *end = kTrainSeedEnd;
+  } else {
+    return Status(StatusCode::kInvalidArgument,
+                  "unknown split '" + split + "' (train, val or test)");
+  }
+  return Status::Ok();
+}
+
 }  // namespace intentnav::sim

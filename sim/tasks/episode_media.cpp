@@ -13,24 +13,6 @@
 namespace intentnav::sim {
 namespace {
 
-const char* ShortStateName(runtime::NavState s) {
-  switch (s) {
-    case runtime::NavState::kIdle:
-      return "idle";
-    case runtime::NavState::kSweeping:
-      return "sweeping";
-    case runtime::NavState::kDeciding:
-      return "deciding";
-    case runtime::NavState::kNavigating:
-      return "navigating";
-    case runtime::NavState::kStop:
-      return "stop";
-    case runtime::NavState::kExhausted:
-      return "exhausted";
-  }
-  return "?";
-}
-
 void Label(cv::Mat* img, const std::string& text, cv::Point at, double scale = 0.45) {
   cv::putText(*img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(*img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1,
@@ -124,7 +106,7 @@ Status RenderEpisodeMap(const runtime::Navigator& nav, const House& house, const
               cv::LINE_AA);
   std::snprintf(line, sizeof line,
                 "actions %d  SPL %.2f  DTG %.2f m  end: %s  (start green, end red)", result.actions,
-                m.spl, m.dtg, ShortStateName(result.final_state));
+                m.spl, m.dtg, runtime::NavStateName(result.final_state));
   cv::putText(img, line, cv::Point(6, 36), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
   *bgr = img;
@@ -177,7 +159,7 @@ Status EpisodeVideo::Add(const ClosedLoopStepView& v) {
   std::snprintf(line, sizeof line, "%s", title_.c_str());
   Label(&canvas_, line, cv::Point(8, 20));
   std::snprintf(line, sizeof line, "step %d  t %.2f s  %s  %s", v.step, v.stamp,
-                ActionName(v.action), v.update ? ShortStateName(v.update->state) : "");
+                ActionName(v.action), v.update ? runtime::NavStateName(v.update->state) : "");
   Label(&canvas_, line, cv::Point(8, 42));
   writer_.write(canvas_);
   ++frames_;

@@ -158,18 +158,8 @@ int RenderCommand(uint32_t seed, const std::string& prefix, double x, double y, 
 
 int EpisodesCommand(const std::string& split, int houses, int per_house, const std::string& out) {
   uint32_t begin = 0, end = 0;
-  if (split == "val") {
-    begin = kValSeedBegin;
-    end = kValSeedEnd;
-  } else if (split == "test") {
-    begin = kTestSeedBegin;
-    end = kTestSeedEnd;
-  } else if (split == "train") {
-    begin = kTrainSeedBegin;
-    end = kTrainSeedEnd;
-  } else {
-    return Fail(Status(StatusCode::kInvalidArgument, "split must be train, val or test"));
-  }
+  const Status range = SplitSeeds(split, &begin, &end);
+  if (!range.ok()) return Fail(range);
   if (houses > 0) end = std::min<uint32_t>(end, begin + static_cast<uint32_t>(houses));
   std::vector<Episode> all;
   for (uint32_t seed = begin; seed < end; ++seed) {

@@ -73,7 +73,9 @@ class Rig {
       if (ChairDetection(cam, &d)) dets.push_back(d);
     }
     const Status s = nav_->PushDetections(t_, dets);
-    if (s.code() != StatusCode::kNotReady) ASSERT_TRUE(s.ok()) << s.message();
+    if (s.code() != StatusCode::kNotReady) {
+      ASSERT_TRUE(s.ok()) << s.message();
+    }
   }
 
   // Update, wait for the selector, update again (deterministic offline use).
@@ -390,7 +392,9 @@ TEST(NavigatorLoop, FollowerMarksCollisionsWithWhatDepthCannotSeeAndGoesAround) 
     }
     if (a == planning::DiscreteAction::kTurnLeft) yaw += M_PI / 6;
     if (a == planning::DiscreteAction::kTurnRight) yaw -= M_PI / 6;
-    if (follower.wants_new_decision()) ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    if (follower.wants_new_decision()) {
+      ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    }
     max_x = std::max(max_x, p.x());
     rig.Observe(p.x(), p.y(), yaw);
   }

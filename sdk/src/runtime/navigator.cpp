@@ -76,6 +76,24 @@ map::CellRect Around(map::CellIndex c, int32_t margin) {
 
 }  // namespace
 
+const char* NavStateName(NavState s) {
+  switch (s) {
+    case NavState::kIdle:
+      return "idle";
+    case NavState::kSweeping:
+      return "sweeping";
+    case NavState::kDeciding:
+      return "deciding";
+    case NavState::kNavigating:
+      return "navigating";
+    case NavState::kStop:
+      return "stop";
+    case NavState::kExhausted:
+      return "exhausted";
+  }
+  return "unknown";
+}
+
 struct Navigator::Impl {
   explicit Impl(const NavigatorOptions& o)
       : options(o),

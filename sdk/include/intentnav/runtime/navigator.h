@@ -69,6 +69,9 @@ enum class NavState : int {
   kExhausted = 5,   // no reachable candidate is left
 };
 
+// Lower-case name of a state ("navigating"), for logs and reports.
+const char* NavStateName(NavState state);
+
 struct UpdateResult {
   NavState state = NavState::kIdle;
   bool has_waypoint = false;

@@ -108,6 +108,4 @@ runtime::LatencySummary PoolLatency(const std::vector<runtime::LatencySummary>& 
 // Summary of raw samples (ms): count, mean, sample std, exact median, max.
 runtime::LatencySummary SummariseSamples(std::vector<double> samples);
 
-const char* NavStateName(runtime::NavState state);
-
 }  // namespace intentnav::sim

@@ -59,4 +59,8 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
 Status SaveEpisodes(const std::string& path, const std::vector<Episode>& episodes);
 Status LoadEpisodes(const std::string& path, std::vector<Episode>* episodes);
 
+// House seed range [begin, end) of "train", "val" or "test" (house.h); kInvalidArgument
+// for any other name.
+Status SplitSeeds(const std::string& split, uint32_t* begin, uint32_t* end);
+
 }  // namespace intentnav::sim
