@@ -651,8 +651,14 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
       field.emplace(eval::NoCornerCutting());
       lazy = s.LoadPlanner(rect, &flags);
       if (lazy.ok()) lazy = s.planner.DistanceField(s.map.agent_cell(), &*field);
+      if (lazy.ok()) lazy = s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false);
     }
-    return lazy.ok() && std::isfinite(field->DistanceAt(x, y));
+    if (!lazy.ok() || !std::isfinite(field->DistanceAt(x, y))) return false;
+    // The robot must fit there (FCL footprint), facing the way it would arrive: from the agent.
+    const Eigen::Vector2d from = s.Agent();
+    const double yaw = std::atan2(y - from.y(), x - from.x());
+    bool collides = true;
+    return s.footprint.Collides({x, y}, yaw, &collides).ok() && !collides;
   };
   if (depth_in_sync) {
     if (s.depth_w > 0 && std::any_of(dets.begin(), dets.end(), [&](const target::Detection& d) {
