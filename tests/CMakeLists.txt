@@ -32,9 +32,15 @@ add_executable(intentnav_unit_tests
   planning/test_footprint_checker.cpp
   target/test_target_verifier.cpp
   target/test_lidar_target_locator.cpp
+  platform_adapters/can/test_loopback_transport.cpp
+  platform_adapters/can/test_slcan.cpp
+  platform_adapters/can/test_socketcan.cpp
+  platform_adapters/can/test_agilex_protocol.cpp
+  platform_adapters/can/test_wheel_kinematics.cpp
+  platform_adapters/can/test_simulated_agilex_base.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_sim intentnav_sim_tasks
+target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim intentnav_sim_tasks
   intentnav_sim_bench
   opencv_core GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
