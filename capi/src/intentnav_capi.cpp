@@ -60,6 +60,13 @@ intentnav_status Record(const intentnav_navigator* handle, const Status& status)
   return static_cast<intentnav_status>(status.code());
 }
 
+// Returns from an entry point with the C status of a failed core call, recorded as the
+// handle's last error.
+#define INTENTNAV_RECORD_IF_ERROR(handle, expr)                                       \
+  do {                                                                                \
+    if (const ::intentnav::Status s_ = (expr); !s_.ok()) return Record((handle), s_); \
+  } while (0)
+
 intentnav_status Fail(const intentnav_navigator* handle, StatusCode code, std::string message) {
   return Record(handle, Status(code, std::move(message)));
 }
@@ -547,12 +554,11 @@ intentnav_status intentnav_navigator_create(const char* yaml_text, uint32_t api_
   INTENTNAV_CAPI_BEGIN
   if (out == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "out is NULL");
   *out = nullptr;
-  if (const Status s = CheckVersion(api_version); !s.ok()) return Record(nullptr, s);
+  INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
   intentnav::runtime::NavigatorOptions options;
   if (yaml_text != nullptr) {
-    if (const Status s = intentnav::config::ParseNavigatorOptions(yaml_text, &options); !s.ok()) {
-      return Record(nullptr, s);
-    }
+    INTENTNAV_RECORD_IF_ERROR(nullptr,
+                              intentnav::config::ParseNavigatorOptions(yaml_text, &options));
   }
   return CreateFromOptions(options, out);
   INTENTNAV_CAPI_END(nullptr)
@@ -564,11 +570,9 @@ intentnav_status intentnav_navigator_create_from_file(const char* path, uint32_t
   if (out == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "out is NULL");
   *out = nullptr;
   if (path == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "path is NULL");
-  if (const Status s = CheckVersion(api_version); !s.ok()) return Record(nullptr, s);
+  INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
   intentnav::runtime::NavigatorOptions options;
-  if (const Status s = intentnav::config::LoadNavigatorOptionsFile(path, &options); !s.ok()) {
-    return Record(nullptr, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(nullptr, intentnav::config::LoadNavigatorOptionsFile(path, &options));
   return CreateFromOptions(options, out);
   INTENTNAV_CAPI_END(nullptr)
 }
@@ -586,15 +590,11 @@ intentnav_status intentnav_navigator_push_pose(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (pose == nullptr) return Fail(navigator, StatusCode::kNullArgument, "pose is NULL");
-  if (const Status s = CheckStructSize(
-          pose, offsetof(intentnav_pose, orientation) + 4 * sizeof(double), "intentnav_pose");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(pose, offsetof(intentnav_pose, orientation) + 4 * sizeof(double),
+                                 "intentnav_pose"));
   intentnav::Pose3 body;
-  if (const Status s = ToPose(pose->position, pose->orientation, "pose", &body); !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator, ToPose(pose->position, pose->orientation, "pose", &body));
   return Record(navigator, navigator->nav->PushPose(pose->stamp, body));
   INTENTNAV_CAPI_END(navigator)
 }
@@ -604,12 +604,11 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (frame == nullptr) return Fail(navigator, StatusCode::kNullArgument, "depth frame is NULL");
-  if (const Status s = CheckStructSize(
-          frame, offsetof(intentnav_depth_frame, camera_orientation) + 4 * sizeof(double),
-          "intentnav_depth_frame");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(frame,
+                      offsetof(intentnav_depth_frame, camera_orientation) + 4 * sizeof(double),
+                      "intentnav_depth_frame"));
   intentnav::runtime::DepthFrame f;
   f.stamp = frame->stamp;
   f.image.data = frame->data;
@@ -626,11 +625,8 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
   f.intrinsics = {frame->fx, frame->fy, frame->cx, frame->cy};
   if (frame->has_camera_pose) {
     f.has_camera_pose = true;
-    if (const Status s = ToPose(frame->camera_position, frame->camera_orientation, "camera pose",
-                                &f.camera_pose);
-        !s.ok()) {
-      return Record(navigator, s);
-    }
+    INTENTNAV_RECORD_IF_ERROR(navigator, ToPose(frame->camera_position, frame->camera_orientation,
+                                                "camera pose", &f.camera_pose));
   }
   return Record(navigator, navigator->nav->PushDepth(f));
   INTENTNAV_CAPI_END(navigator)
@@ -641,11 +637,9 @@ intentnav_status intentnav_navigator_push_lidar(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (scan == nullptr) return Fail(navigator, StatusCode::kNullArgument, "LiDAR scan is NULL");
-  if (const Status s = CheckStructSize(
-          scan, offsetof(intentnav_lidar_scan, frame) + sizeof(int32_t), "intentnav_lidar_scan");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(scan, offsetof(intentnav_lidar_scan, frame) + sizeof(int32_t),
+                                 "intentnav_lidar_scan"));
   if (scan->frame != INTENTNAV_POINTS_SENSOR && scan->frame != INTENTNAV_POINTS_WORLD) {
     return Fail(navigator, StatusCode::kInvalidArgument,
                 "LiDAR frame " + std::to_string(scan->frame) + " is not SENSOR (0) or WORLD (1)");
@@ -665,19 +659,13 @@ intentnav_status intentnav_navigator_get_window(const intentnav_navigator* navig
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (info == nullptr) return Fail(navigator, StatusCode::kNullArgument, "info is NULL");
-  if (const Status s =
-          CheckStructSize(info, offsetof(intentnav_window_info, agent_col) + sizeof(int32_t),
-                          "intentnav_window_info");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
-  if (const Status s = CheckWindow(window); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(info, offsetof(intentnav_window_info, agent_col) + sizeof(int32_t),
+                                 "intentnav_window_info"));
+  INTENTNAV_RECORD_IF_ERROR(navigator, CheckWindow(window));
   intentnav::map::CellRect rect;
-  if (const Status s =
-          navigator->nav->Window(static_cast<intentnav::runtime::MapWindow>(window), &rect);
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, navigator->nav->Window(static_cast<intentnav::runtime::MapWindow>(window), &rect));
   const double res = navigator->nav->resolution();
   const intentnav::map::GridGeometry geometry(res);
   intentnav_window_info v{};
@@ -706,14 +694,14 @@ intentnav_status intentnav_navigator_read_layer(const intentnav_navigator* navig
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (buffer == nullptr) return Fail(navigator, StatusCode::kNullArgument, "buffer is NULL");
-  if (const Status s = CheckWindow(window); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, CheckWindow(window));
   if (layer < INTENTNAV_LAYER_OCCUPANCY || layer > INTENTNAV_LAYER_TRAJECTORY) {
     return Fail(navigator, StatusCode::kInvalidArgument,
                 "layer " + std::to_string(layer) + " is not OCCUPANCY..TRAJECTORY (0..3)");
   }
   const auto w = static_cast<intentnav::runtime::MapWindow>(window);
   intentnav::map::CellRect rect;
-  if (const Status s = navigator->nav->Window(w, &rect); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->Window(w, &rect));
   const std::size_t row_bytes = stride == 0 ? static_cast<std::size_t>(rect.cols) : stride;
   if (row_bytes < static_cast<std::size_t>(rect.cols)) {
     return Fail(navigator, StatusCode::kBufferTooSmall,
@@ -744,9 +732,7 @@ intentnav_status intentnav_navigator_update_frontiers(intentnav_navigator* navig
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   std::vector<intentnav::frontier::Frontier> found;
-  if (const Status s = navigator->nav->ExtractFrontiers(&found); !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->ExtractFrontiers(&found));
   std::lock_guard<std::mutex> lock(navigator->mutex);
   navigator->frontiers.swap(found);
   if (count) *count = navigator->frontiers.size();
@@ -779,11 +765,9 @@ intentnav_status intentnav_navigator_get_frontiers(const intentnav_navigator* na
   *count = snapshot.size();
   if (out == nullptr) return INTENTNAV_OK;
   const std::size_t element = out[0].struct_size;
-  if (const Status s = CheckStructSize(
-          out, offsetof(intentnav_frontier, size_cells) + sizeof(uint32_t), "intentnav_frontier");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(out, offsetof(intentnav_frontier, size_cells) + sizeof(uint32_t),
+                                 "intentnav_frontier"));
   if (capacity < snapshot.size()) {
     return Fail(navigator, StatusCode::kBufferTooSmall,
                 "capacity " + std::to_string(capacity) + " is below the " +
@@ -840,12 +824,10 @@ intentnav_status intentnav_navigator_get_map_stats(const intentnav_navigator* na
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (stats == nullptr) return Fail(navigator, StatusCode::kNullArgument, "stats is NULL");
-  if (const Status s =
-          CheckStructSize(stats, offsetof(intentnav_map_stats, memory_bytes) + sizeof(uint64_t),
-                          "intentnav_map_stats");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(stats, offsetof(intentnav_map_stats, memory_bytes) + sizeof(uint64_t),
+                      "intentnav_map_stats"));
   intentnav_map_stats v{};
   v.struct_size = stats->struct_size;
   v.memory_bytes = navigator->nav->map_memory_bytes();
@@ -862,11 +844,9 @@ intentnav_status intentnav_navigator_push_rgb(intentnav_navigator* navigator,
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (frame == nullptr) return Fail(navigator, StatusCode::kNullArgument, "RGB frame is NULL");
-  if (const Status s = CheckStructSize(frame, offsetof(intentnav_rgb_frame, cy) + sizeof(double),
-                                       "intentnav_rgb_frame");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(frame, offsetof(intentnav_rgb_frame, cy) + sizeof(double),
+                                 "intentnav_rgb_frame"));
   if (frame->data == nullptr) return Fail(navigator, StatusCode::kNullArgument, "RGB data is NULL");
   if (frame->encoding != INTENTNAV_PIXEL_RGB8 && frame->encoding != INTENTNAV_PIXEL_BGR8) {
     return Fail(navigator, StatusCode::kUnsupportedEncoding,
@@ -913,9 +893,8 @@ intentnav_status intentnav_navigator_push_detections(intentnav_navigator* naviga
   std::vector<intentnav::target::Detection> dets(count);
   std::size_t element = 0;
   if (count > 0) {
-    if (const Status s = CheckStructSize(detections, v0_end, "intentnav_detection"); !s.ok()) {
-      return Record(navigator, s);
-    }
+    INTENTNAV_RECORD_IF_ERROR(navigator,
+                              CheckStructSize(detections, v0_end, "intentnav_detection"));
     element = detections[0].struct_size;
     if (element % alignof(intentnav_detection) != 0) {
       return Fail(navigator, StatusCode::kStructSize,
@@ -976,7 +955,7 @@ intentnav_status intentnav_navigator_set_goal(intentnav_navigator* navigator,
 intentnav_status intentnav_navigator_reset(intentnav_navigator* navigator) {
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
-  if (const Status s = navigator->nav->Reset(); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->Reset());
   std::lock_guard<std::mutex> lock(navigator->mutex);
   navigator->frontiers.clear();
   return INTENTNAV_OK;
@@ -988,12 +967,10 @@ intentnav_status intentnav_navigator_update(intentnav_navigator* navigator, doub
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (result == nullptr) return Fail(navigator, StatusCode::kNullArgument, "result is NULL");
-  if (const Status s = CheckStructSize(
-          result, offsetof(intentnav_update_result, candidate_count) + sizeof(int32_t),
-          "intentnav_update_result");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(result, offsetof(intentnav_update_result, candidate_count) + sizeof(int32_t),
+                      "intentnav_update_result"));
   if (!std::isfinite(now)) {
     return Fail(navigator, StatusCode::kNonFinite, "update time is not finite");
   }
@@ -1046,14 +1023,12 @@ intentnav_status intentnav_navigator_get_decision(const intentnav_navigator* nav
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (info == nullptr) return Fail(navigator, StatusCode::kNullArgument, "info is NULL");
-  if (const Status s = CheckStructSize(
-          info, offsetof(intentnav_decision_info, candidate_count) + sizeof(uint32_t),
-          "intentnav_decision_info");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(info, offsetof(intentnav_decision_info, candidate_count) + sizeof(uint32_t),
+                      "intentnav_decision_info"));
   intentnav::runtime::DecisionRecord rec;
-  if (const Status s = navigator->nav->LastDecision(&rec); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->LastDecision(&rec));
   intentnav_decision_info v{};
   v.trigger = static_cast<int32_t>(rec.trigger);
   v.id = rec.id;
@@ -1071,7 +1046,7 @@ intentnav_status intentnav_navigator_get_candidate_count(const intentnav_navigat
   INTENTNAV_CAPI_BEGIN
   if (count == nullptr) return Fail(navigator, StatusCode::kNullArgument, "count is NULL");
   intentnav::runtime::DecisionRecord rec;
-  if (const Status s = navigator->nav->LastDecision(&rec); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->LastDecision(&rec));
   *count = rec.candidates.size();
   return INTENTNAV_OK;
   INTENTNAV_CAPI_END(navigator)
@@ -1082,14 +1057,12 @@ intentnav_status intentnav_navigator_get_candidate(const intentnav_navigator* na
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (candidate == nullptr) return Fail(navigator, StatusCode::kNullArgument, "candidate is NULL");
-  if (const Status s =
-          CheckStructSize(candidate, offsetof(intentnav_candidate, probability) + sizeof(double),
-                          "intentnav_candidate");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(candidate, offsetof(intentnav_candidate, probability) + sizeof(double),
+                      "intentnav_candidate"));
   intentnav::runtime::DecisionRecord rec;
-  if (const Status s = navigator->nav->LastDecision(&rec); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->LastDecision(&rec));
   if (index >= rec.candidates.size()) {
     return Fail(navigator, StatusCode::kIndexOutOfRange,
                 "candidate index " + std::to_string(index) + " is not below " +
@@ -1114,17 +1087,15 @@ intentnav_status intentnav_navigator_get_candidate_image(const intentnav_navigat
     return st;
   }
   intentnav::runtime::DecisionRecord rec;
-  if (const Status s = navigator->nav->LastDecision(&rec); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->LastDecision(&rec));
   if (index >= rec.candidates.size()) {
     return Fail(navigator, StatusCode::kIndexOutOfRange,
                 "candidate index " + std::to_string(index) + " is not below " +
                     std::to_string(rec.candidates.size()));
   }
   cv::Mat image;
-  if (const Status s = navigator->nav->CandidateImage(static_cast<int32_t>(index), &image);
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator,
+                            navigator->nav->CandidateImage(static_cast<int32_t>(index), &image));
   return CopyImage(navigator, image, "candidate image", rgb, capacity, width, height);
   INTENTNAV_CAPI_END(navigator)
 }
@@ -1139,9 +1110,7 @@ intentnav_status intentnav_navigator_render_bev(const intentnav_navigator* navig
     return st;
   }
   cv::Mat image;
-  if (const Status s = navigator->nav->RenderBev(draw_ids != 0, &image); !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->RenderBev(draw_ids != 0, &image));
   return CopyImage(navigator, image, "BEV", rgb, capacity, width, height);
   INTENTNAV_CAPI_END(navigator)
 }
@@ -1152,9 +1121,7 @@ intentnav_status intentnav_navigator_save_bev_png(const intentnav_navigator* nav
   INTENTNAV_CAPI_BEGIN
   if (path == nullptr) return Fail(navigator, StatusCode::kNullArgument, "path is NULL");
   cv::Mat image;
-  if (const Status s = navigator->nav->RenderBev(draw_ids != 0, &image); !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->RenderBev(draw_ids != 0, &image));
   return Record(navigator, intentnav::render::SaveBevPng(image, path));
   INTENTNAV_CAPI_END(navigator)
 }
@@ -1168,7 +1135,7 @@ intentnav_status intentnav_navigator_get_prompt(const intentnav_navigator* navig
     return Fail(navigator, StatusCode::kNullArgument, "text is NULL with a non-zero capacity");
   }
   intentnav::runtime::DecisionRecord rec;
-  if (const Status s = navigator->nav->LastDecision(&rec); !s.ok()) return Record(navigator, s);
+  INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->LastDecision(&rec));
   const std::string& prompt = rec.prompt.text;
   *length = prompt.size();
   if (text == nullptr) return INTENTNAV_OK;
@@ -1189,12 +1156,10 @@ intentnav_status intentnav_navigator_set_selector(intentnav_navigator* navigator
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (plugin == nullptr) return Record(navigator, navigator->nav->SetSelector(nullptr));
-  if (const Status s = CheckStructSize(
-          plugin, offsetof(intentnav_selector_plugin, wants_images) + sizeof(int32_t),
-          "intentnav_selector_plugin");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(plugin, offsetof(intentnav_selector_plugin, wants_images) + sizeof(int32_t),
+                      "intentnav_selector_plugin"));
   if (plugin->select == nullptr) {
     return Fail(navigator, StatusCode::kNullArgument, "plugin->select is NULL");
   }
@@ -1242,9 +1207,8 @@ intentnav_status intentnav_navigator_plan_path(const intentnav_navigator* naviga
     return Fail(navigator, StatusCode::kNonFinite, "path goal contains NaN or inf");
   }
   std::vector<Eigen::Vector2d> path;
-  if (const Status s = navigator->nav->PlanPath(Eigen::Vector2d(goal_x, goal_y), &path); !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(navigator,
+                            navigator->nav->PlanPath(Eigen::Vector2d(goal_x, goal_y), &path));
   *count = path.size();
   if (xy == nullptr) return INTENTNAV_OK;
   if (capacity_points < path.size()) {
@@ -1265,11 +1229,9 @@ intentnav_status intentnav_navigator_get_latency(const intentnav_navigator* navi
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (latency == nullptr) return Fail(navigator, StatusCode::kNullArgument, "latency is NULL");
-  if (const Status s = CheckStructSize(
-          latency, offsetof(intentnav_latency, max_ms) + sizeof(double), "intentnav_latency");
-      !s.ok()) {
-    return Record(navigator, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckStructSize(latency, offsetof(intentnav_latency, max_ms) + sizeof(double),
+                                 "intentnav_latency"));
   if (module < INTENTNAV_LATENCY_MAP_UPDATE || module > INTENTNAV_LATENCY_CYCLE) {
     return Fail(navigator, StatusCode::kInvalidArgument,
                 "latency module " + std::to_string(module) + " is not MAP_UPDATE..CYCLE (0..4)");
@@ -1301,12 +1263,10 @@ intentnav_status intentnav_navigator_reset_latency(intentnav_navigator* navigato
 intentnav_status intentnav_follower_options_default(intentnav_follower_options* options) {
   INTENTNAV_CAPI_BEGIN
   if (options == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "options is NULL");
-  if (const Status s = CheckStructSize(
-          options, offsetof(intentnav_follower_options, sweep_turn_rate) + sizeof(double),
-          "intentnav_follower_options");
-      !s.ok()) {
-    return Record(nullptr, s);
-  }
+  INTENTNAV_RECORD_IF_ERROR(
+      nullptr, CheckStructSize(
+                   options, offsetof(intentnav_follower_options, sweep_turn_rate) + sizeof(double),
+                   "intentnav_follower_options"));
   const intentnav::runtime::WaypointFollowerOptions d;
   intentnav_follower_options v{};
   v.lookahead = d.follower.lookahead;
@@ -1334,13 +1294,12 @@ intentnav_status intentnav_follower_create(intentnav_navigator* navigator,
   *out = nullptr;
   intentnav::runtime::WaypointFollowerOptions o;
   if (options != nullptr) {
-    if (const Status s = CheckStructSize(
-            options, offsetof(intentnav_follower_options, sweep_turn_rate) + sizeof(double),
-            "intentnav_follower_options");
-        !s.ok()) {
-      return Record(navigator, s);
-    }
-    if (const Status s = ToFollowerOptions(*options, &o); !s.ok()) return Record(navigator, s);
+    INTENTNAV_RECORD_IF_ERROR(
+        navigator,
+        CheckStructSize(options,
+                        offsetof(intentnav_follower_options, sweep_turn_rate) + sizeof(double),
+                        "intentnav_follower_options"));
+    INTENTNAV_RECORD_IF_ERROR(navigator, ToFollowerOptions(*options, &o));
   }
   auto f = std::make_unique<intentnav_follower>();
   f->handle = navigator;

@@ -67,17 +67,24 @@ TEST(CandidateSet, CapAndCropBorder) {
   EXPECT_NEAR(set[0].feature[0], 600.0 / 448.0, 0.01);  // the true distance
 }
 
-TEST(CandidateSet, UnreachableFrontiersAreDropped) {
-  // A 10 m x 10 m explored map split by a wall at x = 2: the frontier beyond it is dropped.
+// Distances from the origin on a 10 m x 10 m explored map split by a wall at x = 2.
+eval::GeodesicField SplitMapField() {
   const map::CellRect w{-100, -100, 200, 200};
   std::vector<uint8_t> flags(w.area(), map::kExplored);
   const map::GridGeometry g(0.05);
   const int wall_col = g.WorldToCell(2.0, 0.0).col - w.col0;
   for (int r = 0; r < w.rows; ++r) flags[r * w.cols + wall_col] |= map::kOccupied;
   planning::GridPlanner planner;
-  ASSERT_TRUE(planner.SetMap(flags.data(), w, 0.05).ok());
   eval::GeodesicField field;
-  ASSERT_TRUE(planner.DistanceField(g.WorldToCell(0, 0), &field).ok());
+  if (!planner.SetMap(flags.data(), w, 0.05).ok()) return field;
+  (void)planner.DistanceField(g.WorldToCell(0, 0), &field);
+  return field;
+}
+
+TEST(CandidateSet, UnreachableFrontiersAreDropped) {
+  // A 10 m x 10 m explored map split by a wall at x = 2: the frontier beyond it is dropped.
+  const eval::GeodesicField field = SplitMapField();
+  ASSERT_FALSE(field.empty());
   const std::vector<frontier::Frontier> fs = {At(4.0, 0.0), At(-3.0, 0.0)};
   CandidateSetInput in = Input(&fs);
   in.agent_field = &field;
@@ -91,15 +98,8 @@ TEST(CandidateSet, UnreachableFrontiersAreDropped) {
 TEST(CandidateSet, UnreachableTargetStaysOfferedWithUnknownDistance) {
   // Same split map: a verified target beyond the wall is kept (last) with a NaN distance, so
   // selectors that validate their input still accept the set.
-  const map::CellRect w{-100, -100, 200, 200};
-  std::vector<uint8_t> flags(w.area(), map::kExplored);
-  const map::GridGeometry g(0.05);
-  const int wall_col = g.WorldToCell(2.0, 0.0).col - w.col0;
-  for (int r = 0; r < w.rows; ++r) flags[r * w.cols + wall_col] |= map::kOccupied;
-  planning::GridPlanner planner;
-  ASSERT_TRUE(planner.SetMap(flags.data(), w, 0.05).ok());
-  eval::GeodesicField field;
-  ASSERT_TRUE(planner.DistanceField(g.WorldToCell(0, 0), &field).ok());
+  const eval::GeodesicField field = SplitMapField();
+  ASSERT_FALSE(field.empty());
   const std::vector<frontier::Frontier> fs = {At(-3.0, 0.0)};
   CandidateSetInput in = Input(&fs);
   in.agent_field = &field;
