@@ -21,10 +21,12 @@ ControlMode SimulatedAgilexBase::control_mode() const {
 
 agilex::SystemStatus SimulatedAgilexBase::system_status() const {
   agilex::SystemStatus s;
-  s.vehicle_state = estop_ ? VehicleState::kEstop : VehicleState::kNormal;
+  s.vehicle_state = estop_             ? VehicleState::kEstop
+                    : fault_bits_ != 0 ? VehicleState::kException
+                                       : VehicleState::kNormal;
   s.control_mode = control_mode();
   s.battery_voltage = opt_.battery_voltage;
-  s.error_bits = comm_lost_ ? agilex::kErrHighLevelComm : 0;
+  s.error_bits = static_cast<uint16_t>((comm_lost_ ? agilex::kErrHighLevelComm : 0) | fault_bits_);
   s.counter = counter_;
   return s;
 }
@@ -32,6 +34,7 @@ agilex::SystemStatus SimulatedAgilexBase::system_status() const {
 void SimulatedAgilexBase::PowerCycle() {
   can_enabled_ = false;
   comm_lost_ = false;
+  fault_bits_ = 0;
   commanded_ = {};
   velocity_ = {};
   wheel_odom_ = {};
@@ -74,6 +77,7 @@ Status SimulatedAgilexBase::HandleFrame(const CanFrame& frame, double now) {
   }
   if (frame.id == agilex::kFaultClearId) {
     comm_lost_ = false;  // clears the latched protection flag; the watchdog still runs
+    fault_bits_ = 0;
     last_command_time_ = now;
   }
   return Status::Ok();  // brake, lights, motion mode: accepted, not simulated
@@ -111,8 +115,8 @@ Status SimulatedAgilexBase::Step(double now, double dt) {
     commanded_ = {};
   }
 
-  const bool driving = can_enabled_ && !rc_override_ && !estop_ && !comm_lost_;
-  if (estop_ || comm_lost_) {
+  const bool driving = can_enabled_ && !rc_override_ && !estop_ && !comm_lost_ && fault_bits_ == 0;
+  if (estop_ || comm_lost_ || fault_bits_ != 0) {
     velocity_ = {};  // the chassis brakes hard on e-stop and communication loss
   } else {
     BodyTwist target;

@@ -42,6 +42,9 @@ class SimulatedAgilexBase {
   void PowerCycle();
   void SetRcOverride(bool active) { rc_override_ = active; }
   void SetEstop(bool active) { estop_ = active; }
+  // Latches an exception (vehicle state 2) with these 0x211 error bits until a 0x441 fault
+  // clear arrives; the chassis stops while it is latched.
+  void InjectFault(uint16_t error_bits) { fault_bits_ = error_bits; }
   void SetPose(const Pose2& pose) { odom_.Reset(pose); }
 
   // True state, for checking what the feedback claims.
@@ -68,6 +71,7 @@ class SimulatedAgilexBase {
   bool rc_override_ = false;
   bool estop_ = false;
   bool comm_lost_ = false;
+  uint16_t fault_bits_ = 0;
   double last_command_time_ = 0.0;
   double last_now_ = -1.0;
   double next_feedback_ = -1.0;  // < 0: send on the next step
