@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(IntentNav VERSION 0.2.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
 
-option(INTENTNAV_WITH_DDS "Build the ROS 2 / Unitree DDS adapters (Cyclone DDS; not implemented yet)" OFF)
+option(INTENTNAV_WITH_DDS "Build the ROS 2 / Unitree DDS adapters (Cyclone DDS 0.10 from Debian)" ON)
 option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (not implemented yet)" OFF)
 set(INTENTNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. 'address,undefined' or 'thread'")
 option(INTENTNAV_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
@@ -46,8 +46,11 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-if(INTENTNAV_WITH_DDS OR INTENTNAV_WITH_TORCH)
-  message(FATAL_ERROR "INTENTNAV_WITH_DDS and INTENTNAV_WITH_TORCH are not implemented yet (see README)")
+if(INTENTNAV_WITH_TORCH)
+  message(FATAL_ERROR "INTENTNAV_WITH_TORCH is not implemented yet (see README)")
+endif()
+if(INTENTNAV_WITH_DDS)
+  find_package(CycloneDDS 0.10 REQUIRED)
 endif()
 
 add_subdirectory(sdk)

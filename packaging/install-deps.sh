@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libfcl-dev libccd-dev
+  cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -1,1 +1,2 @@
 add_subdirectory(map_generated_scene)
+add_subdirectory(wheeled_can)

@@ -36,6 +36,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(intentnav_sim_bench STATIC
   tasks/house_world.cpp
   tasks/closed_loop.cpp
+  tasks/sensor_feed.cpp
+  tasks/velocity_loop.cpp
   tasks/benchmark.cpp
   tasks/benchmark_report.cpp
   tasks/episode_media.cpp

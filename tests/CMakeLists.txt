@@ -22,6 +22,7 @@ add_executable(intentnav_unit_tests
   sim/test_detector_noise.cpp
   sim/test_episode_runner.cpp
   sim/test_closed_loop.cpp
+  sim/test_velocity_loop.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -38,6 +39,10 @@ add_executable(intentnav_unit_tests
   platform_adapters/can/test_agilex_protocol.cpp
   platform_adapters/can/test_wheel_kinematics.cpp
   platform_adapters/can/test_simulated_agilex_base.cpp
+  platform_adapters/can/test_agilex_base_driver.cpp
+  platform_adapters/can/test_canopen_protocol.cpp
+  platform_adapters/can/test_cia402_mecanum_driver.cpp
+  platform_adapters/can/test_base_controller.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim intentnav_sim_tasks
@@ -53,3 +58,7 @@ add_test(NAME capi_exports_match_header
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
           -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+
+if(INTENTNAV_WITH_DDS)
+  add_subdirectory(platform_adapters/dds)
+endif()

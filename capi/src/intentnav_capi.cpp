@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "capi_internal.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/core/log.h"
 #include "intentnav/core/status.h"
@@ -22,13 +23,7 @@
 
 using intentnav::Status;
 using intentnav::StatusCode;
-
-struct intentnav_navigator {
-  std::unique_ptr<intentnav::runtime::Navigator> nav;
-  mutable std::mutex mutex;  // guards last_error and frontiers
-  mutable std::string last_error;
-  std::vector<intentnav::frontier::Frontier> frontiers;
-};
+using namespace intentnav::capi;
 
 namespace {
 
@@ -36,6 +31,10 @@ namespace {
 static_assert(static_cast<int>(StatusCode::kNotReady) == INTENTNAV_ERROR_NOT_READY, "pinned");
 static_assert(static_cast<int>(StatusCode::kInternal) == INTENTNAV_ERROR_INTERNAL, "pinned");
 static_assert(static_cast<int>(StatusCode::kStructSize) == INTENTNAV_ERROR_STRUCT_SIZE, "pinned");
+
+}  // namespace
+
+namespace intentnav::capi {
 
 thread_local std::string t_handleless_error;
 thread_local std::string t_returned_error;
@@ -60,27 +59,13 @@ intentnav_status Record(const intentnav_navigator* handle, const Status& status)
   return static_cast<intentnav_status>(status.code());
 }
 
-// Returns from an entry point with the C status of a failed core call, recorded as the
-// handle's last error.
-#define INTENTNAV_RECORD_IF_ERROR(handle, expr)                                       \
-  do {                                                                                \
-    if (const ::intentnav::Status s_ = (expr); !s_.ok()) return Record((handle), s_); \
-  } while (0)
-
 intentnav_status Fail(const intentnav_navigator* handle, StatusCode code, std::string message) {
   return Record(handle, Status(code, std::move(message)));
 }
 
-// Checks a caller struct's struct_size against the first released layout (`v0_end`).
-template <typename T>
-Status CheckStructSize(const T* s, std::size_t v0_end, const char* name) {
-  if (s->struct_size < v0_end) {
-    return Status(StatusCode::kStructSize, std::string(name) + ".struct_size is " +
-                                               std::to_string(s->struct_size) +
-                                               ", below the minimum " + std::to_string(v0_end));
-  }
-  return Status::Ok();
-}
+}  // namespace intentnav::capi
+
+namespace {
 
 bool Finite(const double* v, int n) {
   for (int i = 0; i < n; ++i) {
@@ -384,8 +369,12 @@ class CSelector final : public intentnav::policy::Selector {
   const rt::Navigator* navigator_;
 };
 
+}  // namespace
+
+namespace intentnav::capi {
+
 // A caller's update result back to the C++ form (for the follower).
-Status FromUpdateResult(const intentnav_update_result& u, rt::UpdateResult* out) {
+Status FromUpdateResult(const intentnav_update_result& u, intentnav::runtime::UpdateResult* out) {
   if (u.state < INTENTNAV_STATE_IDLE || u.state > INTENTNAV_STATE_EXHAUSTED) {
     return Status(StatusCode::kInvalidArgument,
                   "update state " + std::to_string(u.state) + " is not IDLE..EXHAUSTED (0..5)");
@@ -397,18 +386,22 @@ Status FromUpdateResult(const intentnav_update_result& u, rt::UpdateResult* out)
   if (u.has_waypoint && (!std::isfinite(u.waypoint_x) || !std::isfinite(u.waypoint_y))) {
     return Status(StatusCode::kNonFinite, "update waypoint contains NaN or inf");
   }
-  rt::UpdateResult r;
-  r.state = static_cast<rt::NavState>(u.state);
+  intentnav::runtime::UpdateResult r;
+  r.state = static_cast<intentnav::runtime::NavState>(u.state);
   r.has_waypoint = u.has_waypoint != 0;
   r.waypoint.position = Eigen::Vector2d(u.waypoint_x, u.waypoint_y);
   r.waypoint.is_target = u.is_target != 0;
   r.decision = u.decision;
   r.new_decision = u.new_decision != 0;
-  r.trigger = static_cast<rt::Trigger>(u.trigger);
+  r.trigger = static_cast<intentnav::runtime::Trigger>(u.trigger);
   r.candidates = u.candidate_count;
   *out = r;
   return Status::Ok();
 }
+
+}  // namespace intentnav::capi
+
+namespace {
 
 Status ToFollowerOptions(const intentnav_follower_options& o, rt::WaypointFollowerOptions* out) {
   const double reals[] = {o.lookahead,     o.turn_angle,   o.goal_tolerance, o.max_speed,
@@ -484,22 +477,6 @@ intentnav_status FollowerInput(intentnav_follower* follower, const intentnav_upd
 
 #define INTENTNAV_REQUIRE_FOLLOWER(f) \
   if ((f) == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "follower is NULL")
-
-#define INTENTNAV_CAPI_BEGIN try {
-#define INTENTNAV_CAPI_END(handle)                                                     \
-  }                                                                                    \
-  catch (const std::bad_alloc&) {                                                      \
-    return Fail(handle, StatusCode::kOutOfMemory, "out of memory");                    \
-  }                                                                                    \
-  catch (const std::exception& e) {                                                    \
-    return Fail(handle, StatusCode::kInternal, std::string("exception: ") + e.what()); \
-  }                                                                                    \
-  catch (...) {                                                                        \
-    return Fail(handle, StatusCode::kInternal, "unknown exception");                   \
-  }
-
-#define INTENTNAV_REQUIRE_HANDLE(h) \
-  if ((h) == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "navigator is NULL")
 
 extern "C" {
 

@@ -1,5 +1,6 @@
-# CAN transports and protocols (issue 5). Sources are added as they land.
-add_library(intentnav_can STATIC
+# CAN transports, protocols (AgileX UGV v2, CANopen CiA 402), kinematics and the base
+# controller.
+add_library(intentnav_can_objects OBJECT
   src/can_frame.cpp
   src/loopback_transport.cpp
   src/slcan_codec.cpp
@@ -8,6 +9,20 @@ add_library(intentnav_can STATIC
   src/agilex_protocol.cpp
   src/wheel_kinematics.cpp
   src/simulated_agilex_base.cpp
+  src/base_driver.cpp
+  src/agilex_base_driver.cpp
+  src/canopen_protocol.cpp
+  src/sdo_client.cpp
+  src/cia402_mecanum_driver.cpp
+  src/simulated_cia402_drive.cpp
+  src/base_controller.cpp
 )
-target_include_directories(intentnav_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(intentnav_can PUBLIC intentnav_static)
+# Compiled once and linked into libintentnav (shared and static) next to the core, so the
+# C API can expose the base controller; intentnav_can is the C++ view of the same code.
+target_include_directories(intentnav_can_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/sdk/include)
+target_link_libraries(intentnav_can_objects PUBLIC Eigen3::Eigen opencv_core Threads::Threads
+  PRIVATE yaml-cpp)
+add_library(intentnav_can INTERFACE)
+target_include_directories(intentnav_can INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(intentnav_can INTERFACE intentnav_static)

@@ -83,11 +83,12 @@ Status Agent::StepVelocity(const MotionProfile& p, double vx, double vy, double 
     const Eigen::Vector2d v(vx * std::cos(mid) - vy * std::sin(mid),
                             vx * std::sin(mid) + vy * std::cos(mid));
     const Eigen::Vector2d to = s->position + v * dt;
-    if (!SegmentFree(s->position, to)) {
-      if (collided) *collided = true;
-      return Status::Ok();
+    // Blocked translation is lost (no sliding along the wall); the round body still turns.
+    if (SegmentFree(s->position, to)) {
+      s->position = to;
+    } else if (collided) {
+      *collided = true;
     }
-    s->position = to;
     s->yaw = WrapAngle(s->yaw + wz * dt);
   }
   return Status::Ok();

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "intentnav/map/depth_image.h"
+#include "intentnav/sim/sensor_feed.h"
 
 namespace intentnav::sim {
 namespace {
@@ -29,18 +30,6 @@ Action ToSimAction(planning::DiscreteAction a) {
       return Action::kTurnRight;
   }
   return Action::kStop;
-}
-
-target::Detection ToTargetDetection(const Detection& d) {
-  target::Detection t;
-  t.label = d.label;
-  t.confidence = d.confidence;
-  t.x0 = d.x0;
-  t.y0 = d.y0;
-  t.x1 = d.x1;
-  t.y1 = d.y1;
-  t.mask = d.mask;
-  return t;
 }
 
 // Copies `src` (any window) into a mask over `window`; cells outside `src` are 0.
@@ -151,8 +140,6 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   const WorldGrid& grid = world->grid();
   const Agent agent(&grid, o.actions);
   const uint32_t seed = EpisodeSeed(o.seed, episode.episode_id);
-  std::mt19937 detector_rng(seed);
-  std::mt19937 noise_rng(seed ^ 0x5bd1e995u);
   const map::PinholeIntrinsics k =
       map::IntrinsicsFromHfov(o.camera.width, o.camera.height, o.camera.hfov);
 
@@ -174,64 +161,24 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   first.target_available = false;
   res.trajectory.steps.push_back(first);
 
-  RenderedFrame frame;
-  std::vector<uint8_t> explored_buf;
-  const std::vector<std::string>& categories = HouseObjectCategories();
   uint64_t last_decision = 0;
   bool target_available = false, target_chosen = false;
 
+  SensorFeed feed{RenderedFrame{}, {}, std::mt19937(seed), std::mt19937(seed ^ 0x5bd1e995u)};
   // Renders the frame at `s` and feeds it to the navigator at sim time t.
   const auto observe = [&](const AgentState& s, double t, Eigen::Vector2d* believed_position,
                            double* believed_yaw) -> Status {
-    const auto t0 = Clock::now();
-    const Pose3 true_camera = OpticalFrameOf(
-        PoseFromXyzRpy(s.position.x(), s.position.y(), o.camera.mount_height, 0, 0, s.yaw));
-    world->renderer()->Render(true_camera, k, o.camera.width, o.camera.height, o.camera.clip,
-                              &frame);
-    ApplyDepthNoise(o.depth_noise, &noise_rng, &frame);
-    res.render_ms.push_back(MsSince(t0));
-    // What the robot believes (the true pose unless pose noise is on).
-    const PlanarPose est =
-        AddPoseNoise(PlanarPose{s.position.x(), s.position.y(), s.yaw}, o.pose_noise, &noise_rng);
-    *believed_position = Eigen::Vector2d(est.x, est.y);
-    *believed_yaw = est.yaw;
-    const Pose3 body = PoseFromXyzRpy(est.x, est.y, 0.0, 0.0, 0.0, est.yaw);
-    INTENTNAV_RETURN_IF_ERROR(nav->PushPose(t, body));
-    runtime::DepthFrame df;
-    df.stamp = t;
-    df.image.data = frame.depth.data();
-    df.image.width = frame.width;
-    df.image.height = frame.height;
-    df.image.encoding = map::DepthEncoding::kFloat32Metres;
-    df.intrinsics = k;
-    df.has_camera_pose = true;
-    df.camera_pose =
-        OpticalFrameOf(PoseFromXyzRpy(est.x, est.y, o.camera.mount_height, 0, 0, est.yaw));
-    INTENTNAV_RETURN_IF_ERROR(nav->PushDepth(df));
-    runtime::RgbFrame rf;
-    rf.stamp = t;
-    rf.data = frame.rgb.data();
-    rf.width = frame.width;
-    rf.height = frame.height;
-    rf.encoding = runtime::PixelEncoding::kRgb8;
-    INTENTNAV_RETURN_IF_ERROR(nav->PushRgb(rf));
-    const std::vector<Detection> dets =
-        SimulateDetections(frame, categories, t, o.detector, &detector_rng);
-    std::vector<target::Detection> td;
-    td.reserve(dets.size());
-    for (const Detection& d : dets) td.push_back(ToTargetDetection(d));
-    INTENTNAV_RETURN_IF_ERROR(nav->PushDetections(t, td));
+    AgentState believed;
+    double ms = 0.0;
+    INTENTNAV_RETURN_IF_ERROR(FeedSensors(nav, world, o.camera, k, o.detector, o.depth_noise,
+                                          o.pose_noise, s, std::nullopt, t, &feed, &believed, &ms));
+    res.render_ms.push_back(ms);
+    *believed_position = believed.position;
+    *believed_yaw = believed.yaw;
     if (o.track_explored_area) {
-      map::CellRect rect;
-      INTENTNAV_RETURN_IF_ERROR(nav->Window(runtime::MapWindow::kGlobal, &rect));
-      explored_buf.resize(rect.area());
-      INTENTNAV_RETURN_IF_ERROR(nav->ReadLayer(runtime::MapWindow::kGlobal, map::Layer::kExplored,
-                                               explored_buf.data(),
-                                               static_cast<std::size_t>(rect.cols)));
-      const auto n = explored_buf.size() - static_cast<std::size_t>(std::count(
-                                               explored_buf.begin(), explored_buf.end(), 0));
-      const double r = nav->resolution();
-      res.trajectory.steps.back().explored_area = static_cast<double>(n) * r * r;
+      double area = 0.0;
+      INTENTNAV_RETURN_IF_ERROR(ExploredArea(*nav, &feed.scratch, &area));
+      res.trajectory.steps.back().explored_area = area;
     }
     return Status::Ok();
   };
@@ -301,7 +248,7 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     res.trajectory.steps.push_back(ts);
     ++res.actions;
     if (observer) {
-      ClosedLoopStepView v{i, t, &frame, &before, &state, a, &u, nav};
+      ClosedLoopStepView v{i, t, &feed.frame, &before, &state, a, &u, nav};
       observer(v);
     }
     if (a == Action::kStop) break;  // STOP does not move: the last measurement holds

@@ -87,6 +87,12 @@ TEST(Agent, ContinuousModeIntegratesAndClampsToTheProfile) {
   EXPECT_TRUE(hit);
   EXPECT_LT(st.position.x(), 4.0 - 0.18 + 0.05);
   EXPECT_GT(st.position.x(), 3.6);
+  // Pressed against the wall it still turns in place (the disc can always rotate).
+  const AgentState pressed = st;
+  ASSERT_TRUE(agent.StepVelocity(p, 0.8, 0.0, 1.0, 0.5, &st, &hit).ok());
+  EXPECT_TRUE(hit);
+  EXPECT_NEAR(st.yaw, 0.5, 0.03);
+  EXPECT_LT((st.position - pressed.position).norm(), 0.3);
   EXPECT_EQ(agent.StepVelocity(p, NAN, 0, 0, 1, &st).code(), StatusCode::kNonFinite);
   EXPECT_EQ(agent.StepVelocity(p, 0, 0, 0, -1, &st).code(), StatusCode::kInvalidArgument);
   EXPECT_LT(HumanoidG1Profile().max_vx, QuadrupedGo2Profile().max_vx);

@@ -685,6 +685,125 @@ INTENTNAV_API intentnav_status intentnav_follower_get_info(const intentnav_follo
 /** Forgets the path and counters (a new episode). */
 INTENTNAV_API intentnav_status intentnav_follower_reset(intentnav_follower* follower);
 
+/* ------------------------------------------------ base controller (CAN wheeled bases) -- */
+/* A wheeled base on a CAN bus, driven safely: velocity commands or the navigator's
+ * waypoints (followed with the SDK planner and path follower) become protocol frames at the
+ * command rate, after velocity and acceleration limits. A watchdog commands zero velocity
+ * when the command / navigator update, the pose (waypoint mode) or the base's feedback is
+ * older than its timeout (default 0.3 s, below the bases' own 0.5 s); an e-stop latches zero
+ * until released. State changes and faults go to the log callback and to
+ * intentnav_base_get_status. Time is the caller's clock in seconds (monotonic).
+ * Threading: one thread per base handle; the navigator may be used from other threads. */
+typedef struct intentnav_base intentnav_base;
+
+typedef enum intentnav_base_protocol {
+  INTENTNAV_BASE_AGILEX = 0,        /**< AgileX UGV protocol v2 (Scout, Tracer, Hunter, Ranger) */
+  INTENTNAV_BASE_CIA402_MECANUM = 1 /**< two CANopen CiA 402 dual-channel drives, mecanum */
+} intentnav_base_protocol;
+
+typedef enum intentnav_base_state {
+  INTENTNAV_BASE_DISCONNECTED = 0, /**< nothing heard yet, or disabled */
+  INTENTNAV_BASE_ENABLING = 1,     /**< enable sequence running */
+  INTENTNAV_BASE_READY = 2,        /**< accepts motion commands */
+  INTENTNAV_BASE_FAULT = 3,        /**< the base reports a fault (see fault, fault_code) */
+  INTENTNAV_BASE_OVERRIDDEN = 4,   /**< a remote control has taken over */
+  INTENTNAV_BASE_ESTOP = 5         /**< the base's own emergency stop is engaged */
+} intentnav_base_state;
+
+typedef enum intentnav_base_stop {
+  INTENTNAV_BASE_STOP_NONE = 0,             /**< driving */
+  INTENTNAV_BASE_STOP_ESTOP = 1,            /**< intentnav_base_estop(base, 1, ...) */
+  INTENTNAV_BASE_STOP_COMMAND_STALE = 2,    /**< no velocity / update within command_timeout */
+  INTENTNAV_BASE_STOP_POSE_STALE = 3,       /**< waypoint mode: no pose within pose_timeout */
+  INTENTNAV_BASE_STOP_FEEDBACK_STALE = 4,   /**< no feedback frame within feedback_timeout */
+  INTENTNAV_BASE_STOP_DRIVER_NOT_READY = 5, /**< enabling, fault, override or base e-stop */
+  INTENTNAV_BASE_STOP_IDLE = 6              /**< no command yet */
+} intentnav_base_stop;
+
+typedef struct intentnav_base_config {
+  uint32_t struct_size; /**< sizeof(intentnav_base_config) */
+  int32_t protocol;     /**< intentnav_base_protocol */
+  /** "socketcan:<interface>" (e.g. "socketcan:can0"), "slcan:<device>" (e.g.
+   *  "slcan:/dev/ttyACM0"), or "sim": a simulated base of the protocol on an in-process
+   *  bus, advanced by intentnav_base_tick (dry runs and tests). */
+  const char* transport;
+  uint32_t slcan_bitrate;       /**< bit/s for slcan, default 500000 */
+  double max_vx, max_vy, max_wz; /**< |limits|: m/s, m/s, rad/s (0.5, 0, 1.0) */
+  double max_ax, max_ay, max_aw; /**< acceleration limits: m/s^2, m/s^2, rad/s^2 (1, 1, 2) */
+  double command_rate;           /**< Hz, default 50 (raised to the protocol's minimum) */
+  double command_timeout;        /**< s, default 0.3 */
+  double pose_timeout;           /**< s, default 0.3 */
+  double feedback_timeout;       /**< s, default 0.3 */
+} intentnav_base_config;
+
+/** Defaults for every field (AgileX, transport "sim"); sets struct_size. */
+INTENTNAV_API void intentnav_base_config_init(intentnav_base_config* config);
+
+typedef struct intentnav_base_status {
+  uint32_t struct_size; /**< sizeof(intentnav_base_status), set by the caller */
+  int32_t state;        /**< intentnav_base_state */
+  int32_t stop;         /**< intentnav_base_stop */
+  uint32_t fault_code;  /**< AgileX 0x211 error bits / CiA 402 0x603F; 0 none */
+  char fault[160];      /**< NUL-terminated reason for FAULT / OVERRIDDEN / ESTOP */
+  double commanded_vx, commanded_vy, commanded_wz; /**< last twist sent */
+  double measured_vx, measured_vy, measured_wz;    /**< twist reported by the base */
+  double odometry_x, odometry_y, odometry_yaw;     /**< wheel odometry (base's own frame) */
+  double last_feedback; /**< caller time of the newest feedback frame; -1 none */
+  uint64_t commands_sent;
+  uint64_t watchdog_trips; /**< entries into a stale-data stop */
+  double last_trip_time;   /**< caller time of the latest trip; -1 none */
+  int32_t bus_state;       /**< 0 active, 1 warning, 2 passive, 3 bus-off, 4 closed */
+  uint64_t bus_tx_frames, bus_rx_frames, bus_error_frames;
+} intentnav_base_status;
+
+/** Opens the transport and creates the controller (velocity mode). INVALID_ARGUMENT for a
+ *  bad protocol, transport string or limit; IO / NOT_READY when the interface cannot be
+ *  opened (e.g. "kernel has no CAN support"); errors are readable with
+ *  intentnav_last_error(NULL). */
+INTENTNAV_API intentnav_status intentnav_base_create(const intentnav_base_config* config,
+                                                     intentnav_base** out);
+INTENTNAV_API void intentnav_base_destroy(intentnav_base* base);
+/** The base's most recent error message ("" when none); valid until the next call. */
+INTENTNAV_API const char* intentnav_base_last_error(const intentnav_base* base);
+
+/** Starts (or restarts) the protocol's enable sequence; progress happens in tick. */
+INTENTNAV_API intentnav_status intentnav_base_enable(intentnav_base* base, double now);
+/** Velocity mode: the latest body twist (vx forward, vy left m/s, wz rad/s). */
+INTENTNAV_API intentnav_status intentnav_base_set_velocity(intentnav_base* base, double vx,
+                                                           double vy, double wz, double now);
+/** Waypoint mode: follow `navigator`'s waypoints (it must outlive the base). Then feed every
+ *  intentnav_update result with set_update and every pose with set_pose. */
+INTENTNAV_API intentnav_status intentnav_base_follow(intentnav_base* base,
+                                                     intentnav_navigator* navigator);
+INTENTNAV_API intentnav_status intentnav_base_set_update(intentnav_base* base,
+                                                         const intentnav_update_result* update,
+                                                         double now);
+INTENTNAV_API intentnav_status intentnav_base_set_pose(intentnav_base* base, double x, double y,
+                                                       double yaw, double stamp);
+/** Reads the bus, runs the watchdog and sends a command when due. Call at >= 50 Hz. */
+INTENTNAV_API intentnav_status intentnav_base_tick(intentnav_base* base, double now);
+/** Host e-stop: engaged != 0 sends zero at once and latches it until released. */
+INTENTNAV_API intentnav_status intentnav_base_estop(intentnav_base* base, int32_t engaged,
+                                                    double now);
+/** Asks the base to clear a latched fault (AgileX 0x441, CiA 402 controlword 0x80). */
+INTENTNAV_API intentnav_status intentnav_base_clear_fault(intentnav_base* base, double now);
+INTENTNAV_API intentnav_status intentnav_base_get_status(const intentnav_base* base,
+                                                         intentnav_base_status* status);
+
+/** Conditions of the simulated base (transport "sim" only; NOT_READY otherwise). */
+typedef enum intentnav_base_sim_condition {
+  INTENTNAV_BASE_SIM_RC_OVERRIDE = 1, /**< a remote control takes over */
+  INTENTNAV_BASE_SIM_ESTOP = 2,       /**< the base's own e-stop button */
+  INTENTNAV_BASE_SIM_FAULT = 3,       /**< a motor-driver fault (cleared by clear_fault) */
+  INTENTNAV_BASE_SIM_SILENT = 4,      /**< the base stops answering (feedback lost) */
+  INTENTNAV_BASE_SIM_POWER_CYCLE = 5  /**< the base reboots (active is ignored) */
+} intentnav_base_sim_condition;
+INTENTNAV_API intentnav_status intentnav_base_sim_set(intentnav_base* base, int32_t condition,
+                                                      int32_t active);
+/** Simulated base only: the true commanded and driven twist (what reached the wheels). */
+INTENTNAV_API intentnav_status intentnav_base_sim_velocity(const intentnav_base* base,
+                                                           double* vx, double* vy, double* wz);
+
 #ifdef __cplusplus
 }
 #endif

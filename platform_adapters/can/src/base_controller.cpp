@@ -182,8 +182,9 @@ void BaseController::SetStop(SafetyStop stop, double now) {
   std::ostringstream os;
   os << "base controller: " << SafetyStopName(status_.stop) << " -> " << SafetyStopName(stop)
      << " at t=" << now;
-  Log(stop == SafetyStop::kNone || stop == SafetyStop::kIdle ? LogLevel::kInfo : LogLevel::kWarn,
-      os.str());
+  // Waiting for the base or a first command is normal; stale data and e-stops are not.
+  const bool warn = IsStaleStop(stop) || stop == SafetyStop::kEstop;
+  Log(warn ? LogLevel::kWarn : LogLevel::kInfo, os.str());
   status_.stop = stop;
 }
 

@@ -129,6 +129,10 @@ Status SimulatedAgilexBase::Step(double now, double dt) {
     velocity_.vy = Slew(velocity_.vy, target.vy, opt_.max_lateral_accel, dt);
     velocity_.wz = Slew(velocity_.wz, target.wz, opt_.max_angular_accel, dt);
   }
+  if (stall_next_) {
+    velocity_.vx = velocity_.vy = 0.0;
+    stall_next_ = false;
+  }
   (void)odom_.IntegrateTwist(velocity_, dt);  // inputs are finite by construction
   wheel_odom_.left += (velocity_.vx - 0.5 * opt_.track_width * velocity_.wz) * dt;
   wheel_odom_.right += (velocity_.vx + 0.5 * opt_.track_width * velocity_.wz) * dt;

@@ -15,6 +15,7 @@ void WaypointFollower::Reset() {
   since_plan_ = replans_ = stuck_events_ = failed_plans_ = 0;
   last_forward_ = false;
   collisions_ = blocked_ = 0;
+  forward_commands_ = 0;
 }
 
 Status WaypointFollower::Prepare(const UpdateResult& u, const Eigen::Vector2d& position, double yaw,
@@ -132,6 +133,24 @@ Status WaypointFollower::NextVelocity(const UpdateResult& u, const Eigen::Vector
         o = FollowOutcome::kStopped;
       }
     }
+  }
+  // A base pushing against something the map does not show keeps getting forward commands
+  // and does not move: mark it once per run of commands, replan, and count it toward giving
+  // the waypoint up, as a blocked discrete move is.
+  if (o == FollowOutcome::kMoving && c.vx > 0.25 * options_.follower.max_speed) {
+    if (forward_commands_++ == 0) probe_position_ = position;
+    if (forward_commands_ >= options_.velocity_blocked_commands) {
+      if ((position - probe_position_).norm() < options_.blocked_distance) {
+        INTENTNAV_RETURN_IF_ERROR(navigator_->MarkCollision(position, yaw));
+        ++collisions_;
+        ++blocked_;
+        has_path_ = false;
+        if (blocked_ >= options_.max_blocked) failed_plans_ = options_.max_failed_plans;
+      }
+      forward_commands_ = 0;
+    }
+  } else {
+    forward_commands_ = 0;
   }
   *command = c;
   if (outcome) *outcome = o;

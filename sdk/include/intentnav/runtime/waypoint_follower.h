@@ -22,6 +22,10 @@ struct WaypointFollowerOptions {
   int max_blocked = 6;             // collisions on one waypoint before it is given up
   int max_failed_plans = 3;        // consecutive planning failures before a decision is forced
   double sweep_turn_rate = 0.8;    // rad/s while sweeping (velocity mode)
+  // Velocity mode: this many consecutive forward commands (vx above a quarter of the
+  // follower's max speed) with less than blocked_distance of motion is a collision, marked
+  // like a blocked discrete move (50 commands = 1 s at the usual 50 Hz control rate).
+  int velocity_blocked_commands = 50;
 };
 
 enum class FollowOutcome : int {
@@ -67,6 +71,9 @@ class WaypointFollower {
   Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();
   double last_yaw_ = 0.0;
   int collisions_ = 0, blocked_ = 0;
+  // Velocity-mode stall probe: where the current run of forward commands started.
+  int forward_commands_ = 0;
+  Eigen::Vector2d probe_position_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace intentnav::runtime

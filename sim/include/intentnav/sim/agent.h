@@ -49,7 +49,8 @@ class Agent {
   Status Step(Action action, AgentState* state, bool* collided = nullptr) const;
 
   // Integrates body-frame velocities for `duration` seconds at the profile's rate, clamping
-  // to its limits; stops (no sliding) at the first blocked sub-step.
+  // to its limits. A blocked sub-step loses its translation (no sliding) but still turns:
+  // the body is a disc, so rotating in place against a wall is always possible.
   Status StepVelocity(const MotionProfile& profile, double vx, double vy, double wz,
                       double duration, AgentState* state, bool* collided = nullptr) const;
 

@@ -46,6 +46,9 @@ class SimulatedAgilexBase {
   // clear arrives; the chassis stops while it is latched.
   void InjectFault(uint16_t error_bits) { fault_bits_ = error_bits; }
   void SetPose(const Pose2& pose) { odom_.Reset(pose); }
+  // The world held the chassis against an obstacle during the last step: on the next step the
+  // wheels stall (no translation, so wheel odometry stops too); turning in place continues.
+  void SetStalled() { stall_next_ = true; }
 
   // True state, for checking what the feedback claims.
   const Pose2& pose() const { return odom_.pose(); }
@@ -72,6 +75,7 @@ class SimulatedAgilexBase {
   bool estop_ = false;
   bool comm_lost_ = false;
   uint16_t fault_bits_ = 0;
+  bool stall_next_ = false;
   double last_command_time_ = 0.0;
   double last_now_ = -1.0;
   double next_feedback_ = -1.0;  // < 0: send on the next step

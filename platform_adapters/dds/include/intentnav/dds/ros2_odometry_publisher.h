@@ -1,0 +1,27 @@
+// Ros2OdometryPublisher: publishes nav_msgs/Odometry (default ROS topic /state_estimation).
+// Used by the simulated robot and samples to close the ROS path without a ROS install.
+// Not thread-safe: use one instance from one thread.
+#pragma once
+
+#include <string>
+
+#include "intentnav/core/status.h"
+#include "intentnav/dds/entity.h"
+#include "intentnav/dds/odometry.h"
+#include "intentnav/dds/participant.h"
+
+namespace intentnav::dds {
+
+class Ros2OdometryPublisher {
+ public:
+  Status Open(const Participant& participant, const std::string& ros_topic = "/state_estimation",
+              uint32_t depth = 10);
+  // No validation beyond the stamp range: a publisher may need to emit test garbage.
+  Status Publish(const Odometry& odometry);
+  uint32_t matched_readers() const;
+
+ private:
+  Entity topic_, writer_;
+};
+
+}  // namespace intentnav::dds

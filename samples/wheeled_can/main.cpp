@@ -1,0 +1,212 @@
+// wheeled_can: ObjectNav on a CAN-bus wheeled base. In simulation (the default) it runs the
+// whole loop offline: synthetic RGB-D -> SDK Navigator -> BaseController (SDK planner and
+// path follower, limits, watchdog) -> AgileX UGV v2 frames over an in-process loopback bus
+// or slcan on a pseudo-terminal pair -> simulated base -> wheel-odometry pose back into the
+// SDK. With --can-interface (SocketCAN) or --slcan-device it talks to a real base instead
+// and runs the bring-up check: enable, optional slow test motion, status once a second.
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "can_base_link.h"
+#include "intentnav/can/agilex_base_driver.h"
+#include "intentnav/can/slcan_transport.h"
+#include "intentnav/can/socketcan_transport.h"
+#include "intentnav/config/yaml_config.h"
+#include "intentnav/sim/episode.h"
+#include "intentnav/sim/episode_media.h"
+#include "intentnav/sim/house.h"
+#include "intentnav/sim/velocity_loop.h"
+
+namespace {
+
+using namespace intentnav;
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+int Fail(const std::string& what, const Status& s) {
+  std::fprintf(stderr, "wheeled_can: %s: %s (%s)\n", what.c_str(), s.message().c_str(),
+               StatusCodeName(s.code()));
+  return 1;
+}
+
+// The final map with the true trajectory, drawn by the benchmark's map renderer.
+Status WriteMap(const runtime::Navigator& nav, const sim::HouseWorld& world, const sim::Episode& e,
+                const sim::VelocityLoopResult& r, const std::string& path) {
+  sim::ClosedLoopResult view;
+  for (const eval::TrajectoryStep& ts : r.trajectory.steps) {
+    view.recorded.steps.push_back({ts.action, sim::AgentState{{ts.x, ts.y}, ts.yaw}});
+  }
+  view.metrics = r.metrics;
+  view.final_state = r.final_state;
+  view.actions = r.frames;
+  return sim::WriteEpisodeMap(nav, world.house(), e, view, path);
+}
+
+int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& link_options,
+                  uint32_t house, int first, int count, const std::string& selector,
+                  double max_seconds, const std::string& out_dir) {
+  runtime::NavigatorOptions no;
+  if (Status s = config::LoadNavigatorOptionsFile(config, &no); !s.ok())
+    return Fail("config " + config, s);
+  if (!selector.empty()) no.selection.selector = selector;
+  std::unique_ptr<runtime::Navigator> nav;
+  if (Status s = runtime::Navigator::Create(no, &nav); !s.ok()) return Fail("navigator", s);
+  std::unique_ptr<sim::HouseWorld> world;
+  if (Status s = sim::HouseWorld::Create(house, sim::AgentBody{}, &world); !s.ok())
+    return Fail("house", s);
+  std::vector<sim::Episode> episodes;
+  if (Status s = sim::GenerateEpisodes(world->house(), first + count, 0, {}, &episodes); !s.ok())
+    return Fail("episodes", s);
+  std::unique_ptr<samples::CanBaseLink> link;
+  if (Status s = samples::CanBaseLink::Create(nav.get(), link_options, &link); !s.ok())
+    return Fail("CAN link", s);
+  std::filesystem::create_directories(out_dir);
+
+  sim::VelocityLoopOptions vo;
+  vo.profile = sim::WheeledMecanumProfile();
+  vo.profile.max_vy = 0.0;  // the AgileX Scout is skid-steer
+  vo.max_seconds = max_seconds;
+  int successes = 0, ran = 0;
+  for (int i = first; i < static_cast<int>(episodes.size()); ++i) {
+    const sim::Episode& e = episodes[static_cast<std::size_t>(i)];
+    std::printf("episode %s: find %s, %.1f m (geodesic) from the start, over %s/%s\n",
+                e.episode_id.c_str(), e.object_category.c_str(), e.geodesic_distance,
+                link_options.protocol.c_str(), link_options.transport.c_str());
+    double next_report = 10.0;
+    sim::VelocityLoopResult r;
+    const Status s = sim::RunVelocityEpisode(
+        nav.get(), world.get(), e, vo, link.get(), &r,
+        [&](double now, const sim::AgentState& truth, const runtime::UpdateResult& u,
+            const sim::RenderedFrame&, runtime::Navigator*) {
+          if (now + 1e-9 < next_report) return;
+          next_report += 10.0;
+          const can::BaseControllerStatus cs = link->controller_status();
+          std::printf("  t=%5.1f s  %-10s at (%.2f, %.2f)  base %s  stop %s  cmd vx %.2f wz %.2f\n",
+                      now, runtime::NavStateName(u.state), truth.position.x(), truth.position.y(),
+                      can::DriverStateName(cs.driver.state), can::SafetyStopName(cs.stop),
+                      cs.commanded.vx, cs.commanded.wz);
+          std::fflush(stdout);
+        });
+    if (!s.ok()) return Fail("episode " + e.episode_id, s);
+    ++ran;
+    successes += r.metrics.success ? 1 : 0;
+    const can::BaseControllerStatus cs = link->controller_status();
+    const can::BusHealth bus = link->host_bus();
+    std::printf(
+        "  -> %s  %s  SPL %.2f  %.1f s sim, %.1f s wall  path %.1f m  decisions %d\n"
+        "     base: %llu commands, %llu feedback frames, %llu rejected; bus tx %llu rx %llu; "
+        "watchdog trips %llu; odometry drift max %.3f m; blocked ticks %d\n",
+        r.metrics.success ? "SUCCESS" : "FAILURE", runtime::NavStateName(r.final_state),
+        r.metrics.spl, r.sim_seconds, r.wall_seconds, r.path_length, r.decisions,
+        static_cast<unsigned long long>(cs.commands_sent),
+        static_cast<unsigned long long>(cs.driver.feedback.frames),
+        static_cast<unsigned long long>(cs.driver.feedback.rejected),
+        static_cast<unsigned long long>(bus.tx_frames),
+        static_cast<unsigned long long>(bus.rx_frames),
+        static_cast<unsigned long long>(cs.watchdog_trips), r.max_pose_error, r.blocked_ticks);
+    if (!r.navigator_error.ok())
+      std::printf("     stopped by: %s\n", r.navigator_error.message().c_str());
+    std::string name = e.episode_id;
+    std::replace(name.begin(), name.end(), '/', '_');
+    const std::string png = out_dir + "/wheeled_can_" + name + ".png";
+    if (Status w = WriteMap(*nav, *world, e, r, png); w.ok()) {
+      std::printf("     map: %s\n", png.c_str());
+    } else {
+      std::printf("     map not written: %s\n", w.message().c_str());
+    }
+  }
+  std::printf("%d of %d episodes succeeded\n", successes, ran);
+  return successes == ran ? 0 : 2;
+}
+
+// Bring-up on a real base: enable, hold zero (or a slow test twist), print status at 1 Hz.
+int RunRobot(std::unique_ptr<can::FrameTransport> transport, double duration, double vx,
+             double wz) {
+  can::AgilexBaseDriver driver(transport.get());
+  can::BaseControllerOptions co;
+  std::unique_ptr<can::BaseController> ctl;
+  if (Status s = can::BaseController::Create(&driver, co, &ctl); !s.ok())
+    return Fail("controller", s);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto clock = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (Status s = driver.Enable(clock()); !s.ok()) return Fail("enable", s);
+  double next_print = 0.0;
+  while (!g_stop && clock() < duration) {
+    const double now = clock();
+    (void)ctl->SetVelocity({vx, 0.0, wz}, now);
+    (void)ctl->Tick(now);
+    if (now >= next_print) {
+      next_print += 1.0;
+      const can::BaseControllerStatus st = ctl->status();
+      std::printf(
+          "t=%5.1f  base %-12s stop %-16s measured vx %.2f wz %.2f  odom (%.2f, %.2f)  %s\n", now,
+          can::DriverStateName(st.driver.state), can::SafetyStopName(st.stop),
+          st.driver.feedback.measured.vx, st.driver.feedback.measured.wz,
+          st.driver.feedback.odometry.x, st.driver.feedback.odometry.y, st.driver.fault.c_str());
+      std::fflush(stdout);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  (void)ctl->Estop(true, clock());
+  (void)driver.Disable(clock());
+  std::printf("stopped and disabled\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wheeled_can: ObjectNav on a CAN-bus wheeled base (simulated by default)"};
+  std::string config = std::string(INTENTNAV_CONFIG_DIR) + "/habitat_sim.yaml";
+  samples::CanBaseLinkOptions link;
+  uint32_t house = 100003;
+  int first = 1, count = 1;
+  std::string selector = "nearest", out_dir = "out/wheeled_can", can_if, slcan_dev;
+  double max_seconds = 240.0, duration = 10.0, vx = 0.0, wz = 0.0;
+  uint32_t bitrate = 500000;
+  app.add_option("--config", config, "navigator configuration (YAML)");
+  app.add_option("--protocol", link.protocol, "base protocol")->check(CLI::IsMember({"agilex"}));
+  app.add_option("--transport", link.transport, "simulated CAN link")
+      ->check(CLI::IsMember({"loopback", "slcan-pty"}));
+  app.add_option("--house", house, "house seed (simulation)");
+  app.add_option("--episode", first, "first episode index in the house");
+  app.add_option("--episodes", count, "number of episodes")->check(CLI::PositiveNumber);
+  app.add_option("--selector", selector, "candidate selector");
+  app.add_option("--max-seconds", max_seconds, "sim time limit per episode")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", out_dir, "folder for the map pictures");
+  app.add_option("--can-interface", can_if, "real robot: SocketCAN interface, e.g. can0");
+  app.add_option("--slcan-device", slcan_dev, "real robot: slcan adapter, e.g. /dev/ttyACM0");
+  app.add_option("--bitrate", bitrate, "real robot: slcan bitrate");
+  app.add_option("--duration", duration, "real robot: seconds to run the bring-up");
+  app.add_option("--test-vx", vx, "real robot: forward test speed (m/s), default 0");
+  app.add_option("--test-wz", wz, "real robot: turn test rate (rad/s), default 0");
+  CLI11_PARSE(app, argc, argv);
+
+  link.controller.limits.max_vx = 0.5;
+  link.controller.limits.max_wz = 1.0;
+  if (!can_if.empty()) {
+    auto t = std::make_unique<can::SocketCanTransport>();
+    if (Status s = t->Open(can_if); !s.ok()) return Fail("SocketCAN " + can_if, s);
+    return RunRobot(std::move(t), duration, vx, wz);
+  }
+  if (!slcan_dev.empty()) {
+    auto t = std::make_unique<can::SlcanTransport>();
+    if (Status s = t->Open(slcan_dev, bitrate); !s.ok()) return Fail("slcan " + slcan_dev, s);
+    return RunRobot(std::move(t), duration, vx, wz);
+  }
+  return RunSimulation(config, link, house, first, count, selector, max_seconds, out_dir);
+}

@@ -1,0 +1,234 @@
+/*
+ * The base-controller C API, in C99 against the shared library only: a simulated AgileX base
+ * ("sim" transport) is enabled, driven within limits, stopped by the command and feedback
+ * watchdogs within their deadlines (measured on the caller's clock), latched by the e-stop,
+ * faulted and cleared, power-cycled and re-enabled; bad input is rejected with specific
+ * statuses and messages, and state changes reach the log callback.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "intentnav/intentnav.h"
+
+#include "capi_check.h"
+
+static char g_log[8192];
+static void on_log(int32_t level, const char* message, void* user) {
+  (void)level;
+  (void)user;
+  if (strlen(g_log) + strlen(message) + 2 < sizeof g_log) {
+    strcat(g_log, message);
+    strcat(g_log, "\n");
+  }
+}
+
+static intentnav_base_status status_of(intentnav_base* base) {
+  intentnav_base_status s;
+  memset(&s, 0, sizeof s);
+  s.struct_size = sizeof s;
+  CHECK(intentnav_base_get_status(base, &s) == INTENTNAV_OK);
+  return s;
+}
+
+/* Ticks at 100 Hz from *now for `seconds`, refreshing the velocity command when vx is finite. */
+static void run(intentnav_base* base, double* now, double seconds, double vx, double wz) {
+  int i, n = (int)(seconds * 100.0 + 0.5);
+  for (i = 0; i < n; ++i) {
+    *now += 0.01;
+    if (isfinite(vx)) CHECK(intentnav_base_set_velocity(base, vx, 0.0, wz, *now) == INTENTNAV_OK);
+    CHECK(intentnav_base_tick(base, *now) == INTENTNAV_OK);
+  }
+}
+
+static intentnav_base* make_sim_base(void) {
+  intentnav_base_config c;
+  intentnav_base* base = NULL;
+  intentnav_base_config_init(&c);
+  CHECK(intentnav_base_create(&c, &base) == INTENTNAV_OK);
+  return base;
+}
+
+static void test_config_and_bad_input(void) {
+  intentnav_base_config c;
+  intentnav_base* base = NULL;
+  intentnav_base_status st;
+  double vx, vy, wz;
+  intentnav_base_config_init(&c);
+  CHECK(c.struct_size == sizeof c);
+  CHECK(c.protocol == INTENTNAV_BASE_AGILEX);
+  CHECK(strcmp(c.transport, "sim") == 0);
+  CHECK(c.command_timeout == 0.3 && c.feedback_timeout == 0.3 && c.pose_timeout == 0.3);
+  CHECK(c.command_rate == 50.0);
+
+  CHECK_STATUS(NULL, intentnav_base_create(NULL, &base), INTENTNAV_ERROR_NULL_ARGUMENT);
+  c.transport = "carrier-pigeon";
+  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(intentnav_last_error(NULL), "carrier-pigeon") != NULL);
+  CHECK(base == NULL);
+  c.transport = "sim";
+  c.max_vx = -1.0;
+  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(intentnav_last_error(NULL), "max_vx") != NULL);
+  intentnav_base_config_init(&c);
+  c.protocol = 7;
+  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  intentnav_base_config_init(&c);
+  c.struct_size = 8;
+  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_STRUCT_SIZE);
+  /* This kernel (and most CI machines) has no CAN: a clear failure, never an abort. */
+  intentnav_base_config_init(&c);
+  c.transport = "socketcan:intentnav-no-such-if";
+  CHECK(intentnav_base_create(&c, &base) != INTENTNAV_OK);
+  CHECK(strlen(intentnav_last_error(NULL)) > 0);
+  CHECK(base == NULL);
+
+  CHECK_STATUS(NULL, intentnav_base_tick(NULL, 0.0), INTENTNAV_ERROR_NULL_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_get_status(NULL, &st), INTENTNAV_ERROR_NULL_ARGUMENT);
+  base = make_sim_base();
+  CHECK_STATUS(NULL, intentnav_base_set_velocity(base, NAN, 0, 0, 0.0), INTENTNAV_ERROR_NON_FINITE);
+  CHECK(strstr(intentnav_base_last_error(base), "not finite") != NULL);
+  CHECK_STATUS(NULL, intentnav_base_tick(base, INFINITY), INTENTNAV_ERROR_NON_FINITE);
+  CHECK_OK(NULL, intentnav_base_tick(base, 1.0));
+  CHECK_STATUS(NULL, intentnav_base_tick(base, 0.5), INTENTNAV_ERROR_TIME_BACKWARDS);
+  CHECK_STATUS(NULL, intentnav_base_sim_set(base, 99, 1), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_sim_velocity(base, &vx, NULL, &wz),
+               INTENTNAV_ERROR_NULL_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_follow(base, NULL), INTENTNAV_ERROR_NULL_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_set_update(base, NULL, 1.0), INTENTNAV_ERROR_NULL_ARGUMENT);
+  memset(&st, 0, sizeof st);
+  st.struct_size = 4;
+  CHECK_STATUS(NULL, intentnav_base_get_status(base, &st), INTENTNAV_ERROR_STRUCT_SIZE);
+  (void)vy;
+  intentnav_base_destroy(base);
+  intentnav_base_destroy(NULL);
+}
+
+static void test_drive_watchdogs_and_faults(void) {
+  intentnav_base* base = make_sim_base();
+  intentnav_base_status st;
+  double now = 0.0, vx = 0, vy = 0, wz = 0, last_command;
+  int i;
+
+  CHECK_OK(NULL, intentnav_base_enable(base, now));
+  run(base, &now, 0.1, NAN, 0.0);
+  st = status_of(base);
+  CHECK(st.state == INTENTNAV_BASE_READY);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_IDLE);
+
+  /* Limits: 2 m/s and 3 rad/s requested, 0.5 and 1.0 allowed, reached after the ramps. */
+  run(base, &now, 1.5, 2.0, 3.0);
+  st = status_of(base);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_NONE);
+  CHECK(fabs(st.commanded_vx - 0.5) < 1e-9);
+  CHECK(fabs(st.commanded_wz - 1.0) < 1e-9);
+  CHECK(intentnav_base_sim_velocity(base, &vx, &vy, &wz) == INTENTNAV_OK);
+  CHECK(fabs(vx - 0.5) < 1e-3 && fabs(wz - 1.0) < 1e-3);
+  CHECK(fabs(st.measured_vx - 0.5) < 1e-2);
+  CHECK(st.commands_sent >= 70 && st.commands_sent <= 80); /* 50 Hz over 1.5 s */
+  CHECK(st.bus_tx_frames > 0 && st.bus_rx_frames > 0 && st.bus_state == 0);
+  CHECK(st.odometry_x > 0.2);
+
+  /* Commands cease: zero within 0.3 s + one period + one tick. */
+  last_command = now;
+  run(base, &now, 0.5, NAN, 0.0);
+  st = status_of(base);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_COMMAND_STALE);
+  CHECK(st.watchdog_trips == 1);
+  CHECK(st.last_trip_time - last_command > 0.3 - 1e-9);
+  CHECK(st.last_trip_time - last_command <= 0.3 + 0.02 + 0.01 + 1e-9);
+  CHECK(st.commanded_vx == 0.0 && st.commanded_wz == 0.0);
+  CHECK(strstr(g_log, "COMMAND_STALE") != NULL);
+
+  /* E-stop latches through fresh commands until released. */
+  run(base, &now, 0.3, 0.3, 0.0);
+  CHECK_OK(NULL, intentnav_base_estop(base, 1, now));
+  run(base, &now, 0.3, 0.3, 0.0);
+  st = status_of(base);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_ESTOP && st.commanded_vx == 0.0);
+  CHECK(intentnav_base_sim_velocity(base, &vx, &vy, &wz) == INTENTNAV_OK);
+  CHECK(vx == 0.0);
+  CHECK_OK(NULL, intentnav_base_estop(base, 0, now));
+  run(base, &now, 0.5, 0.3, 0.0);
+  CHECK(status_of(base).stop == INTENTNAV_BASE_STOP_NONE);
+
+  /* A motor-driver fault on the base: FAULT with the bit named, cleared on request. */
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_FAULT, 1));
+  run(base, &now, 0.1, 0.3, 0.0);
+  st = status_of(base);
+  CHECK(st.state == INTENTNAV_BASE_FAULT);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_DRIVER_NOT_READY);
+  CHECK(strstr(st.fault, "motor_driver") != NULL);
+  CHECK(st.fault_code == 0x0100);
+  CHECK(st.commanded_vx == 0.0);
+  CHECK_OK(NULL, intentnav_base_clear_fault(base, now));
+  run(base, &now, 0.2, 0.3, 0.0);
+  CHECK(status_of(base).state == INTENTNAV_BASE_READY);
+
+  /* RC override, then a power cycle: re-enabled without another enable call. */
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_RC_OVERRIDE, 1));
+  run(base, &now, 0.1, 0.3, 0.0);
+  CHECK(status_of(base).state == INTENTNAV_BASE_OVERRIDDEN);
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_RC_OVERRIDE, 0));
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_POWER_CYCLE, 0));
+  run(base, &now, 0.5, 0.3, 0.0);
+  st = status_of(base);
+  CHECK(st.state == INTENTNAV_BASE_READY);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_NONE);
+
+  /* The base goes silent: feedback watchdog. */
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_SILENT, 1));
+  for (i = 0; i < 40; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_set_velocity(base, 0.3, 0.0, 0.0, now) == INTENTNAV_OK);
+    (void)intentnav_base_tick(base, now);
+  }
+  st = status_of(base);
+  CHECK(st.stop == INTENTNAV_BASE_STOP_FEEDBACK_STALE);
+  CHECK(st.last_trip_time - st.last_feedback <= 0.3 + 0.01 + 1e-9);
+  CHECK(st.commanded_vx == 0.0);
+  intentnav_base_destroy(base);
+}
+
+static void test_waypoint_mode(void) {
+  intentnav_navigator* nav = NULL;
+  intentnav_base* base = make_sim_base();
+  intentnav_update_result u;
+  double now = 0.0;
+  int i;
+  CHECK_OK(NULL, intentnav_navigator_create(NULL, INTENTNAV_API_VERSION, &nav));
+  CHECK_OK(NULL, intentnav_base_follow(base, nav));
+  CHECK_STATUS(NULL, intentnav_base_set_velocity(base, 0.1, 0, 0, now), INTENTNAV_ERROR_NOT_READY);
+  CHECK_OK(NULL, intentnav_base_enable(base, now));
+  memset(&u, 0, sizeof u);
+  u.struct_size = sizeof u;
+  u.state = INTENTNAV_STATE_IDLE;
+  for (i = 0; i < 30; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_set_update(base, &u, now) == INTENTNAV_OK);
+    CHECK(intentnav_base_set_pose(base, 1.0, 2.0, 0.0, now) == INTENTNAV_OK);
+    CHECK(intentnav_base_tick(base, now) == INTENTNAV_OK);
+  }
+  CHECK(status_of(base).stop == INTENTNAV_BASE_STOP_NONE);
+  CHECK(status_of(base).commanded_vx == 0.0); /* idle navigator: stand still */
+  u.state = 42;
+  CHECK_STATUS(NULL, intentnav_base_set_update(base, &u, now), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_set_pose(base, NAN, 0, 0, now), INTENTNAV_ERROR_NON_FINITE);
+  intentnav_base_destroy(base);
+  intentnav_navigator_destroy(nav);
+}
+
+int main(void) {
+  const char* verbose = getenv("CAPI_TEST_VERBOSE");
+  g_verbose = verbose != NULL && verbose[0] != '\0' && verbose[0] != '0';
+  g_log[0] = '\0';
+  intentnav_set_log_callback(on_log, NULL, INTENTNAV_LOG_INFO);
+  test_config_and_bad_input();
+  test_drive_watchdogs_and_faults();
+  test_waypoint_mode();
+  intentnav_set_log_callback(NULL, NULL, INTENTNAV_LOG_WARN);
+  printf("%d passed, %d failed\n", g_passed, g_failed);
+  return g_failed == 0 ? 0 : 1;
+}
