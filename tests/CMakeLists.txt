@@ -43,6 +43,7 @@ add_executable(intentnav_unit_tests
   platform_adapters/can/test_canopen_protocol.cpp
   platform_adapters/can/test_cia402_mecanum_driver.cpp
   platform_adapters/can/test_base_controller.cpp
+  platform_adapters/can/test_base_config.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim intentnav_sim_tasks

@@ -1,7 +1,9 @@
 // The C API of the CAN base controller: opens the transport named in the config (SocketCAN,
 // slcan, or an in-process bus with a simulated base), builds the protocol driver and the
-// BaseController, and converts statuses. Same firewall and error conventions as the
-// navigator API; errors of a base are kept on the base handle.
+// BaseController, and converts statuses. Same conventions as the navigator API: every entry
+// point runs inside Guarded(), so no exception crosses the boundary, and a failure is kept
+// as the base's last error.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -9,12 +11,10 @@
 #include <string>
 
 #include "capi_internal.h"
-#include "intentnav/can/agilex_base_driver.h"
+#include "intentnav/can/base_config.h"
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_agilex_base.h"
-#include "intentnav/can/slcan_transport.h"
-#include "intentnav/can/socketcan_transport.h"
+#include "intentnav/can/simulated_can_base.h"
 #include "intentnav/core/log.h"
 
 using intentnav::Status;
@@ -29,6 +29,9 @@ static_assert(static_cast<int>(can::SafetyStop::kFeedbackStale) ==
                   INTENTNAV_BASE_STOP_FEEDBACK_STALE,
               "pinned");
 static_assert(static_cast<int>(can::BusState::kBusOff) == 3, "pinned");
+static_assert(static_cast<int>(can::SimCondition::kPowerCycle) == INTENTNAV_BASE_SIM_POWER_CYCLE,
+              "pinned");
+static_assert(static_cast<int>(can::SimCondition::kFault) == INTENTNAV_BASE_SIM_FAULT, "pinned");
 
 struct intentnav_base {
   mutable std::mutex mutex;  // serialises calls on this base
@@ -37,48 +40,42 @@ struct intentnav_base {
   std::unique_ptr<can::FrameTransport> transport, peer_transport;
   std::unique_ptr<can::BaseDriver> driver;
   std::unique_ptr<can::BaseController> controller;
-  std::unique_ptr<can::SimulatedAgilexBase> sim_agilex;
+  std::unique_ptr<can::SimulatedCanBase> sim;
   bool sim_silent = false;
   double sim_clock = -1.0;
-  intentnav_navigator* navigator = nullptr;
 };
 
 namespace {
 
-intentnav_status RecordBase(const intentnav_base* base, const Status& status) {
+intentnav_status RecordBase(const intentnav_base& base, const Status& status) {
   if (status.ok()) return INTENTNAV_OK;
-  if (base == nullptr) return Record(nullptr, status);
   const int code = static_cast<int>(status.code());
   if (code < INTENTNAV_ERROR_NULL_ARGUMENT || code > INTENTNAV_ERROR_SELECTOR_FAILED) {
     return RecordBase(base,
                       Status(StatusCode::kInternal,
                              "unmapped status " + std::to_string(code) + ": " + status.message()));
   }
-  base->last_error =
-      std::string(intentnav::StatusCodeName(status.code())) + ": " + status.message();
-  intentnav::Log(intentnav::LogLevel::kDebug, base->last_error);
+  base.last_error = std::string(intentnav::StatusCodeName(status.code())) + ": " + status.message();
+  intentnav::Log(intentnav::LogLevel::kDebug, base.last_error);
   return static_cast<intentnav_status>(code);
 }
 
-#define INTENTNAV_BASE_RECORD_IF_ERROR(base, expr)                                      \
-  do {                                                                                  \
-    if (const ::intentnav::Status s_ = (expr); !s_.ok()) return RecordBase((base), s_); \
-  } while (0)
-
-#define INTENTNAV_REQUIRE_BASE(b) \
-  if ((b) == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "base is NULL")
-
-#define INTENTNAV_BASE_END(base)                                                                   \
-  }                                                                                                \
-  catch (const std::bad_alloc&) {                                                                  \
-    return RecordBase(base, Status(StatusCode::kOutOfMemory, "out of memory"));                    \
-  }                                                                                                \
-  catch (const std::exception& e) {                                                                \
-    return RecordBase(base, Status(StatusCode::kInternal, std::string("exception: ") + e.what())); \
-  }                                                                                                \
-  catch (...) {                                                                                    \
-    return RecordBase(base, Status(StatusCode::kInternal, "unknown exception"));                   \
+// Runs `body` (returning Status) under the base's lock with the exception firewall.
+template <typename Base, typename Body>
+intentnav_status Guarded(Base* base, Body&& body) {
+  if (base == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "base is NULL");
+  std::unique_lock<std::mutex> lock(base->mutex, std::defer_lock);
+  try {
+    lock.lock();
+    return RecordBase(*base, body());
+  } catch (const std::bad_alloc&) {
+    return RecordBase(*base, Status(StatusCode::kOutOfMemory, "out of memory"));
+  } catch (const std::exception& e) {
+    return RecordBase(*base, Status(StatusCode::kInternal, std::string("exception: ") + e.what()));
+  } catch (...) {
+    return RecordBase(*base, Status(StatusCode::kInternal, "unknown exception"));
   }
+}
 
 Status ToOptions(const intentnav_base_config& c, can::BaseControllerOptions* o) {
   o->limits = {c.max_vx, c.max_vy, c.max_wz, c.max_ax, c.max_ay, c.max_aw};
@@ -89,45 +86,102 @@ Status ToOptions(const intentnav_base_config& c, can::BaseControllerOptions* o) 
   return can::BaseController::ValidateOptions(*o);
 }
 
-Status OpenTransport(const intentnav_base_config& c, intentnav_base* b) {
+// The C config onto the typed BaseConfig; the drivers' own defaults for everything the C
+// struct does not carry (a YAML base config sets those from C++).
+Status ToBaseConfig(const intentnav_base_config& c, can::BaseConfig* out) {
   if (c.transport == nullptr) return Status(StatusCode::kNullArgument, "config.transport is NULL");
-  const std::string t = c.transport;
-  if (t == "sim") {
+  can::BaseConfig b;
+  if (c.protocol == INTENTNAV_BASE_AGILEX) {
+    b.protocol = "agilex";
+    b.agilex.omni = c.max_vy > 0.0;
+    b.agilex.odometry_track_width = 0.5;
+  } else if (c.protocol == INTENTNAV_BASE_CIA402_MECANUM) {
+    b.protocol = "cia402";
+    b.cia402.kinematics.signs = {1, -1, 1, -1};  // right-side motors mirror-mounted
+  } else {
+    return Status(StatusCode::kInvalidArgument, "config.protocol " + std::to_string(c.protocol) +
+                                                    " is not AGILEX (0) or CIA402_MECANUM (1)");
+  }
+  b.transport = c.transport;
+  b.slcan_bitrate = c.slcan_bitrate;
+  INTENTNAV_RETURN_IF_ERROR(ToOptions(c, &b.controller));
+  *out = std::move(b);
+  return Status::Ok();
+}
+
+Status Build(const can::BaseConfig& config, intentnav_base* b) {
+  if (config.transport == "sim") {
     b->bus = std::make_unique<can::LoopbackBus>();
     b->transport = b->bus->Connect();
     b->peer_transport = b->bus->Connect();
-    return Status::Ok();
+    INTENTNAV_RETURN_IF_ERROR(
+        can::SimulatedCanBase::Create(config, b->peer_transport.get(), &b->sim));
+  } else {
+    Status s = can::OpenCanTransport(config.transport, config.slcan_bitrate, &b->transport);
+    if (s.code() == StatusCode::kInvalidArgument)
+      return Status(s.code(), "config." + s.message() + " or sim");
+    INTENTNAV_RETURN_IF_ERROR(s);
   }
-  if (t.rfind("socketcan:", 0) == 0 && t.size() > 10) {
-    auto s = std::make_unique<can::SocketCanTransport>();
-    INTENTNAV_RETURN_IF_ERROR(s->Open(t.substr(10)));
-    b->transport = std::move(s);
-    return Status::Ok();
-  }
-  if (t.rfind("slcan:", 0) == 0 && t.size() > 6) {
-    auto s = std::make_unique<can::SlcanTransport>();
-    INTENTNAV_RETURN_IF_ERROR(s->Open(t.substr(6), c.slcan_bitrate));
-    b->transport = std::move(s);
-    return Status::Ok();
-  }
-  return Status(StatusCode::kInvalidArgument,
-                "config.transport '" + t + "' is not socketcan:<interface>, slcan:<device> or sim");
+  INTENTNAV_RETURN_IF_ERROR(can::CreateBaseDriver(config, b->transport.get(), &b->driver));
+  return can::BaseController::Create(b->driver.get(), config.controller, &b->controller);
 }
 
-Status BuildDriver(const intentnav_base_config& c, intentnav_base* b) {
-  if (c.protocol == INTENTNAV_BASE_AGILEX) {
-    can::AgilexDriverOptions d;
-    can::SimulatedAgilexOptions so;
-    d.odometry_track_width = so.track_width;
-    d.omni = c.max_vy > 0.0;
-    b->driver = std::make_unique<can::AgilexBaseDriver>(b->transport.get(), d);
-    if (b->peer_transport) {
-      b->sim_agilex = std::make_unique<can::SimulatedAgilexBase>(b->peer_transport.get(), so);
-    }
-    return Status::Ok();
+Status Tick(intentnav_base* base, double now) {
+  if (!std::isfinite(now)) return Status(StatusCode::kNonFinite, "now is not finite");
+  // The simulated base runs first, so its feedback of this instant is on the bus.
+  if (base->sim) {
+    if (base->sim_clock >= 0.0 && now < base->sim_clock)
+      return Status(StatusCode::kTimeBackwards, "tick time went backwards");
+    const double dt = base->sim_clock < 0.0 ? 0.0 : now - base->sim_clock;
+    if (!base->sim_silent) INTENTNAV_RETURN_IF_ERROR(base->sim->Step(now, dt));
+    base->sim_clock = now;
   }
-  return Status(StatusCode::kInvalidArgument,
-                "config.protocol " + std::to_string(c.protocol) + " is not AGILEX (0)");
+  const Status s = base->controller->Tick(now);
+  // Not ready is a state, reported by get_status, not a failure of the tick.
+  return s.code() == StatusCode::kNotReady ? Status::Ok() : s;
+}
+
+void FillStatus(const intentnav_base& base, intentnav_base_status* r) {
+  const can::BaseControllerStatus s = base.controller->status();
+  const can::BusHealth h = base.transport->Health();
+  r->state = static_cast<int32_t>(s.driver.state);
+  r->stop = static_cast<int32_t>(s.stop);
+  r->fault_code = s.driver.fault_code;
+  std::strncpy(r->fault, s.driver.fault.c_str(), sizeof r->fault - 1);
+  r->commanded_vx = s.commanded.vx;
+  r->commanded_vy = s.commanded.vy;
+  r->commanded_wz = s.commanded.wz;
+  r->measured_vx = s.driver.feedback.measured.vx;
+  r->measured_vy = s.driver.feedback.measured.vy;
+  r->measured_wz = s.driver.feedback.measured.wz;
+  r->odometry_x = s.driver.feedback.odometry.x;
+  r->odometry_y = s.driver.feedback.odometry.y;
+  r->odometry_yaw = s.driver.feedback.odometry.yaw;
+  r->last_feedback = s.driver.feedback.valid ? s.driver.feedback.stamp : -1.0;
+  r->commands_sent = s.commands_sent;
+  r->watchdog_trips = s.watchdog_trips;
+  r->last_trip_time = s.last_trip_time;
+  r->bus_state = static_cast<int32_t>(h.state);
+  r->bus_tx_frames = h.tx_frames;
+  r->bus_rx_frames = h.rx_frames;
+  r->bus_error_frames = h.error_frames;
+}
+
+Status SimSet(intentnav_base* base, int32_t condition, int32_t active) {
+  if (!base->sim) return Status(StatusCode::kNotReady, "not a simulated base (transport sim)");
+  switch (condition) {
+    case INTENTNAV_BASE_SIM_SILENT:
+      base->sim_silent = active != 0;
+      return Status::Ok();
+    case INTENTNAV_BASE_SIM_RC_OVERRIDE:
+    case INTENTNAV_BASE_SIM_ESTOP:
+    case INTENTNAV_BASE_SIM_FAULT:
+    case INTENTNAV_BASE_SIM_POWER_CYCLE:
+      return base->sim->Set(static_cast<can::SimCondition>(condition), active != 0);
+    default:
+      return Status(StatusCode::kInvalidArgument, "sim condition " + std::to_string(condition) +
+                                                      " is not RC_OVERRIDE..POWER_CYCLE (1..5)");
+  }
 }
 
 }  // namespace
@@ -163,18 +217,10 @@ intentnav_status intentnav_base_create(const intentnav_base_config* config, inte
         nullptr,
         CheckStructSize(config, offsetof(intentnav_base_config, feedback_timeout) + sizeof(double),
                         "intentnav_base_config"));
-    can::BaseControllerOptions o;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, ToOptions(*config, &o));
+    can::BaseConfig bc;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, ToBaseConfig(*config, &bc));
     auto b = std::make_unique<intentnav_base>();
-    if (config->protocol != INTENTNAV_BASE_AGILEX &&
-        config->protocol != INTENTNAV_BASE_CIA402_MECANUM)
-      return Fail(nullptr, StatusCode::kInvalidArgument,
-                  "config.protocol " + std::to_string(config->protocol) +
-                      " is not AGILEX (0) or CIA402_MECANUM (1)");
-    INTENTNAV_RECORD_IF_ERROR(nullptr, OpenTransport(*config, b.get()));
-    INTENTNAV_RECORD_IF_ERROR(nullptr, BuildDriver(*config, b.get()));
-    INTENTNAV_RECORD_IF_ERROR(nullptr,
-                              can::BaseController::Create(b->driver.get(), o, &b->controller));
+    INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, b.get()));
     *out = b.release();
     return INTENTNAV_OK;
   } catch (const std::bad_alloc&) {
@@ -188,6 +234,7 @@ void intentnav_base_destroy(intentnav_base* base) {
   try {
     delete base;
   } catch (...) {
+    // Destructors do not throw; the firewall stays anyway.
   }
 }
 
@@ -203,197 +250,85 @@ const char* intentnav_base_last_error(const intentnav_base* base) {
 }
 
 intentnav_status intentnav_base_enable(intentnav_base* base, double now) {
-  INTENTNAV_REQUIRE_BASE(base);
-  try {
-    std::lock_guard<std::mutex> lock(base->mutex);
-    return RecordBase(base, base->driver->Enable(now));
-    INTENTNAV_BASE_END(base)
-  }
+  return Guarded(base, [&] { return base->driver->Enable(now); });
+}
 
-  intentnav_status intentnav_base_set_velocity(intentnav_base * base, double vx, double vy,
-                                               double wz, double now) {
-    INTENTNAV_REQUIRE_BASE(base);
-    try {
-      std::lock_guard<std::mutex> lock(base->mutex);
-      return RecordBase(base, base->controller->SetVelocity({vx, vy, wz}, now));
-      INTENTNAV_BASE_END(base)
-    }
+intentnav_status intentnav_base_set_velocity(intentnav_base* base, double vx, double vy, double wz,
+                                             double now) {
+  return Guarded(base, [&] { return base->controller->SetVelocity({vx, vy, wz}, now); });
+}
 
-    intentnav_status intentnav_base_follow(intentnav_base * base, intentnav_navigator * navigator) {
-      INTENTNAV_REQUIRE_BASE(base);
-      try {
-        std::lock_guard<std::mutex> lock(base->mutex);
-        if (navigator == nullptr)
-          return RecordBase(base, Status(StatusCode::kNullArgument, "navigator is NULL"));
-        INTENTNAV_BASE_RECORD_IF_ERROR(base,
-                                       base->controller->FollowNavigator(navigator->nav.get()));
-        base->navigator = navigator;
-        return INTENTNAV_OK;
-        INTENTNAV_BASE_END(base)
-      }
+intentnav_status intentnav_base_follow(intentnav_base* base, intentnav_navigator* navigator) {
+  return Guarded(base, [&] {
+    if (navigator == nullptr) return Status(StatusCode::kNullArgument, "navigator is NULL");
+    return base->controller->FollowNavigator(navigator->nav.get());
+  });
+}
 
-      intentnav_status intentnav_base_set_update(
-          intentnav_base * base, const intentnav_update_result* update, double now) {
-        INTENTNAV_REQUIRE_BASE(base);
-        try {
-          std::lock_guard<std::mutex> lock(base->mutex);
-          if (update == nullptr)
-            return RecordBase(base, Status(StatusCode::kNullArgument, "update is NULL"));
-          INTENTNAV_BASE_RECORD_IF_ERROR(
-              base,
-              CheckStructSize(update,
-                              offsetof(intentnav_update_result, candidate_count) + sizeof(int32_t),
-                              "intentnav_update_result"));
-          intentnav::runtime::UpdateResult u;
-          INTENTNAV_BASE_RECORD_IF_ERROR(base, FromUpdateResult(*update, &u));
-          return RecordBase(base, base->controller->SetUpdate(u, now));
-          INTENTNAV_BASE_END(base)
-        }
+intentnav_status intentnav_base_set_update(intentnav_base* base,
+                                           const intentnav_update_result* update, double now) {
+  return Guarded(base, [&] {
+    if (update == nullptr) return Status(StatusCode::kNullArgument, "update is NULL");
+    INTENTNAV_RETURN_IF_ERROR(CheckStructSize(
+        update, offsetof(intentnav_update_result, candidate_count) + sizeof(int32_t),
+        "intentnav_update_result"));
+    intentnav::runtime::UpdateResult u;
+    INTENTNAV_RETURN_IF_ERROR(FromUpdateResult(*update, &u));
+    return base->controller->SetUpdate(u, now);
+  });
+}
 
-        intentnav_status intentnav_base_set_pose(intentnav_base * base, double x, double y,
-                                                 double yaw, double stamp) {
-          INTENTNAV_REQUIRE_BASE(base);
-          try {
-            std::lock_guard<std::mutex> lock(base->mutex);
-            return RecordBase(base, base->controller->SetPose(Eigen::Vector2d(x, y), yaw, stamp));
-            INTENTNAV_BASE_END(base)
-          }
+intentnav_status intentnav_base_set_pose(intentnav_base* base, double x, double y, double yaw,
+                                         double stamp) {
+  return Guarded(base,
+                 [&] { return base->controller->SetPose(Eigen::Vector2d(x, y), yaw, stamp); });
+}
 
-          intentnav_status intentnav_base_tick(intentnav_base * base, double now) {
-            INTENTNAV_REQUIRE_BASE(base);
-            try {
-              std::lock_guard<std::mutex> lock(base->mutex);
-              if (!std::isfinite(now))
-                return RecordBase(base, Status(StatusCode::kNonFinite, "now is not finite"));
-              // The simulated base runs first, so its feedback of this instant is on the bus.
-              if (base->sim_agilex && !base->sim_silent) {
-                if (base->sim_clock >= 0.0 && now < base->sim_clock)
-                  return RecordBase(base,
-                                    Status(StatusCode::kTimeBackwards, "tick time went backwards"));
-                const double dt = base->sim_clock < 0.0 ? 0.0 : now - base->sim_clock;
-                INTENTNAV_BASE_RECORD_IF_ERROR(base, base->sim_agilex->Step(now, dt));
-              }
-              if (base->sim_agilex) base->sim_clock = now;
-              const Status s = base->controller->Tick(now);
-              // Not ready is a state, reported in the status, not a failure of the tick.
-              return s.code() == StatusCode::kNotReady ? INTENTNAV_OK : RecordBase(base, s);
-              INTENTNAV_BASE_END(base)
-            }
+intentnav_status intentnav_base_tick(intentnav_base* base, double now) {
+  return Guarded(base, [&] { return Tick(base, now); });
+}
 
-            intentnav_status intentnav_base_estop(intentnav_base * base, int32_t engaged,
-                                                  double now) {
-              INTENTNAV_REQUIRE_BASE(base);
-              try {
-                std::lock_guard<std::mutex> lock(base->mutex);
-                return RecordBase(base, base->controller->Estop(engaged != 0, now));
-                INTENTNAV_BASE_END(base)
-              }
+intentnav_status intentnav_base_estop(intentnav_base* base, int32_t engaged, double now) {
+  return Guarded(base, [&] { return base->controller->Estop(engaged != 0, now); });
+}
 
-              intentnav_status intentnav_base_clear_fault(intentnav_base * base, double now) {
-                INTENTNAV_REQUIRE_BASE(base);
-                try {
-                  std::lock_guard<std::mutex> lock(base->mutex);
-                  return RecordBase(base, base->driver->ClearFault(now));
-                  INTENTNAV_BASE_END(base)
-                }
+intentnav_status intentnav_base_clear_fault(intentnav_base* base, double now) {
+  return Guarded(base, [&] { return base->driver->ClearFault(now); });
+}
 
-                intentnav_status intentnav_base_get_status(const intentnav_base* base,
-                                                           intentnav_base_status* out) {
-                  INTENTNAV_REQUIRE_BASE(base);
-                  try {
-                    std::lock_guard<std::mutex> lock(base->mutex);
-                    if (out == nullptr)
-                      return RecordBase(base, Status(StatusCode::kNullArgument, "status is NULL"));
-                    INTENTNAV_BASE_RECORD_IF_ERROR(
-                        base, CheckStructSize(out,
-                                              offsetof(intentnav_base_status, bus_error_frames) +
-                                                  sizeof(uint64_t),
-                                              "intentnav_base_status"));
-                    const can::BaseControllerStatus s = base->controller->status();
-                    const can::BusHealth h = base->transport->Health();
-                    intentnav_base_status r;
-                    std::memset(&r, 0, sizeof r);
-                    r.struct_size = out->struct_size;
-                    r.state = static_cast<int32_t>(s.driver.state);
-                    r.stop = static_cast<int32_t>(s.stop);
-                    r.fault_code = s.driver.fault_code;
-                    std::strncpy(r.fault, s.driver.fault.c_str(), sizeof r.fault - 1);
-                    r.commanded_vx = s.commanded.vx;
-                    r.commanded_vy = s.commanded.vy;
-                    r.commanded_wz = s.commanded.wz;
-                    r.measured_vx = s.driver.feedback.measured.vx;
-                    r.measured_vy = s.driver.feedback.measured.vy;
-                    r.measured_wz = s.driver.feedback.measured.wz;
-                    r.odometry_x = s.driver.feedback.odometry.x;
-                    r.odometry_y = s.driver.feedback.odometry.y;
-                    r.odometry_yaw = s.driver.feedback.odometry.yaw;
-                    r.last_feedback = s.driver.feedback.valid ? s.driver.feedback.stamp : -1.0;
-                    r.commands_sent = s.commands_sent;
-                    r.watchdog_trips = s.watchdog_trips;
-                    r.last_trip_time = s.last_trip_time;
-                    r.bus_state = static_cast<int32_t>(h.state);
-                    r.bus_tx_frames = h.tx_frames;
-                    r.bus_rx_frames = h.rx_frames;
-                    r.bus_error_frames = h.error_frames;
-                    // A caller built against an older, shorter struct gets the prefix it knows.
-                    std::memcpy(out, &r, std::min<std::size_t>(out->struct_size, sizeof r));
-                    out->struct_size = r.struct_size;
-                    return INTENTNAV_OK;
-                    INTENTNAV_BASE_END(base)
-                  }
+intentnav_status intentnav_base_get_status(const intentnav_base* base, intentnav_base_status* out) {
+  return Guarded(base, [&] {
+    if (out == nullptr) return Status(StatusCode::kNullArgument, "status is NULL");
+    INTENTNAV_RETURN_IF_ERROR(
+        CheckStructSize(out, offsetof(intentnav_base_status, bus_error_frames) + sizeof(uint64_t),
+                        "intentnav_base_status"));
+    intentnav_base_status r;
+    std::memset(&r, 0, sizeof r);
+    FillStatus(*base, &r);
+    // A caller built against an older, shorter struct gets the prefix it knows.
+    const uint32_t size = out->struct_size;
+    std::memcpy(out, &r, std::min<std::size_t>(size, sizeof r));
+    out->struct_size = size;
+    return Status::Ok();
+  });
+}
 
-                  intentnav_status intentnav_base_sim_set(intentnav_base * base, int32_t condition,
-                                                          int32_t active) {
-                    INTENTNAV_REQUIRE_BASE(base);
-                    try {
-                      std::lock_guard<std::mutex> lock(base->mutex);
-                      if (!base->sim_agilex)
-                        return RecordBase(base, Status(StatusCode::kNotReady,
-                                                       "not a simulated base (transport sim)"));
-                      can::SimulatedAgilexBase& sim = *base->sim_agilex;
-                      switch (condition) {
-                        case INTENTNAV_BASE_SIM_RC_OVERRIDE:
-                          sim.SetRcOverride(active != 0);
-                          break;
-                        case INTENTNAV_BASE_SIM_ESTOP:
-                          sim.SetEstop(active != 0);
-                          break;
-                        case INTENTNAV_BASE_SIM_FAULT:
-                          sim.InjectFault(active != 0 ? can::agilex::kErrMotorDriver : 0);
-                          break;
-                        case INTENTNAV_BASE_SIM_SILENT:
-                          base->sim_silent = active != 0;
-                          break;
-                        case INTENTNAV_BASE_SIM_POWER_CYCLE:
-                          sim.PowerCycle();
-                          break;
-                        default:
-                          return RecordBase(base,
-                                            Status(StatusCode::kInvalidArgument,
-                                                   "sim condition " + std::to_string(condition) +
-                                                       " is not RC_OVERRIDE..POWER_CYCLE (1..5)"));
-                      }
-                      return INTENTNAV_OK;
-                      INTENTNAV_BASE_END(base)
-                    }
+intentnav_status intentnav_base_sim_set(intentnav_base* base, int32_t condition, int32_t active) {
+  return Guarded(base, [&] { return SimSet(base, condition, active); });
+}
 
-                    intentnav_status intentnav_base_sim_velocity(
-                        const intentnav_base* base, double* vx, double* vy, double* wz) {
-                      INTENTNAV_REQUIRE_BASE(base);
-                      try {
-                        std::lock_guard<std::mutex> lock(base->mutex);
-                        if (!base->sim_agilex)
-                          return RecordBase(base, Status(StatusCode::kNotReady,
-                                                         "not a simulated base (transport sim)"));
-                        if (vx == nullptr || vy == nullptr || wz == nullptr)
-                          return RecordBase(
-                              base, Status(StatusCode::kNullArgument, "vx, vy or wz is NULL"));
-                        const can::BodyTwist& v = base->sim_agilex->velocity();
-                        *vx = v.vx;
-                        *vy = v.vy;
-                        *wz = v.wz;
-                        return INTENTNAV_OK;
-                        INTENTNAV_BASE_END(base)
-                      }
+intentnav_status intentnav_base_sim_velocity(const intentnav_base* base, double* vx, double* vy,
+                                             double* wz) {
+  return Guarded(base, [&] {
+    if (!base->sim) return Status(StatusCode::kNotReady, "not a simulated base (transport sim)");
+    if (vx == nullptr || vy == nullptr || wz == nullptr)
+      return Status(StatusCode::kNullArgument, "vx, vy or wz is NULL");
+    const can::BodyTwist v = base->sim->velocity();
+    *vx = v.vx;
+    *vy = v.vy;
+    *wz = v.wz;
+    return Status::Ok();
+  });
+}
 
-                    }  // extern "C"
+}  // extern "C"

@@ -16,6 +16,8 @@ add_library(intentnav_can_objects OBJECT
   src/cia402_mecanum_driver.cpp
   src/simulated_cia402_drive.cpp
   src/base_controller.cpp
+  src/base_config.cpp
+  src/simulated_can_base.cpp
 )
 # Compiled once and linked into libintentnav (shared and static) next to the core, so the
 # C API can expose the base controller; intentnav_can is the C++ view of the same code.

@@ -4,12 +4,12 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "intentnav/can/agilex_base_driver.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_agilex_base.h"
+#include "intentnav/can/simulated_can_base.h"
 #include "intentnav/can/slcan_transport.h"
 
 namespace intentnav::samples {
@@ -49,7 +49,8 @@ struct CanBaseLink::Impl {
   std::unique_ptr<can::FrameTransport> host, robot;
   std::unique_ptr<can::BaseDriver> driver;
   std::unique_ptr<can::BaseController> controller;
-  std::unique_ptr<can::SimulatedAgilexBase> agilex;
+  std::unique_ptr<can::SimulatedCanBase> robot_base;
+  double drift = 0.0;
   sim::AgentState start;
   double robot_clock = 0.0;
 };
@@ -61,13 +62,10 @@ Status CanBaseLink::Create(runtime::Navigator* navigator, const CanBaseLinkOptio
                            std::unique_ptr<CanBaseLink>* out) {
   if (navigator == nullptr || out == nullptr)
     return Status(StatusCode::kNullArgument, "can link: navigator or out is null");
-  if (options.protocol != "agilex")
-    return Status(StatusCode::kInvalidArgument,
-                  "can link: unknown protocol '" + options.protocol + "' (agilex, cia402)");
   if (options.transport != "loopback" && options.transport != "slcan-pty")
     return Status(StatusCode::kInvalidArgument, "can link: unknown sim transport '" +
                                                     options.transport + "' (loopback, slcan-pty)");
-  INTENTNAV_RETURN_IF_ERROR(can::BaseController::ValidateOptions(options.controller));
+  INTENTNAV_RETURN_IF_ERROR(can::BaseController::ValidateOptions(options.base.controller));
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->navigator = navigator;
@@ -81,7 +79,7 @@ Status CanBaseLink::Begin(const sim::AgentState& start, double now) {
   Impl& m = *impl_;
   m.controller.reset();
   m.driver.reset();
-  m.agilex.reset();
+  m.robot_base.reset();
   m.host.reset();
   m.robot.reset();
   m.bus.reset();
@@ -95,16 +93,15 @@ Status CanBaseLink::Begin(const sim::AgentState& start, double now) {
     m.host = std::make_unique<can::SlcanTransport>(slave, can::SlcanOptions{});
     m.robot = std::make_unique<can::SlcanTransport>(master, can::SlcanOptions{});
   }
-  can::AgilexDriverOptions d;
-  can::SimulatedAgilexOptions b;
-  d.odometry_track_width = b.track_width;  // the simulated Scout's track
-  m.driver = std::make_unique<can::AgilexBaseDriver>(m.host.get(), d);
-  m.agilex = std::make_unique<can::SimulatedAgilexBase>(m.robot.get(), b);
+  INTENTNAV_RETURN_IF_ERROR(can::CreateBaseDriver(m.options.base, m.host.get(), &m.driver));
   INTENTNAV_RETURN_IF_ERROR(
-      can::BaseController::Create(m.driver.get(), m.options.controller, &m.controller));
+      can::SimulatedCanBase::Create(m.options.base, m.robot.get(), &m.robot_base));
+  INTENTNAV_RETURN_IF_ERROR(
+      can::BaseController::Create(m.driver.get(), m.options.base.controller, &m.controller));
   INTENTNAV_RETURN_IF_ERROR(m.controller->FollowNavigator(m.navigator));
   m.start = start;
   m.robot_clock = now;
+  m.drift = 0.0;
   return m.driver->Enable(now);
 }
 
@@ -114,7 +111,11 @@ Status CanBaseLink::Control(const runtime::UpdateResult& update, bool fresh,
   if (fresh) INTENTNAV_RETURN_IF_ERROR(m.controller->SetUpdate(update, now));
   // Between frames the controller steers on the newest odometry, like a real base would.
   sim::AgentState pose = believed;
-  (void)PoseEstimate(&pose);
+  if (!PoseEstimate(&pose)) {
+    sim::AgentState odometry;
+    if (OdometryPose(&odometry))
+      m.drift = std::max(m.drift, (odometry.position - believed.position).norm());
+  }
   INTENTNAV_RETURN_IF_ERROR(m.controller->SetPose(pose.position, pose.yaw, now));
   const Status tick = m.controller->Tick(now);
   if (!tick.ok() && tick.code() != StatusCode::kNotReady) return tick;
@@ -127,13 +128,15 @@ Status CanBaseLink::Control(const runtime::UpdateResult& update, bool fresh,
 Status CanBaseLink::Advance(double now, double dt, sim::BodyVelocity* executed) {
   Impl& m = *impl_;
   m.robot_clock = now + dt;
-  INTENTNAV_RETURN_IF_ERROR(m.agilex->Step(m.robot_clock, dt));
-  const can::BodyTwist& v = m.agilex->velocity();
+  INTENTNAV_RETURN_IF_ERROR(m.robot_base->Step(m.robot_clock, dt));
+  const can::BodyTwist v = m.robot_base->velocity();
   *executed = sim::BodyVelocity{v.vx, v.vy, v.wz};
   return Status::Ok();
 }
 
-bool CanBaseLink::PoseEstimate(sim::AgentState* pose) const {
+// The driver's wheel odometry (the base's own frame, zero at power-up) anchored at the start.
+bool CanBaseLink::OdometryPose(sim::AgentState* pose) const {
+  if (!impl_->driver) return false;
   const can::DriverStatus s = impl_->driver->status();
   if (!s.feedback.valid) return false;
   const sim::AgentState& a = impl_->start;
@@ -144,7 +147,19 @@ bool CanBaseLink::PoseEstimate(sim::AgentState* pose) const {
   return true;
 }
 
-void CanBaseLink::Blocked() { impl_->agilex->SetStalled(); }
+// The skid-steer AgileX localises on its wheel odometry (the simulated chassis stalls its
+// wheels at obstacles, so the odometry stays honest). Mecanum rollers slip sideways against
+// obstacles, so that robot localises like the paper's mecanum robot did, on an external
+// state estimate (here the truth); its wheel odometry is only compared against it.
+bool CanBaseLink::PoseEstimate(sim::AgentState* pose) const {
+  return impl_->options.base.protocol == "agilex" && OdometryPose(pose);
+}
+
+void CanBaseLink::Blocked() {
+  if (impl_->robot_base) impl_->robot_base->SetStalled();
+}
+
+double CanBaseLink::odometry_drift() const { return impl_->drift; }
 
 can::BaseControllerStatus CanBaseLink::controller_status() const {
   return impl_->controller ? impl_->controller->status() : can::BaseControllerStatus{};

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "intentnav/can/base_config.h"
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/frame_transport.h"
 #include "intentnav/sim/velocity_loop.h"
@@ -15,9 +16,8 @@
 namespace intentnav::samples {
 
 struct CanBaseLinkOptions {
-  std::string protocol = "agilex";     // agilex | cia402
-  std::string transport = "loopback";  // loopback | slcan-pty
-  can::BaseControllerOptions controller;
+  can::BaseConfig base;                // protocol, limits, watchdog, driver options
+  std::string transport = "loopback";  // loopback | slcan-pty (the simulated link)
 };
 
 class CanBaseLink : public sim::RobotLink {
@@ -35,9 +35,12 @@ class CanBaseLink : public sim::RobotLink {
 
   can::BaseControllerStatus controller_status() const;
   can::BusHealth host_bus() const;
+  // Wheel odometry vs the true pose (m), largest so far this episode.
+  double odometry_drift() const;
 
  private:
   struct Impl;
+  bool OdometryPose(sim::AgentState* pose) const;
   explicit CanBaseLink(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -16,9 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "can_base_link.h"
-#include "intentnav/can/agilex_base_driver.h"
-#include "intentnav/can/slcan_transport.h"
-#include "intentnav/can/socketcan_transport.h"
+#include "intentnav/can/base_config.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/sim/episode.h"
 #include "intentnav/sim/episode_media.h"
@@ -73,14 +71,14 @@ int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& 
 
   sim::VelocityLoopOptions vo;
   vo.profile = sim::WheeledMecanumProfile();
-  vo.profile.max_vy = 0.0;  // the AgileX Scout is skid-steer
+  if (link_options.base.protocol == "agilex") vo.profile.max_vy = 0.0;  // skid-steer Scout
   vo.max_seconds = max_seconds;
   int successes = 0, ran = 0;
   for (int i = first; i < static_cast<int>(episodes.size()); ++i) {
     const sim::Episode& e = episodes[static_cast<std::size_t>(i)];
     std::printf("episode %s: find %s, %.1f m (geodesic) from the start, over %s/%s\n",
                 e.episode_id.c_str(), e.object_category.c_str(), e.geodesic_distance,
-                link_options.protocol.c_str(), link_options.transport.c_str());
+                link_options.base.protocol.c_str(), link_options.transport.c_str());
     double next_report = 10.0;
     sim::VelocityLoopResult r;
     const Status s = sim::RunVelocityEpisode(
@@ -112,7 +110,8 @@ int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& 
         static_cast<unsigned long long>(cs.driver.feedback.rejected),
         static_cast<unsigned long long>(bus.tx_frames),
         static_cast<unsigned long long>(bus.rx_frames),
-        static_cast<unsigned long long>(cs.watchdog_trips), r.max_pose_error, r.blocked_ticks);
+        static_cast<unsigned long long>(cs.watchdog_trips),
+        std::max(r.max_pose_error, link->odometry_drift()), r.blocked_ticks);
     if (!r.navigator_error.ok())
       std::printf("     stopped by: %s\n", r.navigator_error.message().c_str());
     std::string name = e.episode_id;
@@ -129,13 +128,19 @@ int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& 
 }
 
 // Bring-up on a real base: enable, hold zero (or a slow test twist), print status at 1 Hz.
-int RunRobot(std::unique_ptr<can::FrameTransport> transport, double duration, double vx,
-             double wz) {
-  can::AgilexBaseDriver driver(transport.get());
-  can::BaseControllerOptions co;
+int RunRobot(const can::BaseConfig& config, double duration, double vx, double wz) {
+  std::unique_ptr<can::FrameTransport> transport;
+  if (Status s = can::OpenCanTransport(config.transport, config.slcan_bitrate, &transport); !s.ok())
+    return Fail(config.transport, s);
+  std::unique_ptr<can::BaseDriver> driver_ptr;
+  if (Status s = can::CreateBaseDriver(config, transport.get(), &driver_ptr); !s.ok())
+    return Fail("driver", s);
+  can::BaseDriver& driver = *driver_ptr;
   std::unique_ptr<can::BaseController> ctl;
-  if (Status s = can::BaseController::Create(&driver, co, &ctl); !s.ok())
+  if (Status s = can::BaseController::Create(&driver, config.controller, &ctl); !s.ok())
     return Fail("controller", s);
+  std::printf("%s base on %s: enabling; Ctrl-C stops and disables it\n", driver.name(),
+              config.transport.c_str());
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const auto t0 = std::chrono::steady_clock::now();
@@ -178,7 +183,12 @@ int main(int argc, char** argv) {
   double max_seconds = 240.0, duration = 10.0, vx = 0.0, wz = 0.0;
   uint32_t bitrate = 500000;
   app.add_option("--config", config, "navigator configuration (YAML)");
-  app.add_option("--protocol", link.protocol, "base protocol")->check(CLI::IsMember({"agilex"}));
+  std::string base_config, protocol;
+  app.add_option("--base-config", base_config,
+                 "base configuration (YAML; default configs/platform/agilex_scout.yaml, or "
+                 "cia402_mecanum.yaml with --protocol cia402)");
+  app.add_option("--protocol", protocol, "base protocol (overrides the base configuration)")
+      ->check(CLI::IsMember({"agilex", "cia402"}));
   app.add_option("--transport", link.transport, "simulated CAN link")
       ->check(CLI::IsMember({"loopback", "slcan-pty"}));
   app.add_option("--house", house, "house seed (simulation)");
@@ -196,17 +206,18 @@ int main(int argc, char** argv) {
   app.add_option("--test-wz", wz, "real robot: turn test rate (rad/s), default 0");
   CLI11_PARSE(app, argc, argv);
 
-  link.controller.limits.max_vx = 0.5;
-  link.controller.limits.max_wz = 1.0;
-  if (!can_if.empty()) {
-    auto t = std::make_unique<can::SocketCanTransport>();
-    if (Status s = t->Open(can_if); !s.ok()) return Fail("SocketCAN " + can_if, s);
-    return RunRobot(std::move(t), duration, vx, wz);
+  if (base_config.empty()) {
+    base_config = std::string(INTENTNAV_CONFIG_DIR) + "/platform/" +
+                  (protocol == "cia402" ? "cia402_mecanum.yaml" : "agilex_scout.yaml");
   }
-  if (!slcan_dev.empty()) {
-    auto t = std::make_unique<can::SlcanTransport>();
-    if (Status s = t->Open(slcan_dev, bitrate); !s.ok()) return Fail("slcan " + slcan_dev, s);
-    return RunRobot(std::move(t), duration, vx, wz);
+  if (Status s = can::LoadBaseConfigFile(base_config, &link.base); !s.ok())
+    return Fail("base config " + base_config, s);
+  if (!protocol.empty()) link.base.protocol = protocol;
+  if (!can_if.empty() || !slcan_dev.empty()) {
+    can::BaseConfig real = link.base;
+    real.transport = !can_if.empty() ? "socketcan:" + can_if : "slcan:" + slcan_dev;
+    real.slcan_bitrate = bitrate;
+    return RunRobot(real, duration, vx, wz);
   }
   return RunSimulation(config, link, house, first, count, selector, max_seconds, out_dir);
 }

@@ -220,6 +220,53 @@ static void test_waypoint_mode(void) {
   intentnav_navigator_destroy(nav);
 }
 
+/* The mecanum base on two simulated CiA 402 drives: enable chain, lateral motion, a drive
+ * fault with its CiA 402 code, fault reset and re-enable. */
+static void test_cia402_mecanum(void) {
+  intentnav_base_config c;
+  intentnav_base* base = NULL;
+  intentnav_base_status st;
+  double now = 0.0, vx = 0, vy = 0, wz = 0;
+  int i;
+  intentnav_base_config_init(&c);
+  c.protocol = INTENTNAV_BASE_CIA402_MECANUM;
+  c.max_vy = 0.3;
+  CHECK_OK(NULL, intentnav_base_create(&c, &base));
+  CHECK_OK(NULL, intentnav_base_enable(base, now));
+  for (i = 0; i < 100 && status_of(base).state != INTENTNAV_BASE_READY; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_tick(base, now) == INTENTNAV_OK);
+  }
+  CHECK(status_of(base).state == INTENTNAV_BASE_READY);
+  run(base, &now, 0.2, 0.0, 0.0);
+  /* Sideways at 0.2 m/s: only a mecanum base can. */
+  for (i = 0; i < 150; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_set_velocity(base, 0.0, 0.2, 0.0, now) == INTENTNAV_OK);
+    CHECK(intentnav_base_tick(base, now) == INTENTNAV_OK);
+  }
+  CHECK(intentnav_base_sim_velocity(base, &vx, &vy, &wz) == INTENTNAV_OK);
+  CHECK(fabs(vy - 0.2) < 0.01 && fabs(vx) < 0.01 && fabs(wz) < 0.02);
+  st = status_of(base);
+  CHECK(fabs(st.measured_vy - 0.2) < 0.01);
+  CHECK(st.odometry_y > 0.1);
+  CHECK_STATUS(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_RC_OVERRIDE, 1),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_FAULT, 1));
+  run(base, &now, 0.2, 0.1, 0.0);
+  st = status_of(base);
+  CHECK(st.state == INTENTNAV_BASE_FAULT);
+  CHECK(st.fault_code == 0x2310);
+  CHECK(st.commanded_vx == 0.0);
+  CHECK_OK(NULL, intentnav_base_clear_fault(base, now));
+  for (i = 0; i < 150 && status_of(base).state != INTENTNAV_BASE_READY; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_tick(base, now) == INTENTNAV_OK);
+  }
+  CHECK(status_of(base).state == INTENTNAV_BASE_READY);
+  intentnav_base_destroy(base);
+}
+
 int main(void) {
   const char* verbose = getenv("CAPI_TEST_VERBOSE");
   g_verbose = verbose != NULL && verbose[0] != '\0' && verbose[0] != '0';
@@ -228,6 +275,7 @@ int main(void) {
   test_config_and_bad_input();
   test_drive_watchdogs_and_faults();
   test_waypoint_mode();
+  test_cia402_mecanum();
   intentnav_set_log_callback(NULL, NULL, INTENTNAV_LOG_WARN);
   printf("%d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;

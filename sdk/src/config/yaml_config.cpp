@@ -8,138 +8,24 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "intentnav/config/yaml_section.h"
+
 namespace intentnav::config {
 namespace {
 
 using runtime::NavigatorOptions;
 
-// A YAML mapping whose every key must be consumed; Finish() reports the first that was not.
-class Section {
- public:
-  Section(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
-
-  Status Check() const {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) {
-      return Status(StatusCode::kConfigInvalidValue, Name() + ": expected a mapping");
-    }
-    return Status::Ok();
-  }
-
-  template <typename T>
-  Status Get(const char* key, T* value) {
-    seen_.insert(key);
-    if (!node_ || node_.IsNull()) return Status::Ok();
-    const YAML::Node child = node_[key];
-    if (!child) return Status::Ok();
-    if (!child.IsScalar()) {
-      return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a scalar");
-    }
-    try {
-      *value = child.as<T>();
-    } catch (const YAML::Exception&) {
-      return Status(StatusCode::kConfigInvalidValue,
-                    Key(key) + ": '" + child.Scalar() + "' is not a valid " + TypeName<T>());
-    }
-    return Status::Ok();
-  }
-
-  // A sequence of strings, e.g. [chair, bed].
-  Status GetStrings(const char* key, std::vector<std::string>* value) {
-    seen_.insert(key);
-    if (!node_ || node_.IsNull()) return Status::Ok();
-    const YAML::Node child = node_[key];
-    if (!child) return Status::Ok();
-    return ReadStrings(child, Key(key), value);
-  }
-
-  // A mapping of string -> T (T a scalar or a sequence of strings).
-  template <typename T>
-  Status GetMap(const char* key, std::map<std::string, T>* value) {
-    seen_.insert(key);
-    if (!node_ || node_.IsNull()) return Status::Ok();
-    const YAML::Node child = node_[key];
-    if (!child) return Status::Ok();
-    if (!child.IsMap())
-      return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a mapping");
-    std::map<std::string, T> out;
-    for (const auto& kv : child) {
-      const std::string k = kv.first.Scalar();
-      const std::string name = Key(key) + "." + k;
-      if constexpr (std::is_same_v<T, std::vector<std::string>>) {
-        INTENTNAV_RETURN_IF_ERROR(ReadStrings(kv.second, name, &out[k]));
-      } else {
-        if (!kv.second.IsScalar())
-          return Status(StatusCode::kConfigInvalidValue, name + ": expected a scalar");
-        try {
-          out[k] = kv.second.as<T>();
-        } catch (const YAML::Exception&) {
-          return Status(StatusCode::kConfigInvalidValue,
-                        name + ": '" + kv.second.Scalar() + "' is not a valid " + TypeName<T>());
-        }
-      }
-    }
-    *value = std::move(out);
-    return Status::Ok();
-  }
-
-  Status GetMount(const char* key, runtime::SensorMount* mount) {
-    Section s = Sub(key);
-    INTENTNAV_RETURN_IF_ERROR(s.Check());
-    INTENTNAV_RETURN_IF_ERROR(s.Get("x", &mount->x));
-    INTENTNAV_RETURN_IF_ERROR(s.Get("y", &mount->y));
-    INTENTNAV_RETURN_IF_ERROR(s.Get("z", &mount->z));
-    INTENTNAV_RETURN_IF_ERROR(s.Get("roll", &mount->roll));
-    INTENTNAV_RETURN_IF_ERROR(s.Get("pitch", &mount->pitch));
-    INTENTNAV_RETURN_IF_ERROR(s.Get("yaw", &mount->yaw));
-    return s.Finish();
-  }
-
-  Section Sub(const char* key) {
-    seen_.insert(key);
-    YAML::Node child;
-    if (node_ && node_.IsMap()) child = node_[key];
-    return Section(child, Key(key));
-  }
-
-  Status Finish() const {
-    if (!node_ || !node_.IsMap()) return Status::Ok();
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (seen_.count(k) == 0) {
-        return Status(StatusCode::kConfigUnknownKey, "unknown configuration key '" + Key(k) + "'");
-      }
-    }
-    return Status::Ok();
-  }
-
- private:
-  template <typename T>
-  static const char* TypeName() {
-    if constexpr (std::is_same_v<T, bool>) return "boolean";
-    if constexpr (std::is_integral_v<T>) return "integer";
-    if constexpr (std::is_floating_point_v<T>) return "number";
-    return "string";
-  }
-  static Status ReadStrings(const YAML::Node& n, const std::string& name,
-                            std::vector<std::string>* value) {
-    if (!n.IsSequence())
-      return Status(StatusCode::kConfigInvalidValue, name + ": expected a list of strings");
-    std::vector<std::string> out;
-    for (const auto& item : n) {
-      if (!item.IsScalar() || item.Scalar().empty())
-        return Status(StatusCode::kConfigInvalidValue, name + ": expected non-empty strings");
-      out.push_back(item.Scalar());
-    }
-    *value = std::move(out);
-    return Status::Ok();
-  }
-  std::string Name() const { return path_.empty() ? "<root>" : path_; }
-  std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-
-  YAML::Node node_;
-  std::string path_;
-  std::set<std::string> seen_;
-};
+Status GetMount(Section& parent, const char* key, runtime::SensorMount* mount) {
+  Section s = parent.Sub(key);
+  INTENTNAV_RETURN_IF_ERROR(s.Check());
+  INTENTNAV_RETURN_IF_ERROR(s.Get("x", &mount->x));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("y", &mount->y));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("z", &mount->z));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("roll", &mount->roll));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("pitch", &mount->pitch));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("yaw", &mount->yaw));
+  return s.Finish();
+}
 
 Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   Section top(root, "");
@@ -174,7 +60,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
 
   Section c = top.Sub("camera");
   INTENTNAV_RETURN_IF_ERROR(c.Check());
-  INTENTNAV_RETURN_IF_ERROR(c.GetMount("mount", &o->camera_mount));
+  INTENTNAV_RETURN_IF_ERROR(GetMount(c, "mount", &o->camera_mount));
   INTENTNAV_RETURN_IF_ERROR(c.Get("hfov", &o->camera_hfov));
   INTENTNAV_RETURN_IF_ERROR(c.Finish());
 
@@ -188,7 +74,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(l.Get("max_range", &o->lidar.max_range));
   INTENTNAV_RETURN_IF_ERROR(l.Get("speckle_voxel", &o->lidar.speckle_voxel));
   INTENTNAV_RETURN_IF_ERROR(l.Get("speckle_min_points", &o->lidar.speckle_min_points));
-  INTENTNAV_RETURN_IF_ERROR(l.GetMount("mount", &o->lidar_mount));
+  INTENTNAV_RETURN_IF_ERROR(GetMount(l, "mount", &o->lidar_mount));
   INTENTNAV_RETURN_IF_ERROR(l.Finish());
 
   Section f = top.Sub("frontier");

@@ -3,7 +3,9 @@
 // e-stop latching, driver faults, and waypoint mode through the SDK's follower.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "intentnav/can/agilex_base_driver.h"
@@ -201,6 +203,62 @@ TEST_F(BaseControllerTest, WaypointModeNeedsFreshPosesAndUpdates) {
   EXPECT_EQ(ctl_->status().stop, SafetyStop::kPoseStale);
   EXPECT_LE(ctl_->status().last_trip_time - last_pose, 0.3 + 0.01 + 1e-9);
   EXPECT_EQ(ctl_->SetPose({NAN, 0.0}, 0.0, now_).code(), StatusCode::kNonFinite);
+}
+
+}  // namespace
+}  // namespace intentnav::can
+
+namespace intentnav::can {
+namespace {
+
+// The deadline measured at 1 ms resolution across 20 phases of the 20 ms command period:
+// from the last velocity command to the first zero command on the wire, and to the simulated
+// base's wheels stopping (its 20 ms slew at 100 m/s^2 is immediate here).
+TEST(BaseControllerDeadline, CommandWatchdogAcrossPhases) {
+  double worst_wire = 0.0, best_wire = 1.0;
+  for (int phase = 0; phase < 20; ++phase) {
+    LoopbackBus bus;
+    auto host = bus.Connect();
+    auto robot = bus.Connect();
+    auto sniffer = bus.Connect();
+    SimulatedAgilexOptions so;
+    so.max_linear_accel = 100.0;
+    SimulatedAgilexBase base(robot.get(), so);
+    AgilexBaseDriver driver(host.get());
+    std::unique_ptr<BaseController> ctl;
+    ASSERT_TRUE(BaseController::Create(&driver, {}, &ctl).ok());
+    double now = 0.0;
+    ASSERT_TRUE(driver.Enable(now).ok());
+    const double stop_commands = 1.0 + phase * 0.001;
+    double last_command = 0.0, zero_on_wire = -1.0;
+    std::vector<CanFrame> seen;
+    for (int ms = 1; ms <= 2000 && zero_on_wire < 0.0; ++ms) {
+      now = ms * 0.001;
+      ASSERT_TRUE(base.Step(now, 0.001).ok());
+      if (now <= stop_commands + 1e-9) {
+        ASSERT_TRUE(ctl->SetVelocity({0.3, 0.0, 0.0}, now).ok());
+        last_command = now;
+      }
+      (void)ctl->Tick(now);
+      seen.clear();
+      ASSERT_TRUE(sniffer->Receive(&seen).ok());
+      for (const CanFrame& f : seen) {
+        const bool zero = f.id == agilex::kMotionCommandId && f.data[0] == 0 && f.data[1] == 0;
+        if (zero && now > stop_commands) zero_on_wire = now;
+      }
+    }
+    ASSERT_GT(zero_on_wire, 0.0) << phase;
+    const double latency = zero_on_wire - last_command;
+    worst_wire = std::max(worst_wire, latency);
+    best_wire = std::min(best_wire, latency);
+    EXPECT_GT(latency, 0.3 - 1e-9) << phase;
+    EXPECT_LE(latency, 0.3 + 0.02 + 0.001 + 1e-9) << phase;  // deadline + one period + tick
+    EXPECT_FALSE(base.communication_lost()) << phase;        // the base's 0.5 s never needed
+  }
+  std::printf("command watchdog: zero velocity on the wire %.3f-%.3f s after the last command\n",
+              best_wire, worst_wire);
+  RecordProperty("watchdog_latency_min_s", std::to_string(best_wire));
+  RecordProperty("watchdog_latency_max_s", std::to_string(worst_wire));
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ class SimulatedCia402Drive {
   bool powered() const { return powered_; }
   int8_t mode() const { return mode_; }
   // Channel 0 = sub-index 1, channel 1 = sub-index 2.
+  // `channel` below is the 0-based index: 0 is sub-index 1, 1 is sub-index 2.
   int32_t target_rpm(int channel) const { return target_rpm_[channel & 1]; }
   double actual_rpm(int channel) const { return actual_rpm_[channel & 1]; }
   double wheel_velocity(int channel) const;                              // rad/s
