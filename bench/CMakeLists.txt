@@ -6,3 +6,6 @@ target_link_libraries(intentnav_bench_sim_render PRIVATE intentnav_static intent
 
 add_executable(intentnav_bench_navigator bench_navigator.cpp)
 target_link_libraries(intentnav_bench_navigator PRIVATE intentnav_static intentnav_sim benchmark::benchmark)
+
+add_executable(intentnav_bench_base_controller bench_base_controller.cpp)
+target_link_libraries(intentnav_bench_base_controller PRIVATE intentnav_can benchmark::benchmark)

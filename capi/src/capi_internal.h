@@ -41,6 +41,9 @@ Status CheckStructSize(const T* s, std::size_t v0_end, const char* name) {
   return Status::Ok();
 }
 
+// VERSION_MISMATCH unless the caller's major equals the library's and its minor is not newer.
+Status CheckVersion(uint32_t api_version);
+
 // A caller's update result back to the C++ form (for the follower and the base controller).
 Status FromUpdateResult(const intentnav_update_result& u, runtime::UpdateResult* out);
 

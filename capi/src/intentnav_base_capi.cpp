@@ -208,11 +208,13 @@ void intentnav_base_config_init(intentnav_base_config* c) {
   c->feedback_timeout = d.feedback_timeout;
 }
 
-intentnav_status intentnav_base_create(const intentnav_base_config* config, intentnav_base** out) {
+intentnav_status intentnav_base_create(const intentnav_base_config* config, uint32_t api_version,
+                                       intentnav_base** out) {
   try {
     if (config == nullptr || out == nullptr)
       return Fail(nullptr, StatusCode::kNullArgument, "config or out is NULL");
     *out = nullptr;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
     INTENTNAV_RECORD_IF_ERROR(
         nullptr,
         CheckStructSize(config, offsetof(intentnav_base_config, feedback_timeout) + sizeof(double),

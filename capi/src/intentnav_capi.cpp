@@ -36,6 +36,17 @@ static_assert(static_cast<int>(StatusCode::kStructSize) == INTENTNAV_ERROR_STRUC
 
 namespace intentnav::capi {
 
+Status CheckVersion(uint32_t api_version) {
+  const uint32_t major = api_version / 10000, minor = (api_version / 100) % 100;
+  if (major != INTENTNAV_VERSION_MAJOR || minor > INTENTNAV_VERSION_MINOR) {
+    return Status(StatusCode::kVersionMismatch,
+                  "caller built against API " + std::to_string(api_version) + ", library is " +
+                      std::to_string(INTENTNAV_VERSION_NUMBER) +
+                      " (same major and a library minor at least the caller's are required)");
+  }
+  return Status::Ok();
+}
+
 thread_local std::string t_handleless_error;
 thread_local std::string t_returned_error;
 
@@ -90,17 +101,6 @@ Status ToPose(const double position[3], const double q[4], const char* what,
   *out = intentnav::Pose3::Identity();
   out->linear() = quat.toRotationMatrix();
   out->translation() = Eigen::Vector3d(position[0], position[1], position[2]);
-  return Status::Ok();
-}
-
-Status CheckVersion(uint32_t api_version) {
-  const uint32_t major = api_version / 10000, minor = (api_version / 100) % 100;
-  if (major != INTENTNAV_VERSION_MAJOR || minor > INTENTNAV_VERSION_MINOR) {
-    return Status(StatusCode::kVersionMismatch,
-                  "caller built against API " + std::to_string(api_version) + ", library is " +
-                      std::to_string(INTENTNAV_VERSION_NUMBER) +
-                      " (same major and a library minor at least the caller's are required)");
-  }
   return Status::Ok();
 }
 

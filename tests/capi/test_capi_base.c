@@ -47,7 +47,7 @@ static intentnav_base* make_sim_base(void) {
   intentnav_base_config c;
   intentnav_base* base = NULL;
   intentnav_base_config_init(&c);
-  CHECK(intentnav_base_create(&c, &base) == INTENTNAV_OK);
+  CHECK(intentnav_base_create(&c, INTENTNAV_API_VERSION, &base) == INTENTNAV_OK);
   return base;
 }
 
@@ -63,25 +63,34 @@ static void test_config_and_bad_input(void) {
   CHECK(c.command_timeout == 0.3 && c.feedback_timeout == 0.3 && c.pose_timeout == 0.3);
   CHECK(c.command_rate == 50.0);
 
-  CHECK_STATUS(NULL, intentnav_base_create(NULL, &base), INTENTNAV_ERROR_NULL_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_create(NULL, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_NULL_ARGUMENT);
   c.transport = "carrier-pigeon";
-  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(intentnav_last_error(NULL), "carrier-pigeon") != NULL);
   CHECK(base == NULL);
   c.transport = "sim";
   c.max_vx = -1.0;
-  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(intentnav_last_error(NULL), "max_vx") != NULL);
   intentnav_base_config_init(&c);
   c.protocol = 7;
-  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
   intentnav_base_config_init(&c);
   c.struct_size = 8;
-  CHECK_STATUS(NULL, intentnav_base_create(&c, &base), INTENTNAV_ERROR_STRUCT_SIZE);
+  CHECK_STATUS(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_STRUCT_SIZE);
+  intentnav_base_config_init(&c);
+  CHECK_STATUS(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION + 100, &base),
+               INTENTNAV_ERROR_VERSION_MISMATCH);
+  CHECK(base == NULL);
   /* This kernel (and most CI machines) has no CAN: a clear failure, never an abort. */
   intentnav_base_config_init(&c);
   c.transport = "socketcan:intentnav-no-such-if";
-  CHECK(intentnav_base_create(&c, &base) != INTENTNAV_OK);
+  CHECK(intentnav_base_create(&c, INTENTNAV_API_VERSION, &base) != INTENTNAV_OK);
   CHECK(strlen(intentnav_last_error(NULL)) > 0);
   CHECK(base == NULL);
 
@@ -231,7 +240,7 @@ static void test_cia402_mecanum(void) {
   intentnav_base_config_init(&c);
   c.protocol = INTENTNAV_BASE_CIA402_MECANUM;
   c.max_vy = 0.3;
-  CHECK_OK(NULL, intentnav_base_create(&c, &base));
+  CHECK_OK(NULL, intentnav_base_create(&c, INTENTNAV_API_VERSION, &base));
   CHECK_OK(NULL, intentnav_base_enable(base, now));
   for (i = 0; i < 100 && status_of(base).state != INTENTNAV_BASE_READY; ++i) {
     now += 0.01;

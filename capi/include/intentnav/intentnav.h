@@ -32,7 +32,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- versioning ---------- */
 #define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 2
+#define INTENTNAV_VERSION_MINOR 3
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -727,7 +727,7 @@ typedef struct intentnav_base_config {
    *  "slcan:/dev/ttyACM0"), or "sim": a simulated base of the protocol on an in-process
    *  bus, advanced by intentnav_base_tick (dry runs and tests). */
   const char* transport;
-  uint32_t slcan_bitrate;       /**< bit/s for slcan, default 500000 */
+  uint32_t slcan_bitrate;        /**< bit/s for slcan, default 500000 */
   double max_vx, max_vy, max_wz; /**< |limits|: m/s, m/s, rad/s (0.5, 0, 1.0) */
   double max_ax, max_ay, max_aw; /**< acceleration limits: m/s^2, m/s^2, rad/s^2 (1, 1, 2) */
   double command_rate;           /**< Hz, default 50 (raised to the protocol's minimum) */
@@ -759,9 +759,10 @@ typedef struct intentnav_base_status {
 /** Opens the transport and creates the controller (velocity mode). INVALID_ARGUMENT for a
  *  bad protocol, transport string or limit; IO / NOT_READY when the interface cannot be
  *  opened (e.g. "kernel has no CAN support"); errors are readable with
- *  intentnav_last_error(NULL). */
+ *  intentnav_last_error(NULL). api_version: INTENTNAV_API_VERSION (VERSION_MISMATCH as for
+ *  navigators). */
 INTENTNAV_API intentnav_status intentnav_base_create(const intentnav_base_config* config,
-                                                     intentnav_base** out);
+                                                     uint32_t api_version, intentnav_base** out);
 INTENTNAV_API void intentnav_base_destroy(intentnav_base* base);
 /** The base's most recent error message ("" when none); valid until the next call. */
 INTENTNAV_API const char* intentnav_base_last_error(const intentnav_base* base);
@@ -801,8 +802,8 @@ typedef enum intentnav_base_sim_condition {
 INTENTNAV_API intentnav_status intentnav_base_sim_set(intentnav_base* base, int32_t condition,
                                                       int32_t active);
 /** Simulated base only: the true commanded and driven twist (what reached the wheels). */
-INTENTNAV_API intentnav_status intentnav_base_sim_velocity(const intentnav_base* base,
-                                                           double* vx, double* vy, double* wz);
+INTENTNAV_API intentnav_status intentnav_base_sim_velocity(const intentnav_base* base, double* vx,
+                                                           double* vy, double* wz);
 
 #ifdef __cplusplus
 }
