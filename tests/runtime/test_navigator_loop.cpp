@@ -404,6 +404,44 @@ TEST(NavigatorLoop, FollowerMarksCollisionsWithWhatDepthCannotSeeAndGoesAround) 
   EXPECT_GT(max_x, 6.0);   // and the corridor is still explored
 }
 
+TEST(NavigatorLoop, VelocityFollowerMarksAStallAgainstWhatDepthCannotSee) {
+  // The same invisible pillar with body velocities at 50 Hz: pressed against it, the robot
+  // gets forward commands and does not move (translation blocked, turning allowed); after
+  // velocity_blocked_commands of them the follower marks it and goes around.
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  WaypointFollowerOptions fo;
+  WaypointFollower follower(&rig.nav(), fo);
+  const Eigen::Vector2d pillar(1.6, 0.0);
+  Eigen::Vector2d p(0, 0);
+  double yaw = 0, max_x = 0;
+  int stalled_ticks = 0;
+  UpdateResult r;
+  for (int tick = 0; tick < 50 * 60 && max_x < 6.0; ++tick) {
+    if (tick % 10 == 0) {  // sensors at 5 Hz
+      rig.Observe(p.x(), p.y(), yaw);
+      r = rig.Step();
+    }
+    planning::VelocityCommand c;
+    ASSERT_TRUE(follower.NextVelocity(r, p, yaw, &c).ok());
+    const double dt = 0.02;
+    const Eigen::Vector2d q = p + dt * Eigen::Vector2d(c.vx * std::cos(yaw) - c.vy * std::sin(yaw),
+                                                       c.vx * std::sin(yaw) + c.vy * std::cos(yaw));
+    if ((q - pillar).norm() < 0.3 + 0.18) {
+      ++stalled_ticks;
+    } else {
+      p = q;
+    }
+    yaw += c.wz * dt;
+    if (follower.wants_new_decision()) ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    max_x = std::max(max_x, p.x());
+  }
+  EXPECT_GT(stalled_ticks, fo.velocity_blocked_commands - 1);  // it did press on the pillar
+  EXPECT_GE(follower.collisions(), 1);
+  EXPECT_LT(follower.collisions(), 10);  // each stall is remembered, as bumps are
+  EXPECT_GT(max_x, 6.0);                 // and the corridor is still explored
+}
+
 TEST(NavigatorLoop, PlannedPathStaysOnExploredFreeSpace) {
   Rig rig;
   rig.Sweep(0.0, 0.0);
