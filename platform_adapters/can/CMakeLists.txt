@@ -18,6 +18,7 @@ add_library(intentnav_can_objects OBJECT
   src/base_controller.cpp
   src/base_config.cpp
   src/simulated_can_base.cpp
+  src/pty_pair.cpp
 )
 # Compiled once and linked into libintentnav (shared and static) next to the core, so the
 # C API can expose the base controller; intentnav_can is the C++ view of the same code.

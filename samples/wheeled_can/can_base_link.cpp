@@ -1,46 +1,14 @@
 #include "can_base_link.h"
 
-#include <fcntl.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include "intentnav/can/loopback_transport.h"
+#include "intentnav/can/pty_pair.h"
 #include "intentnav/can/simulated_can_base.h"
 #include "intentnav/can/slcan_transport.h"
 
 namespace intentnav::samples {
-namespace {
-
-// A pseudo-terminal pair in raw mode: the host's slcan transport on the slave (what a
-// USB-CAN adapter's /dev/ttyACM0 would be), the simulated base's on the master.
-Status OpenRawPty(int* master, int* slave) {
-  const int m = posix_openpt(O_RDWR | O_NOCTTY);
-  if (m < 0 || grantpt(m) != 0 || unlockpt(m) != 0 || ptsname(m) == nullptr) {
-    if (m >= 0) ::close(m);
-    return Status(StatusCode::kIo, "cannot open a pseudo-terminal pair");
-  }
-  const int s = ::open(ptsname(m), O_RDWR | O_NOCTTY);
-  if (s < 0) {
-    ::close(m);
-    return Status(StatusCode::kIo, "cannot open the pseudo-terminal slave");
-  }
-  for (int fd : {m, s}) {
-    termios tio{};
-    if (tcgetattr(fd, &tio) == 0) {
-      cfmakeraw(&tio);
-      tcsetattr(fd, TCSANOW, &tio);
-    }
-  }
-  *master = m;
-  *slave = s;
-  return Status::Ok();
-}
-
-}  // namespace
 
 struct CanBaseLink::Impl {
   CanBaseLinkOptions options;
@@ -89,7 +57,7 @@ Status CanBaseLink::Begin(const sim::AgentState& start, double now) {
     m.robot = m.bus->Connect();
   } else {
     int master = -1, slave = -1;
-    INTENTNAV_RETURN_IF_ERROR(OpenRawPty(&master, &slave));
+    INTENTNAV_RETURN_IF_ERROR(can::OpenPtyPair(&master, &slave));
     m.host = std::make_unique<can::SlcanTransport>(slave, can::SlcanOptions{});
     m.robot = std::make_unique<can::SlcanTransport>(master, can::SlcanOptions{});
   }

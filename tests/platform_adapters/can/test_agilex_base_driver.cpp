@@ -7,8 +7,11 @@
 #include <memory>
 
 #include "intentnav/can/agilex_base_driver.h"
+#include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
+#include "intentnav/can/pty_pair.h"
 #include "intentnav/can/simulated_agilex_base.h"
+#include "intentnav/can/slcan_transport.h"
 
 namespace intentnav::can {
 namespace {
@@ -202,6 +205,48 @@ TEST_F(AgilexDriverTest, OmniBaseSendsLateralWithTheConfiguredSign) {
   ASSERT_TRUE(driver_->SendVelocity({0.0, 0.25, 0.0}, now_).ok());
   Run(0.01);
   EXPECT_NEAR(base_->commanded().lateral, -0.25, 1e-9);
+}
+
+// The same protocol over slcan on a pseudo-terminal pair (the host on the slave, as on a
+// CANable's /dev/ttyACM0): enable, scaled commands through the controller, and the command
+// watchdog stopping the base within its deadline. The pty delivers within the same step.
+TEST(AgilexOverSlcan, EnableDriveAndWatchdogOnAPseudoTerminal) {
+  int master = -1, slave = -1;
+  ASSERT_TRUE(OpenPtyPair(&master, &slave).ok());
+  SlcanTransport host(slave, SlcanOptions{});
+  SlcanTransport robot(master, SlcanOptions{});
+  SimulatedAgilexOptions so;
+  so.max_linear_accel = 100.0;
+  SimulatedAgilexBase base(&robot, so);
+  AgilexBaseDriver driver(&host);
+  std::unique_ptr<BaseController> ctl;
+  ASSERT_TRUE(BaseController::Create(&driver, {}, &ctl).ok());
+  double now = 0.0;
+  ASSERT_TRUE(driver.Enable(now).ok());
+  const auto step = [&](bool command) {
+    now += 0.01;
+    ASSERT_TRUE(base.Step(now, 0.01).ok()) << base.last_error();
+    if (command) ASSERT_TRUE(ctl->SetVelocity({0.25, 0.0, -0.4}, now).ok());
+    (void)ctl->Tick(now);
+  };
+  for (int i = 0; i < 10; ++i) step(false);
+  ASSERT_EQ(driver.status().state, DriverState::kReady);
+  EXPECT_TRUE(base.can_enabled());
+  for (int i = 0; i < 100; ++i) step(true);
+  EXPECT_NEAR(base.commanded().linear, 0.25, 1e-9);
+  EXPECT_NEAR(base.commanded().angular, -0.4, 1e-9);
+  EXPECT_NEAR(driver.status().feedback.measured.vx, 0.25, 1e-3);
+  EXPECT_EQ(host.Health().tx_dropped, 0u);
+  EXPECT_GT(host.Health().rx_frames, 100u);
+  const double last = now;
+  double stopped = -1.0;
+  for (int i = 0; i < 60 && stopped < 0.0; ++i) {
+    step(false);
+    if (base.commanded().linear == 0.0) stopped = now;
+  }
+  ASSERT_GT(stopped, 0.0);
+  EXPECT_LE(stopped - last, 0.3 + 0.02 + 0.01 + 1e-9);
+  EXPECT_FALSE(base.communication_lost());
 }
 
 }  // namespace
