@@ -22,32 +22,13 @@
 #include "intentnav/sim/episode_media.h"
 #include "intentnav/sim/house.h"
 #include "intentnav/sim/velocity_loop.h"
+#include "sample_support.h"
 
 namespace {
 
 using namespace intentnav;
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
-
-int Fail(const std::string& what, const Status& s) {
-  std::fprintf(stderr, "wheeled_can: %s: %s (%s)\n", what.c_str(), s.message().c_str(),
-               StatusCodeName(s.code()));
-  return 1;
-}
-
-// The final map with the true trajectory, drawn by the benchmark's map renderer.
-Status WriteMap(const runtime::Navigator& nav, const sim::HouseWorld& world, const sim::Episode& e,
-                const sim::VelocityLoopResult& r, const std::string& path) {
-  sim::ClosedLoopResult view;
-  for (const eval::TrajectoryStep& ts : r.trajectory.steps) {
-    view.recorded.steps.push_back({ts.action, sim::AgentState{{ts.x, ts.y}, ts.yaw}});
-  }
-  view.metrics = r.metrics;
-  view.final_state = r.final_state;
-  view.actions = r.frames;
-  return sim::WriteEpisodeMap(nav, world.house(), e, view, path);
-}
+int Fail(const std::string& what, const Status& s) { return samples::Fail("wheeled_can", what, s); }
 
 int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& link_options,
                   uint32_t house, int first, int count, const std::string& selector,
@@ -67,44 +48,27 @@ int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& 
   std::unique_ptr<samples::CanBaseLink> link;
   if (Status s = samples::CanBaseLink::Create(nav.get(), link_options, &link); !s.ok())
     return Fail("CAN link", s);
-  std::filesystem::create_directories(out_dir);
 
   sim::VelocityLoopOptions vo;
   vo.profile = sim::WheeledMecanumProfile();
   if (link_options.base.protocol == "agilex") vo.profile.max_vy = 0.0;  // skid-steer Scout
   vo.max_seconds = max_seconds;
-  int successes = 0, ran = 0;
-  for (int i = first; i < static_cast<int>(episodes.size()); ++i) {
-    const sim::Episode& e = episodes[static_cast<std::size_t>(i)];
-    std::printf("episode %s: find %s, %.1f m (geodesic) from the start, over %s/%s\n",
-                e.episode_id.c_str(), e.object_category.c_str(), e.geodesic_distance,
-                link_options.base.protocol.c_str(), link_options.transport.c_str());
-    double next_report = 10.0;
-    sim::VelocityLoopResult r;
-    const Status s = sim::RunVelocityEpisode(
-        nav.get(), world.get(), e, vo, link.get(), &r,
-        [&](double now, const sim::AgentState& truth, const runtime::UpdateResult& u,
-            const sim::RenderedFrame&, runtime::Navigator*) {
-          if (now + 1e-9 < next_report) return;
-          next_report += 10.0;
-          const can::BaseControllerStatus cs = link->controller_status();
-          std::printf("  t=%5.1f s  %-10s at (%.2f, %.2f)  base %s  stop %s  cmd vx %.2f wz %.2f\n",
-                      now, runtime::NavStateName(u.state), truth.position.x(), truth.position.y(),
-                      can::DriverStateName(cs.driver.state), can::SafetyStopName(cs.stop),
-                      cs.commanded.vx, cs.commanded.wz);
-          std::fflush(stdout);
-        });
-    if (!s.ok()) return Fail("episode " + e.episode_id, s);
-    ++ran;
-    successes += r.metrics.success ? 1 : 0;
+  samples::SampleEpisodeHooks hooks;
+  hooks.progress = [&](const runtime::UpdateResult&) {
+    const can::BaseControllerStatus cs = link->controller_status();
+    char text[128];
+    std::snprintf(text, sizeof text, "base %s  stop %s  cmd vx %.2f wz %.2f",
+                  can::DriverStateName(cs.driver.state), can::SafetyStopName(cs.stop),
+                  cs.commanded.vx, cs.commanded.wz);
+    return std::string(text);
+  };
+  hooks.report = [&](const sim::Episode&, const sim::VelocityLoopResult& r) {
     const can::BaseControllerStatus cs = link->controller_status();
     const can::BusHealth bus = link->host_bus();
     std::printf(
-        "  -> %s  %s  SPL %.2f  %.1f s sim, %.1f s wall  path %.1f m  decisions %d\n"
-        "     base: %llu commands, %llu feedback frames, %llu rejected; bus tx %llu rx %llu; "
-        "watchdog trips %llu; odometry drift max %.3f m; blocked ticks %d\n",
-        r.metrics.success ? "SUCCESS" : "FAILURE", runtime::NavStateName(r.final_state),
-        r.metrics.spl, r.sim_seconds, r.wall_seconds, r.path_length, r.decisions,
+        "     base %s over %s: %llu commands, %llu feedback frames, %llu rejected; bus tx %llu "
+        "rx %llu; watchdog trips %llu; odometry drift max %.3f m; blocked ticks %d\n",
+        link_options.base.protocol.c_str(), link_options.transport.c_str(),
         static_cast<unsigned long long>(cs.commands_sent),
         static_cast<unsigned long long>(cs.driver.feedback.frames),
         static_cast<unsigned long long>(cs.driver.feedback.rejected),
@@ -112,19 +76,13 @@ int RunSimulation(const std::string& config, const samples::CanBaseLinkOptions& 
         static_cast<unsigned long long>(bus.rx_frames),
         static_cast<unsigned long long>(cs.watchdog_trips),
         std::max(r.max_pose_error, link->odometry_drift()), r.blocked_ticks);
-    if (!r.navigator_error.ok())
-      std::printf("     stopped by: %s\n", r.navigator_error.message().c_str());
-    std::string name = e.episode_id;
-    std::replace(name.begin(), name.end(), '/', '_');
-    const std::string png = out_dir + "/wheeled_can_" + name + ".png";
-    if (Status w = WriteMap(*nav, *world, e, r, png); w.ok()) {
-      std::printf("     map: %s\n", png.c_str());
-    } else {
-      std::printf("     map not written: %s\n", w.message().c_str());
-    }
-  }
-  std::printf("%d of %d episodes succeeded\n", successes, ran);
-  return successes == ran ? 0 : 2;
+  };
+  int successes = 0, ran = 0;
+  if (Status s = samples::RunSampleEpisodes("wheeled_can", nav.get(), world.get(), episodes, first,
+                                            vo, link.get(), out_dir, hooks, &successes, &ran);
+      !s.ok())
+    return Fail("episodes", s);
+  return successes == ran && ran > 0 ? 0 : 2;
 }
 
 // Bring-up on a real base: enable, hold zero (or a slow test twist), print status at 1 Hz.
@@ -141,15 +99,14 @@ int RunRobot(const can::BaseConfig& config, double duration, double vx, double w
     return Fail("controller", s);
   std::printf("%s base on %s: enabling; Ctrl-C stops and disables it\n", driver.name(),
               config.transport.c_str());
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  samples::InstallStopHandler();
   const auto t0 = std::chrono::steady_clock::now();
   auto clock = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   if (Status s = driver.Enable(clock()); !s.ok()) return Fail("enable", s);
   double next_print = 0.0;
-  while (!g_stop && clock() < duration) {
+  while (!samples::g_stop_requested && clock() < duration) {
     const double now = clock();
     (void)ctl->SetVelocity({vx, 0.0, wz}, now);
     (void)ctl->Tick(now);

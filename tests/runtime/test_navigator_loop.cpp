@@ -340,6 +340,44 @@ TEST(NavigatorLoop, VerifiedTargetBecomesTheLastCandidateAndStopsOnArrival) {
   EXPECT_EQ(rig.Step().state, NavState::kStop);
 }
 
+TEST(NavigatorLoop, UnreachableTargetIsHeldBackWhileTheRobotExplores) {
+  // The follower gives up on the target (RequestDecision(true)): the next decisions offer
+  // only frontiers for kTargetHoldSeconds (10 s), then the target again.
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  const double yaw = std::atan2(2.2, -2.3);
+  rig.Observe(0, 0, yaw, true);
+  rig.Observe(0, 0, yaw, true);
+  ASSERT_TRUE(rig.nav().target().has_value());
+  ASSERT_TRUE(rig.Step().waypoint.is_target);
+  const double gave_up = rig.now();
+  ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+  UpdateResult r = rig.Step();
+  DecisionRecord d;
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_EQ(d.trigger, Trigger::kRequested);
+  ASSERT_FALSE(d.candidates.empty());
+  for (const auto& c : d.candidates) EXPECT_NE(c.type, policy::CandidateType::kTarget);
+  EXPECT_FALSE(r.waypoint.is_target);
+  EXPECT_TRUE(rig.nav().target().has_value());  // still verified, only held back
+  // Forced decisions inside the hold keep offering frontiers only.
+  while (rig.now() < gave_up + 9.0) {
+    rig.Observe(0, 0, yaw, true);
+    ASSERT_TRUE(rig.nav().RequestDecision(false).ok());
+    r = rig.Step();
+    ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+    for (const auto& c : d.candidates) EXPECT_NE(c.type, policy::CandidateType::kTarget);
+  }
+  // After the hold the target is a candidate again, and nearest commits to it.
+  while (rig.now() < gave_up + 10.5) rig.Observe(0, 0, yaw, true);
+  ASSERT_TRUE(rig.nav().RequestDecision(false).ok());
+  r = rig.Step();
+  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  ASSERT_FALSE(d.candidates.empty());
+  EXPECT_EQ(d.candidates.back().type, policy::CandidateType::kTarget);
+  EXPECT_TRUE(r.waypoint.is_target);
+}
+
 TEST(NavigatorLoop, FollowerDrivesThroughTheDoorwayOnPlannedPaths) {
   Rig rig;
   rig.Sweep(0.0, 0.0);

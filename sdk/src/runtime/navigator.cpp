@@ -26,6 +26,10 @@ constexpr double kMaxAbsPosition = 1e6;
 constexpr double kMaxCameraOffset = 50.0;
 // A blacklisted frontier suppresses frontiers within this distance for the episode.
 constexpr double kBlacklistRadius = 0.75;
+// A target the robot cannot reach now (the follower gave up on it) is held back from the
+// candidates this long, so the selector explores, the map grows, and the target is offered
+// again; without it the selector re-picks the same unreachable target at every decision.
+constexpr double kTargetHoldSeconds = 10.0;
 constexpr int32_t kMaxImageSide = 16384;
 // Planned poses this close to the agent are not footprint-checked (it already stands there).
 constexpr double kStartSlack = 0.3;  // m
@@ -149,6 +153,8 @@ struct Navigator::Impl {
   bool force_decision = false;
   bool exhausted = false, stop_announced = false;
   std::vector<Eigen::Vector2d> blacklist;
+  bool hold_target_requested = false;  // set by RequestDecision(true) on the target
+  double target_hold_until = -1.0;     // navigator time; the target is offered from then on
   std::deque<Eigen::Vector2d> trajectory;
   uint64_t epoch = 0;  // bumps on SetGoal/Reset so stale selections are discarded
 
@@ -281,7 +287,9 @@ struct Navigator::Impl {
   Status RequestDecision(double now, Trigger trigger, bool* queued) {
     *queued = false;
     const auto t0 = Clock::now();
-    const std::optional<target::TargetHypothesis>& tgt = verifier.target();
+    // A held-back target is still offered when there is nothing else to choose.
+    const std::optional<target::TargetHypothesis> tgt =
+        now >= target_hold_until || current_frontiers.empty() ? verifier.target() : std::nullopt;
     std::vector<Eigen::Vector2d> points;
     for (const frontier::Frontier& f : current_frontiers) points.push_back(f.position);
     if (tgt) points.push_back(tgt->waypoint);
@@ -730,6 +738,8 @@ Status Navigator::SetGoal(const std::string& category) {
   s.exhausted = false;
   s.stop_announced = false;
   s.blacklist.clear();
+  s.hold_target_requested = false;
+  s.target_hold_until = -1.0;
   s.has_last = false;
   s.followed = 0;
   s.done.reset();
@@ -757,6 +767,8 @@ Status Navigator::Reset() {
   s.current_frontiers.clear();
   s.trajectory.clear();
   s.blacklist.clear();
+  s.hold_target_requested = false;
+  s.target_hold_until = -1.0;
   s.sweeping = false;
   s.fresh_target = s.force_decision = s.exhausted = s.stop_announced = false;
   s.has_last = false;
@@ -795,6 +807,12 @@ Status Navigator::Update(double now, UpdateResult* result) {
       return Status::Ok();
     }
     if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+    if (s.hold_target_requested) {
+      s.hold_target_requested = false;
+      s.target_hold_until = now + kTargetHoldSeconds;
+      Log(LogLevel::kInfo, "navigator: the target is unreachable now; exploring for " +
+                               std::to_string(kTargetHoldSeconds) + " s before offering it again");
+    }
     const Eigen::Vector2d agent = s.Agent();
     bool applied = false;
     status = s.ApplyDone(now, &applied, &events);
@@ -872,6 +890,7 @@ Status Navigator::RequestDecision(bool blacklist_current) {
     s.blacklist.push_back(w->position);
     s.map_dirty = true;
   }
+  if (blacklist_current && w && w->is_target) s.hold_target_requested = true;
   s.force_decision = true;
   return Status::Ok();
 }
