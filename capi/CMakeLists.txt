@@ -8,15 +8,23 @@ add_library(intentnav SHARED ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>
   $<TARGET_OBJECTS:intentnav_can_objects>)
 add_library(intentnav_static STATIC ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>
   $<TARGET_OBJECTS:intentnav_can_objects>)
+include(GNUInstallDirs)
 foreach(_t intentnav intentnav_static)
   target_include_directories(${_t} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/platform_adapters/can/include>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/platform_adapters/can/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_definitions(${_t} PRIVATE INTENTNAV_BUILDING)
 endforeach()
 target_link_libraries(intentnav PRIVATE intentnav_core yaml-cpp)
-target_link_libraries(intentnav_static PUBLIC intentnav_core)
+# In the build tree C++ code (tests, samples) links the static library and sees the core's
+# headers and dependencies; installed, it is a C library whose static link needs the
+# core's dependencies (IntentNavConfig.cmake finds them).
+target_link_libraries(intentnav_static PUBLIC $<BUILD_INTERFACE:intentnav_core>
+  INTERFACE $<INSTALL_INTERFACE:opencv_imgcodecs> $<INSTALL_INTERFACE:opencv_imgproc>
+  $<INSTALL_INTERFACE:opencv_core> $<INSTALL_INTERFACE:yaml-cpp> $<INSTALL_INTERFACE:fcl>
+  $<INSTALL_INTERFACE:Threads::Threads>)
 target_link_options(intentnav PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map")
 if(NOT INTENTNAV_SANITIZE)
   # Sanitizer runtimes are linked into executables only, so this check needs a plain build.
@@ -29,3 +37,28 @@ set_target_properties(intentnav PROPERTIES
 set_target_properties(intentnav_static PROPERTIES OUTPUT_NAME intentnav)
 add_library(IntentNav::intentnav ALIAS intentnav)
 add_library(IntentNav::intentnav_static ALIAS intentnav_static)
+
+# ---- install: the C API only (headers, shared + static library, CMake package, pkg-config)
+include(CMakePackageConfigHelpers)
+set_target_properties(intentnav_static PROPERTIES EXPORT_NAME intentnav_static)
+install(TARGETS intentnav EXPORT IntentNavTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev)
+install(TARGETS intentnav_static EXPORT IntentNavTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(FILES include/intentnav/intentnav.h include/intentnav/intentnav_export.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT dev)
+set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav)
+install(EXPORT IntentNavTargets NAMESPACE IntentNav:: DESTINATION ${_cmake_dir} COMPONENT dev)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/IntentNavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake INSTALL_DESTINATION ${_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfigVersion.cmake
+  DESTINATION ${_cmake_dir} COMPONENT dev)
+file(RELATIVE_PATH INTENTNAV_PC_PREFIX_REL /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" INTENTNAV_PC_PREFIX_REL "${INTENTNAV_PC_PREFIX_REL}")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/intentnav.pc.in ${CMAKE_CURRENT_BINARY_DIR}/intentnav.pc
+  @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/intentnav.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)

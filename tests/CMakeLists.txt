@@ -63,3 +63,13 @@ add_test(NAME capi_exports_match_header
 if(INTENTNAV_WITH_DDS)
   add_subdirectory(platform_adapters/dds)
 endif()
+
+# The installed SDK, consumed the way vendors do (find_package and pkg-config). A sanitized
+# library cannot be linked by an unsanitized consumer, so only plain builds run it.
+if(NOT INTENTNAV_SANITIZE)
+  add_test(NAME install_and_consume
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume -DCC=${CMAKE_C_COMPILER}
+            -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,74 @@
+# Installs the SDK into a staging prefix and builds samples/c_consumer against the installed
+# tree four ways: find_package(IntentNav) with the shared and with the static library, and
+# pkg-config with a C compiler, dynamic and --static. Each consumer must run and exit 0.
+# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -P consume.cmake
+set(staging ${WORK_DIR}/staging)
+file(REMOVE_RECURSE ${WORK_DIR})
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${what}: ok\n${out}")
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${staging})
+foreach(f include/intentnav/intentnav.h lib/libintentnav.a lib/cmake/IntentNav/IntentNavConfig.cmake
+          lib/cmake/IntentNav/IntentNavConfigVersion.cmake lib/pkgconfig/intentnav.pc)
+  file(GLOB hit ${staging}/${f} ${staging}/lib/*/${f})
+  string(REPLACE "lib/" "lib/*/" alt "${f}")
+  file(GLOB hit2 ${staging}/${alt})
+  if(NOT hit AND NOT hit2)
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+# Only the C headers are public: no C++ header may be installed.
+file(GLOB_RECURSE headers RELATIVE ${staging}/include ${staging}/include/*)
+if(NOT headers STREQUAL "intentnav/intentnav.h;intentnav/intentnav_export.h")
+  message(FATAL_ERROR "installed headers: ${headers}")
+endif()
+file(GLOB_RECURSE so ${staging}/*/libintentnav.so.0)
+get_filename_component(libdir "${so}" DIRECTORY)
+
+foreach(kind shared static)
+  set(static OFF)
+  if(kind STREQUAL static)
+    set(static ON)
+  endif()
+  run("configure find_package consumer (${kind})" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/samples/c_consumer
+      -B ${WORK_DIR}/cmake-${kind} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+      -DCMAKE_PREFIX_PATH=${staging} -DUSE_STATIC=${static})
+  run("build find_package consumer (${kind})" ${CMAKE_COMMAND} --build ${WORK_DIR}/cmake-${kind})
+  run("run find_package consumer (${kind})" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir}
+      ${WORK_DIR}/cmake-${kind}/c_consumer)
+endforeach()
+
+# pkg-config, as a Makefile-based vendor build would use it.
+set(ENV{PKG_CONFIG_PATH} ${libdir}/pkgconfig)
+execute_process(COMMAND pkg-config --cflags --libs intentnav OUTPUT_VARIABLE flags
+                RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pkg-config does not find intentnav.pc")
+endif()
+execute_process(COMMAND pkg-config --modversion intentnav OUTPUT_VARIABLE version
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+message(STATUS "pkg-config: intentnav ${version}: ${flags}")
+separate_arguments(flag_list UNIX_COMMAND "${flags}")
+run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/samples/c_consumer/main.c
+    ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
+run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir}
+    ${WORK_DIR}/c_consumer_pc)
+
+# pkg-config --static with the archive: the Libs.private list must be complete.
+execute_process(COMMAND pkg-config --static --libs intentnav OUTPUT_VARIABLE static_flags
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REPLACE "-lintentnav" "-l:libintentnav.a" static_flags "${static_flags}")
+separate_arguments(static_list UNIX_COMMAND "${static_flags}")
+execute_process(COMMAND pkg-config --cflags intentnav OUTPUT_VARIABLE cflags
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+separate_arguments(cflag_list UNIX_COMMAND "${cflags}")
+run("build pkg-config --static consumer" ${CC} -std=c99 -Wall -Werror
+    ${SOURCE_DIR}/samples/c_consumer/main.c ${cflag_list} ${static_list}
+    -o ${WORK_DIR}/c_consumer_pc_static)
+run("run pkg-config --static consumer" ${WORK_DIR}/c_consumer_pc_static)
