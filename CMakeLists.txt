@@ -73,3 +73,5 @@ if(INTENTNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+include(packaging/cpack.cmake)

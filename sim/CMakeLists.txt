@@ -49,3 +49,5 @@ find_package(CLI11 REQUIRED)
 add_executable(intentnav-sim tools/intentnav_sim_main.cpp)
 target_link_libraries(intentnav-sim PRIVATE intentnav_sim_bench intentnav_sim_tasks opencv_imgcodecs
   opencv_imgproc CLI11::CLI11)
+include(GNUInstallDirs)
+install(TARGETS intentnav-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)

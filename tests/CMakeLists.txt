@@ -72,4 +72,11 @@ if(NOT INTENTNAV_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume -DCC=${CMAKE_C_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+  # The Debian packages: built, inspected, unpacked into a staging root and consumed.
+  add_test(NAME debian_packages
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_packages -DCC=${CMAKE_C_COMPILER}
+            -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
+  set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
 endif()

@@ -1,0 +1,64 @@
+# Builds the Debian packages with CPack, checks their names, dependencies and contents,
+# unpacks them into a staging root (dpkg-deb -x, as dpkg would lay them out under /) and
+# builds and runs samples/c_consumer against that root with find_package and pkg-config.
+# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION= -P debian_packages.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+set(root ${WORK_DIR}/root)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+  message(STATUS "${what}: ok")
+endfunction()
+
+run("cpack" cpack -G DEB -B ${WORK_DIR}/debs --config ${BUILD_DIR}/CPackConfig.cmake)
+set(expect_runtime "usr/lib/libintentnav.so.0")
+foreach(pkg libintentnav0 libintentnav-dev intentnav-tools)
+  set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
+  if(NOT EXISTS ${deb})
+    file(GLOB debs ${WORK_DIR}/debs/*.deb)
+    message(FATAL_ERROR "missing ${deb}; built: ${debs}")
+  endif()
+  run("dpkg-deb -f ${pkg}" dpkg-deb -f ${deb} Depends)
+  set(depends_${pkg} "${last_output}")
+  run("dpkg-deb -c ${pkg}" dpkg-deb -c ${deb})
+  set(contents_${pkg} "${last_output}")
+  run("dpkg-deb -x ${pkg}" dpkg-deb -x ${deb} ${root})
+endforeach()
+foreach(check
+    "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
+    "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
+    "contents_libintentnav0;./usr/lib/libintentnav.so.0.3" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
+    "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
+    "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim")
+  list(GET check 0 var)
+  list(GET check 1 needle)
+  string(FIND "${${var}}" "${needle}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "${var} lacks '${needle}':\n${${var}}")
+  endif()
+endforeach()
+# The runtime package carries the library only (no headers, no archive).
+foreach(leak "include/" "libintentnav.a")
+  string(FIND "${contents_libintentnav0}" "${leak}" at)
+  if(at GREATER_EQUAL 0)
+    message(FATAL_ERROR "libintentnav0 contains ${leak}")
+  endif()
+endforeach()
+
+set(libdir ${root}/usr/lib)
+run("configure consumer against the packages" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/samples/c_consumer
+    -B ${WORK_DIR}/consumer -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${root}/usr)
+run("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+run("run consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/consumer/c_consumer)
+set(ENV{PKG_CONFIG_PATH} ${libdir}/pkgconfig)
+execute_process(COMMAND pkg-config --cflags --libs intentnav OUTPUT_VARIABLE flags
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+separate_arguments(flag_list UNIX_COMMAND "${flags}")
+run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/samples/c_consumer/main.c
+    ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
+run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/c_consumer_pc)
+run("packaged intentnav-sim" ${root}/usr/bin/intentnav-sim --help)
