@@ -74,4 +74,10 @@ if(INTENTNAV_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+add_subdirectory(bindings/python)
+if(BUILD_TESTING)
+  add_subdirectory(tests/docs)
+endif()
+
+# Last, so every install rule above is packaged.
 include(packaging/cpack.cmake)

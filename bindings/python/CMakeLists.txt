@@ -1,0 +1,1 @@
+# Python bindings (ctypes over the C API): being written.
