@@ -232,6 +232,26 @@ intentnav_status intentnav_base_create(const intentnav_base_config* config, uint
   }
 }
 
+intentnav_status intentnav_base_create_from_file(const char* path, uint32_t api_version,
+                                                 intentnav_base** out) {
+  try {
+    if (path == nullptr || out == nullptr)
+      return Fail(nullptr, StatusCode::kNullArgument, "path or out is NULL");
+    *out = nullptr;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
+    can::BaseConfig bc;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, can::LoadBaseConfigFile(path, &bc));
+    auto b = std::make_unique<intentnav_base>();
+    INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, b.get()));
+    *out = b.release();
+    return INTENTNAV_OK;
+  } catch (const std::bad_alloc&) {
+    return Fail(nullptr, StatusCode::kOutOfMemory, "out of memory");
+  } catch (...) {
+    return Fail(nullptr, StatusCode::kInternal, "exception while creating the base");
+  }
+}
+
 void intentnav_base_destroy(intentnav_base* base) {
   try {
     delete base;

@@ -21,6 +21,7 @@ base:
     wheel_signs: [1, -1, 1, -1] # FL FR RL RR: right-side motors are mirror-mounted
     gear_ratio: 1.0             # hub motors
     max_rpm: 1000               # ZLAC limit
+    ramp_subindices: [1, 2]     # 0x6083/0x6084 sub-indices: ZLAC one per channel; [0] for one object
     acceleration_ms: 200        # 0x6083
     deceleration_ms: 200        # 0x6084
     heartbeat_period_ms: 100    # 0x1017 on each drive; lost after 3 periods

@@ -10,10 +10,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "intentnav/intentnav.h"
 
 #include "capi_check.h"
+
+/* A per-run suffix for temporary files (C99 has no getpid). */
+static int getpid_portable(void) { return (int)(time(NULL) % 100000) + (int)(clock() % 1000); }
 
 static char g_log[8192];
 static void on_log(int32_t level, const char* message, void* user) {
@@ -113,6 +117,51 @@ static void test_config_and_bad_input(void) {
   (void)vy;
   intentnav_base_destroy(base);
   intentnav_base_destroy(NULL);
+}
+
+static void test_create_from_file(void) {
+  intentnav_base* base = NULL;
+  intentnav_base_status st;
+  char path[512];
+  FILE* f;
+  double now = 0.0;
+  int i;
+  snprintf(path, sizeof path, "%s/intentnav_base_test_%d.yaml", "/tmp", (int)getpid_portable());
+  f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (f == NULL) return;
+  fputs(
+      "base:\n  protocol: cia402\n  transport: sim\n  limits: {max_vx: 0.4, max_vy: 0.2}\n"
+      "  cia402: {wheel_signs: [1, -1, 1, -1], heartbeat_period_ms: 50}\n",
+      f);
+  fclose(f);
+  CHECK_OK(NULL, intentnav_base_create_from_file(path, INTENTNAV_API_VERSION, &base));
+  CHECK_OK(NULL, intentnav_base_enable(base, now));
+  for (i = 0; i < 100 && status_of(base).state != INTENTNAV_BASE_READY; ++i) {
+    now += 0.01;
+    CHECK(intentnav_base_tick(base, now) == INTENTNAV_OK);
+  }
+  run(base, &now, 2.0, 1.0, 0.0);
+  st = status_of(base);
+  CHECK(st.state == INTENTNAV_BASE_READY);
+  CHECK(fabs(st.commanded_vx - 0.4) < 1e-9); /* the file's limit */
+  intentnav_base_destroy(base);
+  base = NULL;
+  f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (f == NULL) return;
+  fputs("base:\n  limits: {max_speed: 1}\n", f);
+  fclose(f);
+  CHECK_STATUS(NULL, intentnav_base_create_from_file(path, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_CONFIG_UNKNOWN_KEY);
+  CHECK(strstr(intentnav_last_error(NULL), "base.limits.max_speed") != NULL);
+  CHECK(base == NULL);
+  remove(path);
+  CHECK_STATUS(NULL,
+               intentnav_base_create_from_file("/nonexistent/b.yaml", INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_IO);
+  CHECK_STATUS(NULL, intentnav_base_create_from_file(NULL, INTENTNAV_API_VERSION, &base),
+               INTENTNAV_ERROR_NULL_ARGUMENT);
 }
 
 static void test_drive_watchdogs_and_faults(void) {
@@ -285,6 +334,7 @@ int main(void) {
   test_drive_watchdogs_and_faults();
   test_waypoint_mode();
   test_cia402_mecanum();
+  test_create_from_file();
   intentnav_set_log_callback(NULL, NULL, INTENTNAV_LOG_WARN);
   printf("%d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;

@@ -763,6 +763,12 @@ typedef struct intentnav_base_status {
  *  navigators). */
 INTENTNAV_API intentnav_status intentnav_base_create(const intentnav_base_config* config,
                                                      uint32_t api_version, intentnav_base** out);
+/** Same from a YAML base configuration file (the files in configs/platform: protocol, transport,
+ *  limits, watchdog and every driver option; strict keys, errors name the key). The
+ *  transport may also be "sim". */
+INTENTNAV_API intentnav_status intentnav_base_create_from_file(const char* path,
+                                                               uint32_t api_version,
+                                                               intentnav_base** out);
 INTENTNAV_API void intentnav_base_destroy(intentnav_base* base);
 /** The base's most recent error message ("" when none); valid until the next call. */
 INTENTNAV_API const char* intentnav_base_last_error(const intentnav_base* base);

@@ -1,5 +1,6 @@
 #include "intentnav/can/base_config.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -39,6 +40,24 @@ Status GetSigns(Section& s, const char* key, std::array<int, 4>* signs) {
   return Status::Ok();
 }
 
+// 0x6083/0x6084 sub-indices: ZLAC has one per channel ([1, 2]), others a single object ([0]).
+Status GetRampSubindices(Section& s, std::vector<uint8_t>* out) {
+  std::vector<std::string> v;
+  INTENTNAV_RETURN_IF_ERROR(s.GetStrings("ramp_subindices", &v));
+  if (v.empty()) return Status::Ok();
+  std::vector<uint8_t> parsed;
+  for (const std::string& e : v) {
+    char* end = nullptr;
+    const long n = std::strtol(e.c_str(), &end, 10);
+    if (end == e.c_str() || *end != '\0' || n < 0 || n > 255)
+      return Status(StatusCode::kConfigInvalidValue,
+                    "base.cia402.ramp_subindices: '" + e + "' is not a sub-index in [0, 255]");
+    parsed.push_back(static_cast<uint8_t>(n));
+  }
+  *out = std::move(parsed);
+  return Status::Ok();
+}
+
 Status ParseCia402(Section& parent, Cia402MecanumOptions* o) {
   Section s = parent.Sub("cia402");
   INTENTNAV_RETURN_IF_ERROR(s.Check());
@@ -70,6 +89,7 @@ Status ParseCia402(Section& parent, Cia402MecanumOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(GetSigns(s, "wheel_signs", &o->kinematics.signs));
   INTENTNAV_RETURN_IF_ERROR(s.Get("gear_ratio", &o->gear_ratio));
   INTENTNAV_RETURN_IF_ERROR(s.Get("max_rpm", &o->max_rpm));
+  INTENTNAV_RETURN_IF_ERROR(GetRampSubindices(s, &o->ramp_subindices));
   INTENTNAV_RETURN_IF_ERROR(s.Get("acceleration_ms", &o->acceleration_ms));
   INTENTNAV_RETURN_IF_ERROR(s.Get("deceleration_ms", &o->deceleration_ms));
   INTENTNAV_RETURN_IF_ERROR(s.Get("heartbeat_period_ms", &o->heartbeat_period_ms));

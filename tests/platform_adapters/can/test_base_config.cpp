@@ -31,6 +31,10 @@ TEST(BaseConfig, ShippedConfigsLoad) {
   EXPECT_EQ(c.cia402.kinematics.signs, (std::array<int, 4>{1, -1, 1, -1}));
   EXPECT_DOUBLE_EQ(c.cia402.kinematics.wheel_radius, 0.05);
   EXPECT_EQ(c.cia402.velocity_path, Cia402VelocityPath::kRpdo);
+  EXPECT_EQ(c.cia402.ramp_subindices, (std::vector<uint8_t>{1, 2}));
+  BaseConfig single;
+  ASSERT_TRUE(ParseBaseConfig("base: {cia402: {ramp_subindices: [0]}}", &single).ok());
+  EXPECT_EQ(single.cia402.ramp_subindices, (std::vector<uint8_t>{0}));
   EXPECT_DOUBLE_EQ(c.controller.limits.max_vy, 0.3);
 }
 
@@ -50,6 +54,8 @@ TEST(BaseConfig, BadConfigsNameTheKeyAndChangeNothing) {
       {"base: {cia402: {front_node: 200}}", StatusCode::kConfigInvalidValue, "node"},
       {"base: {cia402: {velocity_path: sync}}", StatusCode::kConfigInvalidValue, "velocity_path"},
       {"base: {agilex: {lateral_sign: 3}}", StatusCode::kConfigInvalidValue, "lateral_sign"},
+      {"base: {cia402: {ramp_subindices: [1, x]}}", StatusCode::kConfigInvalidValue,
+       "ramp_subindices"},
       {"base: {command_rate: fast}", StatusCode::kConfigInvalidValue, "base.command_rate"},
       {"base: [1, 2", StatusCode::kConfigParse, "YAML"},
       {"wheels: 4", StatusCode::kConfigUnknownKey, "wheels"},
