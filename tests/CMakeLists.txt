@@ -76,7 +76,7 @@ if(NOT INTENTNAV_SANITIZE)
   add_test(NAME debian_packages
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_packages -DCC=${CMAKE_C_COMPILER}
-            -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION}
+            -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION} -DPYTHON3=/usr/bin/python3
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
 endif()

@@ -1,6 +1,7 @@
 # Builds the Debian packages with CPack, checks their names, dependencies and contents,
 # unpacks them into a staging root (dpkg-deb -x, as dpkg would lay them out under /) and
-# builds and runs samples/c_consumer against that root with find_package and pkg-config.
+# builds and runs samples/c_consumer against that root with find_package and pkg-config,
+# then runs the Python bindings' tests against the packaged library.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION= -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
@@ -62,3 +63,10 @@ run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/sampl
     ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
 run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/c_consumer_pc)
 run("packaged intentnav-sim" ${root}/usr/bin/intentnav-sim --help)
+
+# The Python bindings' tests against the packaged library (not the build tree's).
+if(PYTHON3 AND EXISTS ${PYTHON3})
+  run("python bindings against the packaged libintentnav" ${CMAKE_COMMAND} -E env
+      INTENTNAV_LIBRARY=${libdir}/libintentnav.so.0 PYTHONPATH=${SOURCE_DIR}/bindings/python
+      PYTHONDONTWRITEBYTECODE=1 ${PYTHON3} -m unittest discover -s ${SOURCE_DIR}/bindings/python/tests)
+endif()
