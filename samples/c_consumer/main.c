@@ -74,8 +74,7 @@ int main(void) {
   st.struct_size = sizeof st;
   intentnav_base_get_status(base, &st);
   printf("base: state %d, stop %d, %llu commands, watchdog trips %llu\n", (int)st.state,
-         (int)st.stop, (unsigned long long)st.commands_sent,
-         (unsigned long long)st.watchdog_trips);
+         (int)st.stop, (unsigned long long)st.commands_sent, (unsigned long long)st.watchdog_trips);
   intentnav_base_destroy(base);
   if (st.state != INTENTNAV_BASE_READY || st.stop != INTENTNAV_BASE_STOP_COMMAND_STALE)
     return fail("base did not stop on the watchdog");
