@@ -16,6 +16,7 @@ from typing import Any, Optional, Tuple, Union
 from . import _native
 from ._native import lib
 from .enums import BaseProtocol, BaseState, BaseStop, SimCondition
+from ._handle import OwnedHandle
 from .errors import HandleClosedError, check
 from .navigator import Navigator, UpdateResult
 
@@ -85,7 +86,7 @@ class BaseStatus:
     bus_error_frames: int
 
 
-class BaseController:
+class BaseController(OwnedHandle):
     """A safe CAN base controller (context manager). Velocity mode by default; follow()
     switches to the navigator's waypoints."""
 
@@ -124,27 +125,8 @@ class BaseController:
     def _check(self, status: int, function: str) -> None:
         check(status, self._h, function, base=True)
 
-    def close(self) -> None:
-        h, self._h = getattr(self, "_h", None), None
-        if h:
-            lib.intentnav_base_destroy(h)
-
-    @property
-    def closed(self) -> bool:
-        return self._h is None
-
-    def __enter__(self) -> "BaseController":
-        self._handle()
-        return self
-
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        try:
-            self.close()
-        except Exception:
-            pass
+    def _destroy(self, handle: int) -> None:
+        lib.intentnav_base_destroy(handle)
 
     def enable(self, now: float) -> None:
         """Starts (or restarts) the enable sequence; progress happens in tick()."""

@@ -39,6 +39,7 @@ from .enums import (
     Trigger,
     Window,
 )
+from ._handle import OwnedHandle
 from .errors import HandleClosedError, IntentNavError, check
 
 Vec3 = Sequence[float]
@@ -237,7 +238,7 @@ class MapStats:
 # --------------------------------------------------------------------------- navigator
 
 
-class Navigator:
+class Navigator(OwnedHandle):
     """An IntentNav navigator (context manager).
 
     >>> with Navigator() as nav:              # the paper defaults
@@ -268,31 +269,13 @@ class Navigator:
         """A navigator configured from a YAML file."""
         return cls(_path=os.fspath(path))
 
-    # -- lifetime ---------------------------------------------------------------------
-    def close(self) -> None:
-        """Destroys the handle; later calls raise HandleClosedError. Idempotent."""
+    # -- lifetime (close, closed, with, __del__: OwnedHandle) --------------------------
+    def _before_close(self) -> None:
         for f in list(getattr(self, "_dependents", ())):
             f.close()  # followers and following bases must not outlive it
-        h, self._h = getattr(self, "_h", None), None
-        if h:
-            lib.intentnav_navigator_destroy(h)
 
-    @property
-    def closed(self) -> bool:
-        return self._h is None
-
-    def __enter__(self) -> "Navigator":
-        self._handle()
-        return self
-
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        try:
-            self.close()
-        except Exception:  # interpreter shutdown: the library may be gone
-            pass
+    def _destroy(self, handle: int) -> None:
+        lib.intentnav_navigator_destroy(handle)
 
     def _handle(self) -> int:
         if self._h is None:
@@ -714,7 +697,7 @@ class Navigator:
 # --------------------------------------------------------------------------- follower
 
 
-class Follower:
+class Follower(OwnedHandle):
     """The SDK's waypoint follower bound to a Navigator (which must outlive it)."""
 
     def __init__(self, navigator: Navigator, **options: float) -> None:
@@ -765,22 +748,11 @@ class Follower:
     def reset(self) -> None:
         check(lib.intentnav_follower_reset(self._handle()), self._nav._h, "follower_reset")
 
-    def close(self) -> None:
-        h, self._h = getattr(self, "_h", None), None
-        if h:
-            lib.intentnav_follower_destroy(h)
+    def _destroy(self, handle: int) -> None:
+        lib.intentnav_follower_destroy(handle)
 
     def __enter__(self) -> "Follower":
         return self
-
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        try:
-            self.close()
-        except Exception:
-            pass
 
 
 __all__ = ["Navigator", "Follower", "SelectorRequest", "UpdateResult", "WindowInfo", "Frontier", "Detection",

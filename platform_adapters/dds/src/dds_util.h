@@ -26,6 +26,24 @@ Status CreateWriter(dds_entity_t participant, const Entity& topic, const Endpoin
 Status CreateReader(dds_entity_t participant, const Entity& topic, const EndpointQos& qos,
                     Entity* reader);
 
+// Takes every sample waiting on `reader` in loaned batches and calls visit(const T&) for each
+// valid one (loans are returned before the next batch). Only a take error is returned.
+template <typename T, typename Visit>
+Status TakeAll(dds_entity_t reader, const char* what, Visit&& visit) {
+  constexpr int kBatch = 16;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  for (;;) {
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n < 0) return DdsError(n, std::string("dds_take(") + what + ")");
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (infos[i].valid_data) visit(*static_cast<const T*>(samples[i]));
+    }
+    if (n > 0) (void)dds_return_loan(reader, samples, n);
+    if (n < kBatch) return Status::Ok();
+  }
+}
+
 // Number of readers currently matched with `writer` (0 on error).
 uint32_t MatchedReaders(dds_entity_t writer);
 

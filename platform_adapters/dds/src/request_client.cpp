@@ -11,8 +11,6 @@
 namespace intentnav::dds {
 namespace {
 
-constexpr int kBatch = 16;
-
 double SteadyNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -99,27 +97,19 @@ Status RequestClient::Send(int64_t api_id, const std::string& parameter, bool no
 }
 
 Status RequestClient::DrainResponses() {
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
-    if (n < 0) return internal::DdsError(n, "dds_take(Response_)");
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[i].valid_data) continue;
-      const auto& m = *static_cast<const unitree_api_msg_dds__Response_*>(samples[i]);
-      // Replies to other clients' ids on the shared topic are kept too, but bounded.
-      if (pending_.size() >= options_.max_pending_responses) pending_.erase(pending_.begin());
-      UnitreeResponse r;
-      r.id = m.header.identity.id;
-      r.api_id = m.header.identity.api_id;
-      r.code = m.header.status.code;
-      r.data = m.data != nullptr ? m.data : "";
-      r.binary.assign(m.binary._buffer, m.binary._buffer + m.binary._length);
-      pending_[r.id] = std::move(r);
-    }
-    if (n > 0) (void)dds_return_loan(reader_.get(), samples, n);
-    if (n < kBatch) return Status::Ok();
-  }
+  INTENTNAV_RETURN_IF_ERROR(internal::TakeAll<unitree_api_msg_dds__Response_>(
+      reader_.get(), "Response_", [&](const unitree_api_msg_dds__Response_& m) {
+        // Replies to other clients' ids on the shared topic are kept too, but bounded.
+        if (pending_.size() >= options_.max_pending_responses) pending_.erase(pending_.begin());
+        UnitreeResponse r;
+        r.id = m.header.identity.id;
+        r.api_id = m.header.identity.api_id;
+        r.code = m.header.status.code;
+        r.data = m.data != nullptr ? m.data : "";
+        r.binary.assign(m.binary._buffer, m.binary._buffer + m.binary._length);
+        pending_[r.id] = std::move(r);
+      }));
+  return Status::Ok();
 }
 
 Status RequestClient::Take(int64_t id, UnitreeResponse* out, bool* found) {

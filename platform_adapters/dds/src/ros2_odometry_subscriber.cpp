@@ -9,8 +9,6 @@
 namespace intentnav::dds {
 namespace {
 
-constexpr int kBatch = 16;
-
 bool AllFinite(const nav_msgs_msg_dds__Odometry_& m) {
   const auto& p = m.pose.pose;
   const auto& t = m.twist.twist;
@@ -54,56 +52,46 @@ Status Ros2OdometrySubscriber::Poll(std::size_t* accepted) {
   if (accepted != nullptr) *accepted = 0;
   if (!reader_.valid()) return Status(StatusCode::kNotReady, "subscriber is not open");
   Status result;
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    // Loaned samples: Cyclone owns the buffers until dds_return_loan.
-    const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
-    if (n < 0) return internal::DdsError(n, "dds_take(Odometry)");
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[i].valid_data) continue;
-      const auto& m = *static_cast<const nav_msgs_msg_dds__Odometry_*>(samples[i]);
-      ++stats_.received;
-      if (!AllFinite(m)) {
-        ++stats_.rejected_non_finite;
-        result = Status(StatusCode::kNonFinite, "odometry sample has a non-finite field");
-        continue;
-      }
-      const auto& o = m.pose.pose.orientation;
-      const double norm = std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w);
-      if (std::fabs(norm - 1.0) > options_.quaternion_norm_tolerance) {
-        ++stats_.rejected_quaternion;
-        result = Status(
-            StatusCode::kInvalidArgument,
-            "odometry orientation is not a unit quaternion (|q| = " + std::to_string(norm) + ")");
-        continue;
-      }
-      const double stamp = RosTimeToSeconds(m.header.stamp.sec, m.header.stamp.nanosec);
-      if (have_latest_ && stamp < latest_.stamp) {
-        ++stats_.rejected_time_backwards;
-        result = Status(StatusCode::kTimeBackwards, "odometry stamp " + std::to_string(stamp) +
-                                                        " s before the last " +
-                                                        std::to_string(latest_.stamp) + " s");
-        continue;
-      }
-      PlanarOdometry p;
-      p.stamp = stamp;
-      p.frame_id = m.header.frame_id != nullptr ? m.header.frame_id : "";
-      p.child_frame_id = m.child_frame_id != nullptr ? m.child_frame_id : "";
-      p.x = m.pose.pose.position.x;
-      p.y = m.pose.pose.position.y;
-      p.z = m.pose.pose.position.z;
-      p.yaw = QuaternionToYaw(Quaternion{o.x, o.y, o.z, o.w});
-      const auto& t = m.twist.twist;
-      p.twist = Twist3{t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
-      latest_ = std::move(p);
-      have_latest_ = true;
-      ++stats_.accepted;
-      if (accepted != nullptr) ++*accepted;
-    }
-    if (n > 0) (void)dds_return_loan(reader_.get(), samples, n);
-    if (n < kBatch) break;
-  }
+  INTENTNAV_RETURN_IF_ERROR(internal::TakeAll<nav_msgs_msg_dds__Odometry_>(
+      reader_.get(), "Odometry", [&](const nav_msgs_msg_dds__Odometry_& m) {
+        ++stats_.received;
+        if (!AllFinite(m)) {
+          ++stats_.rejected_non_finite;
+          result = Status(StatusCode::kNonFinite, "odometry sample has a non-finite field");
+          return;
+        }
+        const auto& o = m.pose.pose.orientation;
+        const double norm = std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w);
+        if (std::fabs(norm - 1.0) > options_.quaternion_norm_tolerance) {
+          ++stats_.rejected_quaternion;
+          result = Status(
+              StatusCode::kInvalidArgument,
+              "odometry orientation is not a unit quaternion (|q| = " + std::to_string(norm) + ")");
+          return;
+        }
+        const double stamp = RosTimeToSeconds(m.header.stamp.sec, m.header.stamp.nanosec);
+        if (have_latest_ && stamp < latest_.stamp) {
+          ++stats_.rejected_time_backwards;
+          result = Status(StatusCode::kTimeBackwards, "odometry stamp " + std::to_string(stamp) +
+                                                          " s before the last " +
+                                                          std::to_string(latest_.stamp) + " s");
+          return;
+        }
+        PlanarOdometry p;
+        p.stamp = stamp;
+        p.frame_id = m.header.frame_id != nullptr ? m.header.frame_id : "";
+        p.child_frame_id = m.child_frame_id != nullptr ? m.child_frame_id : "";
+        p.x = m.pose.pose.position.x;
+        p.y = m.pose.pose.position.y;
+        p.z = m.pose.pose.position.z;
+        p.yaw = QuaternionToYaw(Quaternion{o.x, o.y, o.z, o.w});
+        const auto& t = m.twist.twist;
+        p.twist = Twist3{t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
+        latest_ = std::move(p);
+        have_latest_ = true;
+        ++stats_.accepted;
+        if (accepted != nullptr) ++*accepted;
+      }));
   return result;
 }
 

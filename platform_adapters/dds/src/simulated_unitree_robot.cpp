@@ -14,7 +14,6 @@
 namespace intentnav::dds {
 namespace {
 
-constexpr int kBatch = 16;
 constexpr double kForever = std::numeric_limits<double>::infinity();
 
 bool FiniteNumber(const nlohmann::json& j) {
@@ -147,21 +146,17 @@ int32_t SimulatedUnitreeRobot::ExecuteGo2(const SimulatedRequest& r) {
       state_.mode = "balance_stand";
       return 0;
     case unitree::kGo2StandUp:
-      Command(0, 0, 0, 0);
-      state_.mode = "stand_up";
-      return 0;
     case unitree::kGo2StandDown:
-      Command(0, 0, 0, 0);
-      state_.mode = "stand_down";
-      return 0;
     case unitree::kGo2RecoveryStand:
+    case unitree::kGo2Damp: {
+      // Posture changes stop the robot where it is.
       Command(0, 0, 0, 0);
-      state_.mode = "recovery_stand";
+      state_.mode = r.api_id == unitree::kGo2StandUp         ? "stand_up"
+                    : r.api_id == unitree::kGo2StandDown     ? "stand_down"
+                    : r.api_id == unitree::kGo2RecoveryStand ? "recovery_stand"
+                                                             : "damp";
       return 0;
-    case unitree::kGo2Damp:
-      Command(0, 0, 0, 0);
-      state_.mode = "damp";
-      return 0;
+    }
     default:
       return unitree::kErrApiNotImplemented;
   }
@@ -241,36 +236,27 @@ Status SimulatedUnitreeRobot::Poll(double now) {
   }
   IntegrateTo(now);
   Status result;
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    const dds_return_t n = dds_take(request_reader_.get(), samples, infos, kBatch, kBatch);
-    if (n < 0) return internal::DdsError(n, "dds_take(Request_)");
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[i].valid_data) continue;
-      const auto& m = *static_cast<const unitree_api_msg_dds__Request_*>(samples[i]);
-      SimulatedRequest r;
-      r.id = m.header.identity.id;
-      r.api_id = m.header.identity.api_id;
-      r.parameter = m.parameter != nullptr ? m.parameter : "";
-      r.noreply = m.header.policy.noreply;
-      r.received_time = now;
-      const int32_t code = Execute(&r);
-      if (!r.noreply) {
-        const std::string data = code == 0 ? "" : "rejected api " + std::to_string(r.api_id);
-        Status s = Reply(r, code, data);
-        if (!s.ok()) result = s;
-      }
-      if (log_.size() >= options_.request_log_capacity) {
-        // Drop the oldest quarter at once: amortised O(1) per request.
-        log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(
-                                                    std::max<std::size_t>(1, log_.size() / 4)));
-      }
-      log_.push_back(std::move(r));
-    }
-    if (n > 0) (void)dds_return_loan(request_reader_.get(), samples, n);
-    if (n < kBatch) break;
-  }
+  INTENTNAV_RETURN_IF_ERROR(internal::TakeAll<unitree_api_msg_dds__Request_>(
+      request_reader_.get(), "Request_", [&](const unitree_api_msg_dds__Request_& m) {
+        SimulatedRequest r;
+        r.id = m.header.identity.id;
+        r.api_id = m.header.identity.api_id;
+        r.parameter = m.parameter != nullptr ? m.parameter : "";
+        r.noreply = m.header.policy.noreply;
+        r.received_time = now;
+        const int32_t code = Execute(&r);
+        if (!r.noreply) {
+          const std::string data = code == 0 ? "" : "rejected api " + std::to_string(r.api_id);
+          Status s = Reply(r, code, data);
+          if (!s.ok()) result = s;
+        }
+        if (log_.size() >= options_.request_log_capacity) {
+          // Drop the oldest quarter at once: amortised O(1) per request.
+          log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(
+                                                      std::max<std::size_t>(1, log_.size() / 4)));
+        }
+        log_.push_back(std::move(r));
+      }));
   if (options_.publish_odometry && now - last_odometry_ >= options_.odometry_period_s) {
     Odometry o;
     o.stamp = now;
