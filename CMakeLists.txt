@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(IntentNav VERSION 0.3.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
 
 option(INTENTNAV_WITH_DDS "Build the ROS 2 / Unitree DDS adapters (Cyclone DDS 0.10 from Debian)" ON)
-option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (not implemented yet)" OFF)
+option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (Debian libtorch-dev)" ON)
 set(INTENTNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. 'address,undefined' or 'thread'")
 option(INTENTNAV_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(INTENTNAV_BUILD_SAMPLES "Build the samples" ON)
@@ -47,7 +47,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 if(INTENTNAV_WITH_TORCH)
-  message(FATAL_ERROR "INTENTNAV_WITH_TORCH is not implemented yet (see README)")
+  # Debian's libtorch-dev (1.13) installs TorchConfig.cmake. QUIET: its own not-found message
+  # does not say how to get it.
+  find_package(Torch QUIET)
+  if(NOT Torch_FOUND)
+    message(FATAL_ERROR "INTENTNAV_WITH_TORCH=ON but libtorch was not found (TorchConfig.cmake). "
+      "Run packaging/install-deps.sh (Debian libtorch-dev), point CMAKE_PREFIX_PATH at a "
+      "libtorch install, or configure with -DINTENTNAV_WITH_TORCH=OFF (no 'learned' selector).")
+  endif()
+  message(STATUS "IntentNav: learned selector with libtorch ${Torch_VERSION}")
+  # model.json; found here so the core's link interface names a target every directory sees.
+  find_package(nlohmann_json 3 REQUIRED)
 endif()
 if(INTENTNAV_WITH_DDS)
   find_package(CycloneDDS 0.10 REQUIRED)
@@ -75,6 +85,7 @@ if(INTENTNAV_BUILD_BENCH)
 endif()
 
 add_subdirectory(bindings/python)
+add_subdirectory(training)
 if(BUILD_TESTING)
   add_subdirectory(tests/docs)
 endif()

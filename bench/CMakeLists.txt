@@ -9,3 +9,13 @@ target_link_libraries(intentnav_bench_navigator PRIVATE intentnav_static intentn
 
 add_executable(intentnav_bench_base_controller bench_base_controller.cpp)
 target_link_libraries(intentnav_bench_base_controller PRIVATE intentnav_can benchmark::benchmark)
+
+if(INTENTNAV_WITH_TORCH)
+  add_executable(intentnav_bench_selector bench_selector.cpp)
+  target_link_libraries(intentnav_bench_selector PRIVATE intentnav_static benchmark::benchmark)
+  if(NOT INTENTNAV_REFERENCE_MODEL_DIR)
+    set(INTENTNAV_REFERENCE_MODEL_DIR ${PROJECT_BINARY_DIR}/tests/reference_model)
+  endif()
+  target_compile_definitions(intentnav_bench_selector PRIVATE
+    INTENTNAV_REFERENCE_MODEL_DIR="${INTENTNAV_REFERENCE_MODEL_DIR}")
+endif()

@@ -25,6 +25,10 @@ target_link_libraries(intentnav_static PUBLIC $<BUILD_INTERFACE:intentnav_core>
   INTERFACE $<INSTALL_INTERFACE:opencv_imgcodecs> $<INSTALL_INTERFACE:opencv_imgproc>
   $<INSTALL_INTERFACE:opencv_core> $<INSTALL_INTERFACE:yaml-cpp> $<INSTALL_INTERFACE:fcl>
   $<INSTALL_INTERFACE:Threads::Threads>)
+if(INTENTNAV_WITH_TORCH)
+  # The learned selector's libtorch (IntentNavConfig.cmake finds Torch for it).
+  target_link_libraries(intentnav_static INTERFACE $<INSTALL_INTERFACE:torch>)
+endif()
 target_link_options(intentnav PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map")
 if(NOT INTENTNAV_SANITIZE)
   # Sanitizer runtimes are linked into executables only, so this check needs a plain build.
@@ -49,6 +53,13 @@ install(FILES include/intentnav/intentnav.h include/intentnav/intentnav_export.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT dev)
 set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav)
 install(EXPORT IntentNavTargets NAMESPACE IntentNav:: DESTINATION ${_cmake_dir} COMPONENT dev)
+if(INTENTNAV_WITH_TORCH)
+  set(INTENTNAV_FIND_TORCH "find_dependency(Torch)")
+  set(INTENTNAV_PC_TORCH_LIBS "-ltorch -ltorch_cpu -lc10")
+else()
+  set(INTENTNAV_FIND_TORCH "")
+  set(INTENTNAV_PC_TORCH_LIBS "")
+endif()
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/IntentNavConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake INSTALL_DESTINATION ${_cmake_dir})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfigVersion.cmake

@@ -21,6 +21,10 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
   "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
+if(INTENTNAV_WITH_TORCH)
+  # The static library's learned selector (find_dependency(Torch) in IntentNavConfig.cmake).
+  string(APPEND CPACK_DEBIAN_DEV_PACKAGE_DEPENDS ", libtorch-dev")
+endif()
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "IntentNav object-navigation SDK: the C API shared library")

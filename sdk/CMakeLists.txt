@@ -21,6 +21,7 @@ add_library(intentnav_core OBJECT
   src/candidates/visual_memory.cpp
   src/candidates/candidate_set.cpp
   src/policy/prompt.cpp
+  src/policy/learned_inputs.cpp
   src/policy/selector.cpp
   src/render/bev_renderer.cpp
   src/planning/grid_planner.cpp
@@ -48,3 +49,27 @@ if(NOT TARGET fcl)
 endif()
 # PRIVATE: no public header includes FCL; the link dependency still reaches both libraries.
 target_link_libraries(intentnav_core PRIVATE fcl)
+
+# The learned selector (policy/learned_selector.cpp) runs an exported TorchScript model with
+# Debian's libtorch. PRIVATE like FCL: no public header includes torch, and the library's
+# exports stay the C API (hidden visibility, capi/src/intentnav.map).
+include(GNUInstallDirs)
+set(INTENTNAV_INSTALLED_MODEL_DIR
+    "${CMAKE_INSTALL_FULL_DATADIR}/intentnav/models/intentnav_selector")
+set(INTENTNAV_SOURCE_MODEL_DIR "${PROJECT_SOURCE_DIR}/models/intentnav_selector")
+# The default `selection.model`: the installed model when present at run time, else the one
+# in the source tree (see policy::DefaultModelDir).
+target_compile_definitions(intentnav_core PRIVATE
+  INTENTNAV_INSTALLED_MODEL_DIR="${INTENTNAV_INSTALLED_MODEL_DIR}"
+  INTENTNAV_SOURCE_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}")
+if(INTENTNAV_WITH_TORCH)
+  target_sources(intentnav_core PRIVATE src/policy/learned_selector.cpp)
+  target_compile_definitions(intentnav_core PUBLIC INTENTNAV_HAVE_TORCH=1)
+  target_link_libraries(intentnav_core PRIVATE torch)
+  target_link_libraries(intentnav_core PRIVATE nlohmann_json::nlohmann_json)  # model.json
+endif()
+if(EXISTS "${INTENTNAV_SOURCE_MODEL_DIR}")
+  install(DIRECTORY "${INTENTNAV_SOURCE_MODEL_DIR}/"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/intentnav/models/intentnav_selector"
+          COMPONENT runtime)
+endif()

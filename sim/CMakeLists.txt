@@ -41,12 +41,16 @@ add_library(intentnav_sim_bench STATIC
   tasks/benchmark.cpp
   tasks/benchmark_report.cpp
   tasks/episode_media.cpp
+  tasks/demonstrator.cpp
+  tasks/intent_labeling.cpp
+  tasks/training_corpus.cpp
 )
 target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core opencv_videoio
   Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 find_package(CLI11 REQUIRED)
-add_executable(intentnav-sim tools/intentnav_sim_main.cpp)
+add_executable(intentnav-sim tools/intentnav_sim_main.cpp tools/demos_command.cpp
+  tools/label_command.cpp)
 target_link_libraries(intentnav-sim PRIVATE intentnav_sim_bench intentnav_sim_tasks opencv_imgcodecs
   opencv_imgproc CLI11::CLI11)
 include(GNUInstallDirs)

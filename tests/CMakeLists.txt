@@ -1,6 +1,7 @@
 add_subdirectory(capi)
 
 # C++ unit tests against the static library (internals visible) and analytic scenes.
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(intentnav_unit_tests
   map/test_tiled_grid.cpp
   map/test_bev_map.cpp
@@ -23,6 +24,7 @@ add_executable(intentnav_unit_tests
   sim/test_episode_runner.cpp
   sim/test_closed_loop.cpp
   sim/test_velocity_loop.cpp
+  sim/test_intent_labeling.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -48,7 +50,7 @@ add_executable(intentnav_unit_tests
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim intentnav_sim_tasks
   intentnav_sim_bench
-  opencv_core GTest::gtest_main)
+  opencv_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   INTENTNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -79,4 +81,24 @@ if(NOT INTENTNAV_SANITIZE)
             -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION} -DPYTHON3=/usr/bin/python3
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
+endif()
+
+# The learned selector (libtorch builds only) against an analytic TorchScript model that
+# policy/make_reference_model.py writes into the build tree (the fixture below; nothing
+# binary is committed). The bench uses the same model.
+if(INTENTNAV_WITH_TORCH)
+  set(INTENTNAV_REFERENCE_MODEL_DIR ${CMAKE_CURRENT_BINARY_DIR}/reference_model
+      CACHE INTERNAL "the learned selector's analytic test model (ctest fixture)")
+  add_test(NAME learned_reference_model
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/policy/make_reference_model.py
+            ${INTENTNAV_REFERENCE_MODEL_DIR})
+  set_tests_properties(learned_reference_model PROPERTIES FIXTURES_SETUP learned_reference_model)
+  add_executable(intentnav_learned_tests policy/test_learned_selector.cpp)
+  target_include_directories(intentnav_learned_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(intentnav_learned_tests PRIVATE intentnav_static intentnav_sim
+    opencv_core GTest::gtest_main)
+  target_compile_definitions(intentnav_learned_tests PRIVATE
+    INTENTNAV_REFERENCE_MODEL_DIR="${INTENTNAV_REFERENCE_MODEL_DIR}")
+  gtest_discover_tests(intentnav_learned_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES FIXTURES_REQUIRED learned_reference_model)
 endif()

@@ -65,10 +65,10 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
   if (options == nullptr || episodes == nullptr)
     return Status(StatusCode::kNullArgument, "options or episodes output is NULL");
   {
+    // Also loads a learned model once, so a bad model folder fails before any episode.
     std::unique_ptr<policy::Selector> probe;
-    if (!policy::MakeSelector(req.selector, req.seed, &probe).ok())
-      return Status(StatusCode::kInvalidArgument,
-                    "unknown selector '" + req.selector + "' (random, nearest or heading)");
+    if (const Status s = policy::MakeSelector(req.selector, req.seed, req.model, &probe); !s.ok())
+      return Status(s.code(), "selector '" + req.selector + "': " + s.message());
   }
   if (req.jobs < 1 || req.jobs > 256)
     return Status(StatusCode::kInvalidArgument, "jobs must be in [1, 256]");
@@ -81,6 +81,7 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
     INTENTNAV_RETURN_IF_ERROR(config::LoadNavigatorOptionsFile(req.config, &o.navigator));
   }
   o.navigator.selection.selector = req.selector;
+  o.navigator.selection.model = req.model;
   o.navigator.selection.seed = req.seed;
   INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(o.navigator));
   o.closed_loop.step_seconds = req.step_seconds;
@@ -214,10 +215,13 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
       std::string video_path;
       if (!stem.empty() && static_cast<int32_t>(i) < options.video_episodes) {
         video_path = stem + ".avi";
-        const Status s = video.Open(video_path, options.video_fps, options.closed_loop.camera.width,
-                                    options.closed_loop.camera.height,
-                                    e.episode_id + "  goal: " + e.object_category + "  (" +
-                                        options.navigator.selection.selector + ")");
+        const Status s =
+            video.Open(video_path, options.video_fps, options.closed_loop.camera.width,
+                       options.closed_loop.camera.height,
+                       e.episode_id + "  goal: " + e.object_category + "  (" +
+                           (options.policy_name.empty() ? options.navigator.selection.selector
+                                                        : options.policy_name) +
+                           ")");
         if (!s.ok()) return fail(s, e.episode_id);
         observer = [&video](const ClosedLoopStepView& v) { (void)video.Add(v); };
       }
@@ -225,9 +229,19 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
       if (const Status s = runtime::Navigator::Create(options.navigator, &navigator); !s.ok())
         return fail(s, e.episode_id);
       runtime::Navigator* nav = navigator.get();
+      ClosedLoopOptions closed_loop = options.closed_loop;
+      if (options.hooks) {
+        EpisodeHooks hooks;
+        if (const Status s = options.hooks(e, world.get(), &hooks); !s.ok())
+          return fail(s, e.episode_id);
+        if (hooks.selector) {
+          if (const Status s = nav->SetSelector(std::move(hooks.selector)); !s.ok())
+            return fail(s, e.episode_id);
+        }
+        if (hooks.action_filter) closed_loop.action_filter = std::move(hooks.action_filter);
+      }
       ClosedLoopResult r;
-      if (const Status s =
-              RunClosedLoopEpisode(nav, world.get(), e, options.closed_loop, &r, observer);
+      if (const Status s = RunClosedLoopEpisode(nav, world.get(), e, closed_loop, &r, observer);
           !s.ok())
         return fail(s, e.episode_id);
       BenchmarkEpisode be;
@@ -253,6 +267,7 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
       be.final_state = r.final_state;
       be.target_accepted = r.target_accepted;
       be.wall_seconds = r.wall_seconds;
+      if (options.keep_recordings) be.recorded = std::move(r.recorded);
       if (!r.navigator_error.ok())
         be.error = std::string(StatusCodeName(r.navigator_error.code())) + ": " +
                    r.navigator_error.message();
@@ -280,7 +295,8 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
   if (failed.load()) return first_error;
 
   BenchmarkResult res;
-  res.selector = options.navigator.selection.selector;
+  res.selector =
+      options.policy_name.empty() ? options.navigator.selection.selector : options.policy_name;
   res.jobs = jobs;
   std::vector<eval::EpisodeMetrics> metrics;
   double actions = 0.0, blocked = 0.0;

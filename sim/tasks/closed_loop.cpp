@@ -221,16 +221,24 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     }
     if (nav->target().has_value()) res.target_accepted = true;
 
-    planning::DiscreteAction da = planning::DiscreteAction::kStop;
-    runtime::FollowOutcome outcome = runtime::FollowOutcome::kMoving;
-    INTENTNAV_NAV_CALL(follower.NextAction(u, position, yaw, &da, &outcome));
-    if (follower.wants_new_decision()) {
-      INTENTNAV_NAV_CALL(nav->RequestDecision(true));
-      ++res.forced_decisions;
+    const bool stopped =
+        u.state == runtime::NavState::kStop || u.state == runtime::NavState::kExhausted;
+    std::optional<Action> taken;
+    if (!stopped && o.action_filter) taken = o.action_filter(state, i);
+    Action a = Action::kStop;
+    if (taken.has_value()) {
+      a = *taken;
+    } else {
+      planning::DiscreteAction da = planning::DiscreteAction::kStop;
+      runtime::FollowOutcome outcome = runtime::FollowOutcome::kMoving;
+      INTENTNAV_NAV_CALL(follower.NextAction(u, position, yaw, &da, &outcome));
+      if (follower.wants_new_decision()) {
+        INTENTNAV_NAV_CALL(nav->RequestDecision(true));
+        ++res.forced_decisions;
+      }
+      a = ToSimAction(da);
     }
-    Action a = ToSimAction(da);
-    if (u.state == runtime::NavState::kStop || u.state == runtime::NavState::kExhausted)
-      a = Action::kStop;
+    if (stopped) a = Action::kStop;
     res.final_state = u.state;
 
     const AgentState before = state;

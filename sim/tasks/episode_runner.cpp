@@ -1,5 +1,7 @@
 #include "intentnav/sim/episode_runner.h"
 
+#include <cctype>
+
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -229,6 +231,7 @@ Status ScoreEpisode(const WorldGrid& grid, const Episode& episode, const Recorde
 
 Status SaveReferenceReplay(const std::string& path, const std::vector<RecordedEpisode>& episodes) {
   nlohmann::json root;
+  root["frame"] = kIntentNavReplayFrame;
   root["episodes"] = nlohmann::json::array();
   for (const RecordedEpisode& e : episodes) {
     nlohmann::json je;
@@ -258,6 +261,8 @@ Status LoadReferenceReplay(const std::string& path, std::vector<RecordedEpisode>
   std::vector<RecordedEpisode> loaded;
   try {
     const nlohmann::json root = nlohmann::json::parse(in);
+    // Files this SDK writes say so; anything else is Habitat-Web's own convention.
+    const bool habitat = root.value("frame", std::string()) != kIntentNavReplayFrame;
     for (const auto& je : root.at("episodes")) {
       RecordedEpisode e;
       e.episode_id = je.at("episode_id").get<std::string>();
@@ -265,11 +270,21 @@ Status LoadReferenceReplay(const std::string& path, std::vector<RecordedEpisode>
       e.object_category = je.at("object_category").get<std::string>();
       for (const auto& js : je.at("reference_replay")) {
         RecordedStep s;
-        INTENTNAV_RETURN_IF_ERROR(ActionFromName(js.at("action").get<std::string>(), &s.action));
+        std::string action = js.at("action").get<std::string>();
+        for (char& c : action) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        INTENTNAV_RETURN_IF_ERROR(ActionFromName(action, &s.action));
         const auto& p = js.at("agent_state").at("position");
         const auto& q = js.at("agent_state").at("rotation");
-        s.state.position = Eigen::Vector2d(p.at(0).get<double>(), p.at(1).get<double>());
-        s.state.yaw = 2.0 * std::atan2(q.at(3).get<double>(), q.at(0).get<double>());
+        if (habitat) {
+          // Habitat: y up, the agent looks along -z, quaternions [x, y, z, w]. In the SDK's
+          // z-up world x stays, y = -z_habitat, and yaw = pi/2 + the rotation about +y.
+          s.state.position = Eigen::Vector2d(p.at(0).get<double>(), -p.at(2).get<double>());
+          s.state.yaw = M_PI / 2.0 + 2.0 * std::atan2(q.at(1).get<double>(), q.at(3).get<double>());
+          s.state.yaw = std::atan2(std::sin(s.state.yaw), std::cos(s.state.yaw));
+        } else {
+          s.state.position = Eigen::Vector2d(p.at(0).get<double>(), p.at(1).get<double>());
+          s.state.yaw = 2.0 * std::atan2(q.at(3).get<double>(), q.at(0).get<double>());
+        }
         e.steps.push_back(s);
       }
       if (e.steps.empty())

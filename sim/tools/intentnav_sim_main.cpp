@@ -6,6 +6,8 @@
 //   intentnav-sim score    --episodes val.json --replay r.json   score recorded trajectories
 //   intentnav-sim bench    --selector nearest --jobs 2            closed-loop benchmark with the
 //                                                                  SDK's Navigator in the loop
+//   intentnav-sim demos    --split train --houses 40 --out demos  human-like demonstrations
+//   intentnav-sim label    --episodes E --demos D --out corpus    intent labels -> corpus shard
 #include <unistd.h>
 
 #include <cmath>
@@ -21,6 +23,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "commands.h"
 #include "intentnav/sim/benchmark.h"
 #include "intentnav/sim/benchmark_report.h"
 #include "intentnav/sim/episode_runner.h"
@@ -31,15 +34,43 @@
 #include "intentnav/sim/sensor_noise.h"
 #include "intentnav/sim/simulated_detector.h"
 
-namespace {
-
-using namespace intentnav;
-using namespace intentnav::sim;
+namespace intentnav::sim::tools {
 
 int Fail(const Status& s) {
   std::fprintf(stderr, "error: %s: %s\n", StatusCodeName(s.code()), s.message().c_str());
   return 1;
 }
+
+// configs/habitat_sim.yaml next to the working directory or the binary (build trees and
+// installs); empty when none is found.
+std::string FindDefaultConfig(const char* argv0) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates = {fs::path("configs") / "habitat_sim.yaml"};
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::absolute(argv0, ec);
+  if (!exe.empty()) {
+    const fs::path dir = exe.parent_path();
+    for (const fs::path& up : {dir.parent_path().parent_path(), dir.parent_path(), dir})
+      candidates.push_back(up / "configs" / "habitat_sim.yaml");
+    candidates.push_back(dir.parent_path() / "share" / "intentnav" / "configs" /
+                         "habitat_sim.yaml");
+  }
+  for (const fs::path& p : candidates) {
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  return {};
+}
+
+}  // namespace intentnav::sim::tools
+
+namespace {
+
+using namespace intentnav;
+using namespace intentnav::sim;
+
+using tools::Fail;
+using tools::FindDefaultConfig;
 
 int HouseCommand(uint32_t seed, const std::string& out, double mpp) {
   const House house = GenerateHouse(seed);
@@ -284,27 +315,6 @@ int ScoreCommand(const std::string& episodes_path, const std::string& replay_pat
   return 0;
 }
 
-// configs/habitat_sim.yaml next to the working directory or the binary (build trees and
-// installs); empty when none is found.
-std::string FindDefaultConfig(const char* argv0) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates = {fs::path("configs") / "habitat_sim.yaml"};
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) exe = fs::absolute(argv0, ec);
-  if (!exe.empty()) {
-    const fs::path dir = exe.parent_path();
-    for (const fs::path& up : {dir.parent_path().parent_path(), dir.parent_path(), dir})
-      candidates.push_back(up / "configs" / "habitat_sim.yaml");
-    candidates.push_back(dir.parent_path() / "share" / "intentnav" / "configs" /
-                         "habitat_sim.yaml");
-  }
-  for (const fs::path& p : candidates) {
-    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
-  }
-  return {};
-}
-
 int BenchCommand(BenchmarkRequest req) {
   BenchmarkOptions options;
   std::vector<Episode> episodes;
@@ -402,8 +412,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_option("--episodes-per-house", bench.episodes_per_house, "episodes per house")
       ->capture_default_str();
-  bench_cmd->add_option("--selector", bench.selector, "random, nearest or heading")
+  bench_cmd->add_option("--selector", bench.selector, "random, nearest, heading or learned")
       ->capture_default_str();
+  bench_cmd->add_option("--model", bench.model,
+                        "learned selector's model folder (default: the shipped model)");
   CLI::Option* config_opt = bench_cmd->add_option(
       "--config", bench.config,
       "navigator YAML (default: configs/habitat_sim.yaml near the cwd or the binary, else "
@@ -427,7 +439,47 @@ int main(int argc, char** argv) {
       ->add_option("--video-episodes", bench.video_episodes,
                    "videos (RGB | BEV) of the first K episodes")
       ->capture_default_str();
+  tools::DemosRequest demos;
+  CLI::App* demos_cmd = app.add_subcommand(
+      "demos", "human-like demonstrations (reference_replay) with the SDK's pipeline in the loop");
+  demos_cmd->add_option("--episodes", demos.episodes, "episode JSON (default: generate)");
+  demos_cmd->add_option("--split", demos.split, "train, val or test")->capture_default_str();
+  demos_cmd->add_option("--houses", demos.houses, "first N houses of the split")
+      ->capture_default_str();
+  demos_cmd->add_option("--per-house", demos.per_house, "episodes per house")
+      ->capture_default_str();
+  demos_cmd->add_option("--limit", demos.limit, "first N episodes only (0: all)");
+  demos_cmd->add_option("--jobs", demos.jobs, "worker threads")->capture_default_str();
+  demos_cmd->add_option("--seed", demos.seed, "demonstrator and detector seed")
+      ->capture_default_str();
+  CLI::Option* demos_config = demos_cmd->add_option("--config", demos.config, "navigator YAML");
+  demos_cmd->add_option("--out", demos.out_dir, "output folder")->capture_default_str();
+  demos_cmd->add_option("--video-episodes", demos.video_episodes, "videos of the first K")
+      ->capture_default_str();
+  tools::LabelRequest label;
+  CLI::App* label_cmd = app.add_subcommand(
+      "label", "Frontier-based Human-Intent Labeling of demonstrations into a corpus shard");
+  label_cmd->add_option("--episodes", label.episodes, "episode JSON")->required();
+  label_cmd->add_option("--demos", label.demos, "reference_replay JSON")->required();
+  label_cmd->add_option("--out", label.out_dir, "corpus folder")->capture_default_str();
+  label_cmd->add_option("--shard", label.shard, "i/N: label demonstrations i, i+N, ...")
+      ->capture_default_str();
+  label_cmd->add_option("--jobs", label.jobs, "worker threads")->capture_default_str();
+  label_cmd->add_option("--every", label.every, "sample every N replay steps")
+      ->capture_default_str();
+  label_cmd->add_option("--limit", label.limit, "first N demonstrations of the shard (0: all)");
+  label_cmd->add_flag("--chat", label.chat,
+                      "also write full-size images and InternVL-style chat.jsonl (for a VLM)");
+  CLI::Option* label_config = label_cmd->add_option("--config", label.config, "navigator YAML");
   CLI11_PARSE(app, argc, argv);
+  if (*demos_cmd) {
+    if (demos_config->count() == 0) demos.config = FindDefaultConfig(argv[0]);
+    return tools::DemosCommand(demos);
+  }
+  if (*label_cmd) {
+    if (label_config->count() == 0) label.config = FindDefaultConfig(argv[0]);
+    return tools::LabelCommand(label);
+  }
 
   if (*house_cmd) return HouseCommand(seed, out, mpp);
   if (*render_cmd) return RenderCommand(seed, prefix, x, y, yaw, noise);

@@ -82,5 +82,17 @@ TEST(Selector, BadInput) {
   EXPECT_EQ(s->Select(in, &p).code(), StatusCode::kNonFinite);
 }
 
+#ifndef INTENTNAV_HAVE_TORCH
+TEST(Selector, LearnedNeedsATorchBuild) {
+  // Without INTENTNAV_WITH_TORCH "learned" is a known name the library cannot make.
+  std::unique_ptr<Selector> s;
+  EXPECT_FALSE(LearnedSelectorAvailable());
+  const Status st = MakeSelector("learned", 0, "/any/model", &s);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("INTENTNAV_WITH_TORCH"), std::string::npos) << st.message();
+  EXPECT_EQ(s, nullptr);
+}
+#endif
+
 }  // namespace
 }  // namespace intentnav::policy

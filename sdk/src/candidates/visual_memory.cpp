@@ -47,7 +47,7 @@ Status VisualMemory::RememberFrontier(double x, double y, const cv::Mat& rgb, do
     entries_.splice(entries_.begin(), entries_, it->second);  // touched: most recent
     return Status::Ok();
   }
-  Entry e{key, {}, stamp};
+  Entry e{key, {}, stamp, next_id_++};
   INTENTNAV_RETURN_IF_ERROR(Encode(rgb, &e.jpeg));
   bytes_ += e.jpeg.size();
   entries_.push_front(std::move(e));
@@ -60,7 +60,7 @@ Status VisualMemory::RememberFrontier(double x, double y, const cv::Mat& rgb, do
 Status VisualMemory::RememberTarget(const cv::Mat& rgb, double stamp) {
   if (!std::isfinite(stamp)) return Status(StatusCode::kNonFinite, "target stamp is not finite");
   if (target_) return Status::Ok();  // the first frame of the accepted hypothesis is kept
-  Entry e{{}, {}, stamp};
+  Entry e{{}, {}, stamp, next_id_++};
   INTENTNAV_RETURN_IF_ERROR(Encode(rgb, &e.jpeg));
   bytes_ += e.jpeg.size();
   target_ = std::move(e);
@@ -107,6 +107,11 @@ Status VisualMemory::TargetImage(cv::Mat* rgb) const {
 }
 
 bool VisualMemory::HasFrontier(double x, double y) const { return index_.count(KeyOf(x, y)) != 0; }
+
+uint64_t VisualMemory::FrontierImageId(double x, double y) const {
+  auto it = index_.find(KeyOf(x, y));
+  return it == index_.end() ? 0 : it->second->id;
+}
 
 void VisualMemory::Clear() {
   entries_.clear();

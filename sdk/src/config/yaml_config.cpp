@@ -102,6 +102,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   Section sel = top.Sub("selection");
   INTENTNAV_RETURN_IF_ERROR(sel.Check());
   INTENTNAV_RETURN_IF_ERROR(sel.Get("selector", &o->selection.selector));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("model", &o->selection.model));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("seed", &o->selection.seed));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("sweep_angle", &o->selection.sweep_angle));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("detection_sync", &o->selection.detection_sync));
@@ -268,9 +269,9 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(o.camera_hfov, 0.1, M_PI - 0.01), "camera.hfov", "in [0.1, pi) rad"));
   const auto& se = o.selection;
-  INTENTNAV_RETURN_IF_ERROR(
-      Require(se.selector == "random" || se.selector == "nearest" || se.selector == "heading",
-              "selection.selector", "random, nearest or heading"));
+  INTENTNAV_RETURN_IF_ERROR(Require(se.selector == "random" || se.selector == "nearest" ||
+                                        se.selector == "heading" || se.selector == "learned",
+                                    "selection.selector", "random, nearest, heading or learned"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_angle, 0.0, 4.0 * M_PI),
                                     "selection.sweep_angle", "in [0, 4 pi] rad"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_tolerance, 0.0, M_PI),

@@ -1,7 +1,14 @@
 #include "intentnav/policy/selector.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+
+#ifdef INTENTNAV_HAVE_TORCH
+#include "intentnav/policy/learned_selector.h"
+#endif
 
 namespace intentnav::policy {
 namespace {
@@ -111,7 +118,26 @@ Status ValidateSelectorInput(const SelectorInput& in) {
   return Status::Ok();
 }
 
-Status MakeSelector(const std::string& name, uint32_t /*seed*/, std::unique_ptr<Selector>* out) {
+bool LearnedSelectorAvailable() {
+#ifdef INTENTNAV_HAVE_TORCH
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::string DefaultModelDir() {
+  const char* env = std::getenv("INTENTNAV_MODEL_DIR");
+  if (env != nullptr && env[0] != '\0') return env;
+  struct stat st {};
+  if (::stat(INTENTNAV_INSTALLED_MODEL_DIR, &st) == 0 && S_ISDIR(st.st_mode)) {
+    return INTENTNAV_INSTALLED_MODEL_DIR;
+  }
+  return INTENTNAV_SOURCE_MODEL_DIR;
+}
+
+Status MakeSelector(const std::string& name, uint32_t /*seed*/, const std::string& model_dir,
+                    std::unique_ptr<Selector>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
   if (name == "random") {
     *out = std::make_unique<RandomSelector>();
@@ -119,11 +145,27 @@ Status MakeSelector(const std::string& name, uint32_t /*seed*/, std::unique_ptr<
     *out = std::make_unique<NearestSelector>();
   } else if (name == "heading") {
     *out = std::make_unique<HeadingSelector>();
+  } else if (name == "learned") {
+#ifdef INTENTNAV_HAVE_TORCH
+    std::unique_ptr<LearnedSelector> learned;
+    INTENTNAV_RETURN_IF_ERROR(LearnedSelector::Load(
+        model_dir.empty() ? DefaultModelDir() : model_dir, LearnedSelectorOptions{}, &learned));
+    *out = std::move(learned);
+#else
+    (void)model_dir;
+    return Status(StatusCode::kInvalidArgument,
+                  "selector 'learned' is not available: this library was built without "
+                  "INTENTNAV_WITH_TORCH");
+#endif
   } else {
     return Status(StatusCode::kInvalidArgument,
-                  "unknown selector '" + name + "' (random, nearest, heading)");
+                  "unknown selector '" + name + "' (random, nearest, heading, learned)");
   }
   return Status::Ok();
+}
+
+Status MakeSelector(const std::string& name, uint32_t seed, std::unique_ptr<Selector>* out) {
+  return MakeSelector(name, seed, std::string(), out);
 }
 
 Status Decide(const std::vector<double>& p, std::mt19937* rng, int* index) {

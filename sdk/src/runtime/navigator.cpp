@@ -351,11 +351,16 @@ struct Navigator::Impl {
     policy::Prompt prompt;
     INTENTNAV_RETURN_IF_ERROR(policy::BuildPrompt(pin, &prompt));
     si.prompt = prompt.text;
-    if (selector->wants_images()) {
-      si.images.resize(cands.size());
-      for (std::size_t i = 0; i < cands.size(); ++i) {
-        // A candidate without a memory image gets an empty Mat.
-        (void)CandidateImageOf(cands[i], &si.images[i]);
+    si.images.resize(cands.size());
+    si.image_ids.resize(cands.size());
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      const candidates::Candidate& c = cands[i];
+      si.image_ids[i] = c.type == policy::CandidateType::kTarget
+                            ? memory.TargetImageId()
+                            : memory.FrontierImageId(c.world.x(), c.world.y());
+      // A candidate without a memory image (or one the selector has cached) gets an empty Mat.
+      if (si.image_ids[i] != 0 && selector->NeedsImage(si.image_ids[i])) {
+        (void)CandidateImageOf(c, &si.images[i]);
       }
     }
     DecisionRecord rec;
@@ -490,8 +495,8 @@ Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Naviga
   INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(options));
   INTENTNAV_RETURN_IF_ERROR(planning::FootprintChecker::Validate(options.footprint));
   std::unique_ptr<policy::Selector> baseline;
-  INTENTNAV_RETURN_IF_ERROR(
-      policy::MakeSelector(options.selection.selector, options.selection.seed, &baseline));
+  INTENTNAV_RETURN_IF_ERROR(policy::MakeSelector(options.selection.selector, options.selection.seed,
+                                                 options.selection.model, &baseline));
   std::unique_ptr<Navigator> nav(new Navigator(options));
   nav->impl_->baseline = std::move(baseline);
   Impl* impl = nav->impl_.get();

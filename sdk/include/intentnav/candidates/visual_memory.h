@@ -48,6 +48,11 @@ class VisualMemory {
   Status FrontierImage(double x, double y, cv::Mat* rgb);
   Status TargetImage(cv::Mat* rgb) const;
   bool HasFrontier(double x, double y) const;
+  // Identity of a stored frame: unique over this memory's lifetime (never reused, not even
+  // after Clear), so a consumer can cache what it derived from a frame (a learned selector's
+  // embedding) without decoding it again. 0 when there is no frame.
+  uint64_t FrontierImageId(double x, double y) const;
+  uint64_t TargetImageId() const { return target_ ? target_->id : 0; }
 
   std::size_t entries() const { return entries_.size(); }
   std::size_t bytes() const { return bytes_; }
@@ -58,6 +63,7 @@ class VisualMemory {
     MemoryKey key;
     std::vector<uint8_t> jpeg;
     double stamp;
+    uint64_t id;
   };
   struct KeyHash {
     std::size_t operator()(const MemoryKey& k) const {
@@ -74,6 +80,7 @@ class VisualMemory {
   std::unordered_map<MemoryKey, std::list<Entry>::iterator, KeyHash> index_;
   std::optional<Entry> target_;
   std::size_t bytes_ = 0;
+  uint64_t next_id_ = 1;
 };
 
 }  // namespace intentnav::candidates

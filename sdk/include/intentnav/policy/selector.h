@@ -4,7 +4,8 @@
 //   random   a random frontier until a verified target exists, then the target
 //   nearest  the frontier with the smallest geodesic (else Euclidean) distance
 //   heading  the frontier needing the smallest turn
-// All three commit to a verified target when one is offered.
+// and the learned selector (learned_selector.h, built with INTENTNAV_WITH_TORCH).
+// The three baselines commit to a verified target when one is offered.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,11 @@ struct SelectorInput {
   cv::Mat bev;
   std::string prompt;
   std::vector<cv::Mat> images;
+  // One per candidate: the identity of its memory frame (VisualMemory ids, unique for the
+  // navigator's lifetime; 0 when the candidate has none). images[i] is decoded only when the
+  // selector's NeedsImage(image_ids[i]) is true, so a selector that caches per-frame work
+  // (the learned selector's embeddings) pays one decode per frame, not one per decision.
+  std::vector<uint64_t> image_ids;
 };
 
 class Selector {
@@ -49,13 +55,33 @@ class Selector {
   // Whether SelectorInput::images should be decoded for this selector (costly: one JPEG
   // decode per candidate per decision).
   virtual bool wants_images() const { return false; }
+  // Per frame: whether images[i] must be decoded for the frame `image_id`. Called on the
+  // thread that queues the decision (Navigator::Update), while Select may run on the worker:
+  // an override that reads a cache must lock it.
+  virtual bool NeedsImage(uint64_t image_id) const {
+    (void)image_id;
+    return wants_images();
+  }
   // probabilities: one per candidate, non-negative, summing to 1.
   virtual Status Select(const SelectorInput& input, std::vector<double>* probabilities) = 0;
 };
 
-// "random", "nearest" or "heading"; kInvalidArgument otherwise. `seed` drives nothing in the
-// deterministic baselines.
+// "random", "nearest", "heading" or "learned"; kInvalidArgument otherwise. `seed` drives
+// nothing in the deterministic baselines. "learned" loads the TorchScript model in
+// `model_dir` (learned_selector.h; empty: DefaultModelDir()) with one libtorch thread and the
+// default cache; a library built without INTENTNAV_WITH_TORCH answers kInvalidArgument.
+Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
+                    std::unique_ptr<Selector>* out);
+// The same with the default model directory.
 Status MakeSelector(const std::string& name, uint32_t seed, std::unique_ptr<Selector>* out);
+
+// Whether this library was built with the learned selector (INTENTNAV_WITH_TORCH).
+bool LearnedSelectorAvailable();
+
+// The model directory used when `selection.model` is empty: $INTENTNAV_MODEL_DIR when set
+// and non-empty, else the installed <datadir>/intentnav/models/intentnav_selector when it
+// exists, else the source tree's models/intentnav_selector (which may not exist).
+std::string DefaultModelDir();
 
 // Index drawn from `probabilities` (validated: finite, >= 0, sum within 1e-6 of 1).
 Status Decide(const std::vector<double>& probabilities, std::mt19937* rng, int* index);

@@ -30,10 +30,12 @@ struct SensorMount {
 enum class MapWindow : int { kLocal = 0, kGlobal = 1 };
 
 struct SelectionOptions {
-  std::string selector = "nearest";  // random | nearest | heading (a plug-in replaces it)
-  uint32_t seed = 0;                 // drives Decide() and the random baseline
-  double sweep_angle = 2.0 * M_PI;   // rad of the 12-step panoramic start (0 disables it)
-  double sweep_tolerance = 0.26;     // rad: a sweep within this of sweep_angle is complete
+  std::string selector = "nearest";  // random | nearest | heading | learned (a plug-in replaces it)
+  // The learned selector's model directory; empty: policy::DefaultModelDir().
+  std::string model;
+  uint32_t seed = 0;                // drives Decide() and the random baseline
+  double sweep_angle = 2.0 * M_PI;  // rad of the 12-step panoramic start (0 disables it)
+  double sweep_tolerance = 0.26;    // rad: a sweep within this of sweep_angle is complete
   // Detections are localised with the depth frame closest in time, if within this window.
   double detection_sync = 0.1;            // s
   std::size_t trajectory_points = 20000;  // BEV trajectory polyline cap (oldest dropped)

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ struct BenchmarkRequest {
   std::string split = "val";  // train | val | test
   int32_t houses = 4;         // first N houses of the split
   int32_t episodes_per_house = 5;
-  std::string selector = "nearest";  // random | nearest | heading
+  std::string selector = "nearest";  // random | nearest | heading | learned
+  std::string model;                 // learned selector's model folder (empty: the default)
   std::string config;                // navigator YAML; empty: built-in (paper) defaults
   int32_t limit = 0;                 // first N episodes (0: all)
   uint32_t seed = 0;                 // selector seed and detector / noise seeds
@@ -36,6 +38,16 @@ struct BenchmarkRequest {
   int32_t video_episodes = 1;        // first K episodes get a video (when out_dir is set)
 };
 
+// Per-episode customisation of the closed loop: a selector to plug into the episode's
+// navigator (replacing the configured one) and an action filter. Called on the worker thread
+// that runs the episode; used by the demonstrator.
+struct EpisodeHooks {
+  std::unique_ptr<policy::Selector> selector;  // empty: the navigator's configured selector
+  ClosedLoopActionFilter action_filter;
+};
+using EpisodeHooksFactory =
+    std::function<Status(const Episode& episode, HouseWorld* world, EpisodeHooks* hooks)>;
+
 struct BenchmarkOptions {
   runtime::NavigatorOptions navigator;  // selection.selector is the benchmarked selector
   ClosedLoopOptions closed_loop;
@@ -44,6 +56,9 @@ struct BenchmarkOptions {
   int32_t video_episodes = 1;
   bool write_maps = true;  // final-map PNG per episode (when out_dir is set)
   double video_fps = 8.0;
+  EpisodeHooksFactory hooks;     // empty: every episode runs the configured navigator as is
+  bool keep_recordings = false;  // fill BenchmarkEpisode::recorded (the reference_replay steps)
+  std::string policy_name;       // shown in videos and results; empty: the selector's name
 };
 
 struct BenchmarkEpisode {
@@ -63,7 +78,8 @@ struct BenchmarkEpisode {
   double render_ms_mean = 0.0;  // sim render time per frame
   std::string map_png;          // written files (empty when none)
   std::string video;
-  std::string error;  // the navigator error that ended the episode early (empty: none)
+  std::string error;         // the navigator error that ended the episode early (empty: none)
+  RecordedEpisode recorded;  // only with BenchmarkOptions::keep_recordings
 };
 
 struct BenchmarkResult {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ struct SimCamera {
   DepthClip clip;                     // [0.5, 5.0] m
 };
 
+// Takes over an action from the follower: lets a scripted agent such as the demonstrator add
+// behaviour (looking around on entering a room) on top of the navigator's waypoints. Called
+// once per action before the follower (not when the navigator has stopped); an action
+// returned is taken instead, and the follower is not consulted that step, so it never
+// mistakes the turn for a blocked forward move.
+using ClosedLoopActionFilter =
+    std::function<std::optional<Action>(const AgentState& state, int32_t step)>;
+
 struct ClosedLoopOptions {
   SimCamera camera;
   DiscreteActionSpace actions;
@@ -51,6 +60,7 @@ struct ClosedLoopOptions {
   uint32_t seed = 0;
   // Explored area after every action (for RRR): one global-window layer read per action.
   bool track_explored_area = true;
+  ClosedLoopActionFilter action_filter;  // empty: the follower's action is taken
 };
 
 // Validates the options (sizes, angles, step, timeout); the navigator's own options are

@@ -59,8 +59,13 @@ eval::Trajectory ToTrajectory(const RecordedEpisode& episode);
 Status ScoreEpisode(const WorldGrid& grid, const Episode& episode, const RecordedEpisode& recorded,
                     eval::EpisodeMetrics* metrics);
 
-// reference_replay JSON: {"episodes": [{episode_id, scene_id, object_category,
-// reference_replay: [{action, agent_state: {position [x, y, z], rotation [w, x, y, z]}}]}]}.
+// reference_replay JSON: {"frame": "intentnav_z_up", "episodes": [{episode_id, scene_id,
+// object_category, reference_replay: [{action, agent_state: {position [x, y, z],
+// rotation [w, x, y, z]}}]}]}, in the SDK's z-up world. The loader also reads Habitat-Web's
+// own files (no "frame" key; gunzip the .json.gz first): y-up positions, [x, y, z, w]
+// quaternions, actions in any case (LOOK_UP / LOOK_DOWN kept; the labeler drops them),
+// sensor_data ignored.
+inline constexpr const char* kIntentNavReplayFrame = "intentnav_z_up";
 Status SaveReferenceReplay(const std::string& path, const std::vector<RecordedEpisode>& episodes);
 Status LoadReferenceReplay(const std::string& path, std::vector<RecordedEpisode>* episodes);
 

@@ -1,0 +1,31 @@
+#include "intentnav/policy/learned_inputs.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace intentnav::policy {
+
+static Status PrepareSquare(const cv::Mat& rgb, int size, const char* what, cv::Mat* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "output image is NULL");
+  if (size < 4 || size > 1024) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::string(what) + " input size must be in [4, 1024]");
+  }
+  if (rgb.empty() || rgb.type() != CV_8UC3) {
+    return Status(StatusCode::kUnsupportedEncoding,
+                  std::string(what) + " image must be non-empty 8-bit, 3-channel RGB");
+  }
+  cv::Mat resized;
+  cv::resize(rgb, resized, cv::Size(size, size), 0, 0, cv::INTER_AREA);
+  *out = resized.isContinuous() ? resized : resized.clone();
+  return Status::Ok();
+}
+
+Status PrepareBevInput(const cv::Mat& rgb, int size, cv::Mat* out) {
+  return PrepareSquare(rgb, size, "BEV", out);
+}
+
+Status PrepareEgoInput(const cv::Mat& rgb, int size, cv::Mat* out) {
+  return PrepareSquare(rgb, size, "ego", out);
+}
+
+}  // namespace intentnav::policy

@@ -1,0 +1,46 @@
+// Subcommands of intentnav-sim that live in their own files (one concept per file).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "intentnav/core/status.h"
+
+namespace intentnav::sim::tools {
+
+// Prints "error: CODE: message" to stderr and returns 1 (the exit status).
+int Fail(const Status& s);
+
+// configs/habitat_sim.yaml near the working directory or the binary; empty when none.
+std::string FindDefaultConfig(const char* argv0);
+
+struct DemosRequest {
+  std::string episodes;  // episode JSON; empty: generated from split / houses / per_house
+  std::string split = "train";
+  int32_t houses = 40;
+  int32_t per_house = 5;
+  int32_t limit = 0;
+  int32_t jobs = 1;
+  uint32_t seed = 0;
+  std::string config;
+  std::string out_dir = "demos";
+  int32_t video_episodes = 1;
+};
+// Runs the human-like demonstrator; writes episodes.json, reference_replay.json,
+// results.json, final-map PNGs and a video to out_dir.
+int DemosCommand(const DemosRequest& request);
+
+struct LabelRequest {
+  std::string episodes;  // episode JSON (the demonstrations' episodes)
+  std::string demos;     // reference_replay JSON
+  std::string out_dir = "corpus";
+  std::string shard = "0/1";  // i/N: this process labels demonstrations i, i+N, i+2N, ...
+  int32_t jobs = 1;
+  int32_t every = 2;
+  int32_t limit = 0;
+  bool chat = false;  // also full-size images and InternVL chat JSONL
+  std::string config;
+};
+int LabelCommand(const LabelRequest& request);
+
+}  // namespace intentnav::sim::tools

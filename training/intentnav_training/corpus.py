@@ -1,0 +1,374 @@
+"""Reader for the IntentNav training corpus written by the C++ labeling tool.
+
+A corpus directory holds shard directories (any directory with a shard.json);
+each shard has shard.json, samples.jsonl, bev.u8 and ego.u8 (see README.md).
+Everything is loaded into memory as flat numpy arrays: the candidate lists are
+stored CSR-style (offsets + concatenated per-candidate arrays) so a 20k-sample
+corpus costs a few hundred MB, dominated by the raw BEV renders.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Dict, Iterable, List, Optional, Sequence
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from . import BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES
+
+BEV_BYTES = BEV_SIZE * BEV_SIZE * 3
+EGO_BYTES = EGO_SIZE * EGO_SIZE * 3
+CTYPE = {"frontier": 0, "target": 1}
+_CAT_INDEX = {c: i for i, c in enumerate(CATEGORIES)}
+
+
+def find_shards(paths: Sequence[str]) -> List[str]:
+    """Expands corpus arguments into a sorted list of shard directories.
+
+    A path may itself be a shard (has shard.json) or a directory of shards.
+    """
+    shards: List[str] = []
+    for p in paths:
+        if not os.path.isdir(p):
+            raise ValueError(f"corpus path {p!r} is not a directory")
+        if os.path.isfile(os.path.join(p, "shard.json")):
+            shards.append(p)
+            continue
+        found = sorted(
+            os.path.join(p, d) for d in os.listdir(p)
+            if os.path.isfile(os.path.join(p, d, "shard.json")))
+        if not found:
+            raise ValueError(f"corpus path {p!r} contains no shard directory "
+                             "(no */shard.json)")
+        shards.extend(found)
+    return shards
+
+
+def _read_raw(path: str, row_bytes: int, rows: int, what: str,
+              into: np.ndarray) -> None:
+    """Reads a raw uint8 file straight into `into` (a slice of the corpus
+    array), so the corpus is held in memory once, not once per shard plus a
+    concatenated copy."""
+    if not os.path.isfile(path):
+        raise ValueError(f"{path}: missing {what} file")
+    size = os.path.getsize(path)
+    if size != rows * row_bytes:
+        raise ValueError(f"{path}: size {size} bytes, expected {rows} x "
+                         f"{row_bytes} = {rows * row_bytes} bytes")
+    with open(path, "rb") as fh:
+        got = fh.readinto(memoryview(into.reshape(-1)))
+    if got != size:
+        raise ValueError(f"{path}: short read ({got} of {size} bytes)")
+
+
+def _read_meta(sd: str) -> dict:
+    meta_path = os.path.join(sd, "shard.json")
+    try:
+        with open(meta_path) as fh:
+            meta = json.load(fh)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{meta_path}: invalid JSON ({e})") from None
+    _check(isinstance(meta, dict) and meta.get("format") == CORPUS_FORMAT,
+           meta_path, f"field 'format' must be {CORPUS_FORMAT!r}")
+    _check(meta.get("bev_size") == BEV_SIZE, meta_path,
+           f"field 'bev_size' must be {BEV_SIZE}")
+    _check(meta.get("ego_size") == EGO_SIZE, meta_path,
+           f"field 'ego_size' must be {EGO_SIZE}")
+    for key in ("samples", "images"):
+        v = meta.get(key)
+        _check(isinstance(v, int) and v >= 0, meta_path,
+               f"field {key!r} must be a non-negative integer")
+    return meta
+
+
+@dataclass
+class Corpus:
+    """All shards in memory. Candidate arrays are indexed through `offsets`."""
+    bev: np.ndarray            # [S, 64, 64, 3] uint8
+    ego: np.ndarray            # [M, 32, 32, 3] uint8
+    goal: np.ndarray           # [S] int64 index into CATEGORIES
+    yaw: np.ndarray            # [S] float32
+    labels: np.ndarray         # [S, 3] int64, per strategy 0/1/2
+    target_step: np.ndarray    # [S] bool
+    fallback: np.ndarray       # [S] bool
+    offsets: np.ndarray        # [S + 1] int64 candidate ranges
+    feature: np.ndarray        # [T, 3] float32 (d_norm, sin_rel, cos_rel)
+    bearing: np.ndarray        # [T] float32 world bearing from the agent
+    image: np.ndarray          # [T] int64 global row into ego, -1 = none
+    ctype: np.ndarray          # [T] int64 0 frontier / 1 target
+    episode: List[str] = field(default_factory=list)
+    shards: List[str] = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return int(self.goal.shape[0])
+
+    def num_candidates(self, i: int) -> int:
+        return int(self.offsets[i + 1] - self.offsets[i])
+
+
+def _check(cond: bool, where: str, msg: str) -> None:
+    if not cond:
+        raise ValueError(f"{where}: {msg}")
+
+
+def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
+    for key in ("episode_id", "goal", "yaw", "bev", "candidates", "labels",
+                "target_step"):
+        _check(key in obj, where, f"missing field {key!r}")
+    goal = obj["goal"]
+    _check(goal in _CAT_INDEX, where,
+           f"field 'goal' = {goal!r} is not in the category vocabulary")
+    bev = obj["bev"]
+    _check(isinstance(bev, int) and 0 <= bev < n_bev, where,
+           f"field 'bev' = {bev!r} out of range [0, {n_bev})")
+    cands = obj["candidates"]
+    _check(isinstance(cands, list) and 1 <= len(cands) <= MAX_CANDIDATES,
+           where, f"field 'candidates' must hold 1..{MAX_CANDIDATES} entries")
+    n = len(cands)
+    feat = np.zeros((n, 3), np.float32)
+    bearing = np.zeros(n, np.float32)
+    image = np.full(n, -1, np.int64)
+    ctype = np.zeros(n, np.int64)
+    for j, c in enumerate(cands):
+        cw = f"{where} candidate {j}"
+        t = c.get("type")
+        _check(t in CTYPE, cw, f"field 'type' = {t!r} (frontier|target)")
+        ctype[j] = CTYPE[t]
+        f = c.get("feature")
+        _check(isinstance(f, list) and len(f) == 3, cw,
+               "field 'feature' must be [d_norm, sin_rel, cos_rel]")
+        feat[j] = f
+        b = c.get("bearing")
+        _check(isinstance(b, (int, float)) and math.isfinite(b), cw,
+               "field 'bearing' must be a finite number")
+        bearing[j] = b
+        r = c.get("image", -1)
+        _check(isinstance(r, int) and -1 <= r < n_img, cw,
+               f"field 'image' = {r!r} out of range [-1, {n_img})")
+        image[j] = r
+    # The C++ tool guarantees frontiers first and at most one target, last.
+    n_target = int(ctype.sum())
+    _check(n_target <= 1 and (n_target == 0 or ctype[-1] == 1), where,
+           "at most one target candidate, and only as the last one")
+    labels = obj["labels"]
+    _check(isinstance(labels, dict), where, "field 'labels' must be an object")
+    lab = np.zeros(3, np.int64)
+    for s in range(3):
+        v = labels.get(str(s))
+        _check(isinstance(v, int) and 0 <= v < n, where,
+               f"field 'labels.{s}' = {v!r} is not a candidate index in "
+               f"[0, {n})")
+        lab[s] = v
+    ts = bool(obj["target_step"])
+    if ts:
+        _check(n_target == 1 and all(int(x) == n - 1 for x in lab), where,
+               "target_step sample must label the target candidate")
+    return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal],
+                yaw=float(obj["yaw"]), bev=bev, labels=lab, target_step=ts,
+                fallback=bool(obj.get("fallback", False)), feature=feat,
+                bearing=bearing, image=image, ctype=ctype)
+
+
+def load_corpus(paths: Sequence[str] | str) -> Corpus:
+    """Loads and validates every shard under `paths`; raises ValueError on
+    malformed input, naming the file and field."""
+    if isinstance(paths, str):
+        paths = [paths]
+    shards = find_shards(paths)
+    metas = [_read_meta(sd) for sd in shards]
+    total_s = sum(m["samples"] for m in metas)
+    total_i = sum(m["images"] for m in metas)
+    all_bev = np.empty((total_s, BEV_SIZE, BEV_SIZE, 3), np.uint8)
+    all_ego = np.empty((total_i, EGO_SIZE, EGO_SIZE, 3), np.uint8)
+    parsed, episodes = [], []
+    bev_base = ego_base = 0
+    for sd, meta in zip(shards, metas):
+        n_s, n_img = meta["samples"], meta["images"]
+        _read_raw(os.path.join(sd, "bev.u8"), BEV_BYTES, n_s, "bev.u8",
+                  all_bev[bev_base:bev_base + n_s])
+        _read_raw(os.path.join(sd, "ego.u8"), EGO_BYTES, n_img, "ego.u8",
+                  all_ego[ego_base:ego_base + n_img])
+        jl = os.path.join(sd, "samples.jsonl")
+        if not os.path.isfile(jl):
+            raise ValueError(f"{jl}: missing samples.jsonl file")
+        count = 0
+        with open(jl) as fh:
+            for ln, line in enumerate(fh, 1):
+                if not line.strip():
+                    continue
+                where = f"{jl}:{ln}"
+                try:
+                    obj = json.loads(line)
+                except json.JSONDecodeError as e:
+                    raise ValueError(f"{where}: invalid JSON ({e})") from None
+                p = _parse_sample(obj, where, n_img, n_s)
+                p["bev"] += bev_base
+                p["image"] = np.where(p["image"] >= 0, p["image"] + ego_base,
+                                      -1)
+                parsed.append(p)
+                episodes.append(p["episode"])
+                count += 1
+        _check(count == n_s, jl,
+               f"{count} sample lines but shard.json says samples = {n_s}")
+        bev_base += n_s
+        ego_base += n_img
+    counts = np.array([len(p["ctype"]) for p in parsed], np.int64)
+    offsets = np.zeros(len(parsed) + 1, np.int64)
+    np.cumsum(counts, out=offsets[1:])
+
+    def cat(key: str, shape: tuple, dtype) -> np.ndarray:
+        if not parsed:
+            return np.zeros(shape, dtype)
+        return np.concatenate([p[key] for p in parsed]).astype(dtype)
+
+    return Corpus(
+        bev=all_bev, ego=all_ego,
+        goal=np.array([p["goal"] for p in parsed], np.int64),
+        yaw=np.array([p["yaw"] for p in parsed], np.float32),
+        labels=np.stack([p["labels"] for p in parsed]) if parsed else
+        np.zeros((0, 3), np.int64),
+        target_step=np.array([p["target_step"] for p in parsed], bool),
+        fallback=np.array([p["fallback"] for p in parsed], bool),
+        offsets=offsets,
+        feature=cat("feature", (0, 3), np.float32),
+        bearing=cat("bearing", (0,), np.float32),
+        image=cat("image", (0,), np.int64),
+        ctype=cat("ctype", (0,), np.int64),
+        episode=episodes, shards=shards)
+
+
+def split_by_episode(corpus: Corpus, val_fraction: float, seed: int
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Deterministic train/val split of sample indices by episode_id, so steps
+    of one episode never leak across the split."""
+    eps = sorted(set(corpus.episode))
+    n_val = int(round(val_fraction * len(eps)))
+    if val_fraction > 0 and len(eps) >= 2:
+        n_val = min(max(n_val, 1), len(eps) - 1)
+    order = np.random.default_rng(seed).permutation(len(eps))
+    val_eps = {eps[i] for i in order[:n_val]}
+    is_val = np.array([e in val_eps for e in corpus.episode], bool)
+    idx = np.arange(len(corpus))
+    return idx[~is_val], idx[is_val]
+
+
+class CandidateDataset(Dataset):
+    """One item per labelled step.
+
+    permute: draw a fresh random candidate order on every access (label
+    remapped), paper appendix G, so the policy cannot learn the tool's
+    frontiers-first / target-last ordering. The permutation is a function of
+    (seed, epoch, index) so distributed ranks and reruns are reproducible.
+    no_visual_memory: every has_image is 0 and no ego pixels are returned.
+    augment: a random symmetry of the square grid (4 rotations x mirror) applied
+    to the world: the world-aligned BEV is rotated / mirrored, the yaw with it,
+    and a mirror also mirrors the ego views and negates the relative bearing in
+    the geometry feature. Distances, candidate types and the label are
+    unchanged, and so is the angular soft target (it depends only on bearing
+    differences, which a mirror negates and cos(.) ignores). Houses have no
+    preferred orientation, so this multiplies the data by 8 at no cost.
+    """
+
+    def __init__(self, corpus: Corpus, indices: Optional[Iterable[int]] = None,
+                 label_strategy: int = 2, permute: bool = False,
+                 no_visual_memory: bool = False, seed: int = 0,
+                 augment: bool = False) -> None:
+        if label_strategy not in (0, 1, 2):
+            raise ValueError(f"label_strategy must be 0, 1 or 2, got "
+                             f"{label_strategy!r}")
+        self.c = corpus
+        self.indices = np.arange(len(corpus)) if indices is None else \
+            np.asarray(list(indices), np.int64)
+        self.strategy = label_strategy
+        self.permute = permute
+        self.no_visual_memory = no_visual_memory
+        self.seed = seed
+        self.augment = augment
+        self.epoch = 0
+
+    def set_epoch(self, epoch: int) -> None:
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return int(self.indices.shape[0])
+
+    def __getitem__(self, k: int) -> Dict[str, np.ndarray]:
+        c = self.c
+        i = int(self.indices[k])
+        a, b = int(c.offsets[i]), int(c.offsets[i + 1])
+        n = b - a
+        order = np.arange(n)
+        rng = np.random.default_rng([self.seed, self.epoch, i])
+        if self.permute:
+            order = rng.permutation(n)
+        label = int(np.nonzero(order == c.labels[i, self.strategy])[0][0])
+        rows = c.image[a:b][order]
+        if self.no_visual_memory:
+            rows = np.full(n, -1, np.int64)
+        has = rows >= 0
+        ego = np.zeros((n, EGO_SIZE, EGO_SIZE, 3), np.uint8)
+        if has.any():
+            ego[has] = c.ego[rows[has]]
+        yaw = float(c.yaw[i])
+        bev = c.bev[i]
+        geometry = c.feature[a:b][order]
+        bearing = c.bearing[a:b][order]
+        if self.augment:
+            k, mirror = int(rng.integers(4)), bool(rng.integers(2))
+            if mirror:
+                # x -> -x: the image flips left-right (columns grow with x).
+                bev = bev[:, ::-1]
+                ego = ego[:, :, ::-1]
+                yaw = math.pi - yaw
+                bearing = math.pi - bearing
+                geometry = geometry * np.array([1.0, -1.0, 1.0], np.float32)
+            if k:
+                # North-up map: a counter-clockwise image rotation is a
+                # counter-clockwise world rotation.
+                bev = np.rot90(bev, k, axes=(0, 1))
+                yaw += k * math.pi / 2
+                bearing = bearing + k * math.pi / 2
+            bev = np.ascontiguousarray(bev)
+            ego = np.ascontiguousarray(ego)
+            bearing = bearing.astype(np.float32)
+        return dict(
+            bev=bev, goal=np.int64(c.goal[i]),
+            state=np.array([math.sin(yaw), math.cos(yaw)], np.float32),
+            ego=ego, has_image=has.astype(np.float32),
+            geometry=geometry, ctype=c.ctype[a:b][order],
+            bearing=bearing, label=np.int64(label),
+            target_step=np.bool_(c.target_step[i]))
+
+
+def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
+    """Pads candidates to the batch maximum; mask is True on real candidates."""
+    B = len(items)
+    N = max(len(it["ctype"]) for it in items)
+    ego = np.zeros((B, N, EGO_SIZE, EGO_SIZE, 3), np.uint8)
+    has = np.zeros((B, N), np.float32)
+    geo = np.zeros((B, N, 3), np.float32)
+    ctype = np.zeros((B, N), np.int64)
+    bearing = np.zeros((B, N), np.float32)
+    mask = np.zeros((B, N), bool)
+    for k, it in enumerate(items):
+        n = len(it["ctype"])
+        ego[k, :n] = it["ego"]
+        has[k, :n] = it["has_image"]
+        geo[k, :n] = it["geometry"]
+        ctype[k, :n] = it["ctype"]
+        bearing[k, :n] = it["bearing"]
+        mask[k, :n] = True
+    return dict(
+        bev=torch.from_numpy(np.stack([it["bev"] for it in items])),
+        goal=torch.tensor([int(it["goal"]) for it in items], dtype=torch.int64),
+        state=torch.from_numpy(np.stack([it["state"] for it in items])),
+        ego=torch.from_numpy(ego), has_image=torch.from_numpy(has),
+        geometry=torch.from_numpy(geo), ctype=torch.from_numpy(ctype),
+        bearing=torch.from_numpy(bearing), mask=torch.from_numpy(mask),
+        label=torch.tensor([int(it["label"]) for it in items],
+                           dtype=torch.int64),
+        target_step=torch.tensor([bool(it["target_step"]) for it in items]))

@@ -1,0 +1,66 @@
+# CI smoke run of the whole learning pipeline, every stage on a tiny slice, each checked:
+#   demos (human-like demonstrator, reference_replay) -> label (Frontier-based Human-Intent
+#   Labeling, corpus shard + chat JSONL) -> train (Intent-Aligned Objective, 1 epoch) ->
+#   export (TorchScript pair) -> closed-loop bench with the learned selector on that model.
+# cmake -DSIM=<intentnav-sim> -DPYTHON3=<python3> -DTRAINING_DIR=<training/> -DWORK_DIR=<dir>
+#       -DCONFIG=<configs/habitat_sim.yaml> -P smoke_pipeline.cmake
+foreach(v SIM PYTHON3 TRAINING_DIR WORK_DIR CONFIG)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "smoke_pipeline: -D${v}= is required")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(stage name)
+  message(STATUS "stage ${name}: ${ARGN}")
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "stage ${name} failed (${rc}):\n${err}")
+  endif()
+endfunction()
+
+function(require path)
+  if(NOT EXISTS "${path}")
+    message(FATAL_ERROR "expected ${path}")
+  endif()
+endfunction()
+
+stage(demos "${SIM}" demos --split train --houses 2 --per-house 3 --jobs 1 --video-episodes 0
+      --config "${CONFIG}" --out "${WORK_DIR}/demos")
+require("${WORK_DIR}/demos/episodes.json")
+require("${WORK_DIR}/demos/reference_replay.json")
+
+stage(label "${SIM}" label --episodes "${WORK_DIR}/demos/episodes.json"
+      --demos "${WORK_DIR}/demos/reference_replay.json" --out "${WORK_DIR}/corpus" --every 4
+      --chat --config "${CONFIG}")
+set(shard "${WORK_DIR}/corpus/shard-00000-of-00001")
+foreach(f shard.json samples.jsonl bev.u8 ego.u8 chat.jsonl stats.json)
+  require("${shard}/${f}")
+endforeach()
+file(READ "${shard}/shard.json" shard_json)
+string(JSON samples GET "${shard_json}" samples)
+if(samples LESS 10)
+  message(FATAL_ERROR "the smoke corpus has only ${samples} samples")
+endif()
+
+set(ENV{PYTHONPATH} "${TRAINING_DIR}")
+set(ENV{PYTHONDONTWRITEBYTECODE} 1)
+stage(train "${PYTHON3}" -m intentnav_training.train --corpus "${WORK_DIR}/corpus"
+      --out "${WORK_DIR}/run" --epochs 1 --batch-size 16 --threads 2 --val-fraction 0.34)
+foreach(f ego_encoder.pt selector_head.pt model.json)
+  require("${WORK_DIR}/run/model/${f}")
+endforeach()
+require("${WORK_DIR}/run/metrics.json")
+
+stage(bench "${SIM}" bench --split val --houses 1 --episodes-per-house 2 --selector learned
+      --model "${WORK_DIR}/run/model" --jobs 1 --video-episodes 0 --config "${CONFIG}"
+      --out "${WORK_DIR}/bench")
+file(READ "${WORK_DIR}/bench/results.json" results)
+string(JSON selector GET "${results}" selector)
+string(JSON episodes LENGTH "${results}" episodes)
+if(NOT selector STREQUAL "learned" OR NOT episodes EQUAL 2)
+  message(FATAL_ERROR "bench ran '${selector}' on ${episodes} episodes, expected learned on 2")
+endif()
+message(STATUS "smoke pipeline: ${samples} samples, learned selector ran 2 episodes")

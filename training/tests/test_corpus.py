@@ -1,0 +1,221 @@
+"""Corpus reader: round trip with synthetic shards and clear errors."""
+import json
+import math
+import os
+import shutil
+import tempfile
+import unittest
+
+import numpy as np
+import torch
+
+from intentnav_training import CATEGORIES
+from intentnav_training.corpus import (CandidateDataset, collate, find_shards,
+                                       load_corpus, split_by_episode)
+from intentnav_training.synthetic import write_synthetic_corpus
+
+torch.set_num_threads(1)
+
+
+class CorpusTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="intentnav-corpus-")
+        cls.root = os.path.join(cls.tmp, "corpus")
+        cls.shards = write_synthetic_corpus(cls.root, 60, shards=3, seed=3,
+                                            max_candidates=10)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def copy_shard(self):
+        dst = tempfile.mkdtemp(dir=self.tmp)
+        shard = os.path.join(dst, "shard-00000-of-00001")
+        shutil.copytree(self.shards[0], shard)
+        return dst, shard
+
+    def test_round_trip(self):
+        c = load_corpus(self.root)
+        self.assertEqual(len(c), 60)
+        self.assertEqual(find_shards([self.root]), self.shards)
+        # Re-read shard 1 by hand and compare against the flat arrays.
+        base = 20
+        lines = open(os.path.join(self.shards[1], "samples.jsonl")).read()
+        recs = [json.loads(x) for x in lines.splitlines()]
+        raw_bev = np.fromfile(os.path.join(self.shards[1], "bev.u8"), np.uint8)
+        raw_ego = np.fromfile(os.path.join(self.shards[1], "ego.u8"), np.uint8)
+        ego_base = int(json.load(open(os.path.join(
+            self.shards[0], "shard.json")))["images"])
+        for rec in recs:
+            i = base + rec["sample"]
+            self.assertEqual(c.episode[i], rec["episode_id"])
+            self.assertEqual(CATEGORIES[c.goal[i]], rec["goal"])
+            self.assertAlmostEqual(float(c.yaw[i]), rec["yaw"], places=5)
+            k = rec["bev"]
+            np.testing.assert_array_equal(
+                c.bev[i].reshape(-1), raw_bev[k * 12288:(k + 1) * 12288])
+            self.assertEqual(c.num_candidates(i), len(rec["candidates"]))
+            for s in range(3):
+                self.assertEqual(int(c.labels[i, s]), rec["labels"][str(s)])
+            a = int(c.offsets[i])
+            for j, cand in enumerate(rec["candidates"]):
+                np.testing.assert_allclose(c.feature[a + j], cand["feature"],
+                                           rtol=1e-6)
+                self.assertEqual(int(c.ctype[a + j]),
+                                 int(cand["type"] == "target"))
+                r = cand["image"]
+                if r < 0:
+                    self.assertEqual(int(c.image[a + j]), -1)
+                else:
+                    self.assertEqual(int(c.image[a + j]), r + ego_base)
+                    np.testing.assert_array_equal(
+                        c.ego[r + ego_base].reshape(-1),
+                        raw_ego[r * 3072:(r + 1) * 3072])
+
+    def test_label_strategy_and_permutation(self):
+        c = load_corpus(self.root)
+        for strategy in (0, 2):
+            plain = CandidateDataset(c, label_strategy=strategy)
+            perm = CandidateDataset(c, label_strategy=strategy, permute=True,
+                                    seed=5)
+            moved = 0
+            for k in range(len(c)):
+                a, b = plain[k], perm[k]
+                self.assertEqual(int(a["label"]), int(c.labels[k, strategy]))
+                # The remapped label points at the same candidate.
+                np.testing.assert_array_equal(a["geometry"][a["label"]],
+                                              b["geometry"][b["label"]])
+                np.testing.assert_array_equal(a["ego"][a["label"]],
+                                              b["ego"][b["label"]])
+                moved += int(int(a["label"]) != int(b["label"]))
+            self.assertGreater(moved, 10)
+        # A new epoch draws a new order.
+        perm.set_epoch(1)
+        e1 = [perm[k]["geometry"][:, 0].tolist() for k in range(10)]
+        perm.set_epoch(0)
+        e0 = [perm[k]["geometry"][:, 0].tolist() for k in range(10)]
+        self.assertNotEqual(e0, e1)
+
+    def test_collate_pads_with_mask(self):
+        c = load_corpus(self.root)
+        ds = CandidateDataset(c)
+        items = [ds[k] for k in range(8)]
+        b = collate(items)
+        n = [len(it["ctype"]) for it in items]
+        self.assertEqual(b["mask"].shape, (8, max(n)))
+        self.assertEqual(b["mask"].sum(1).tolist(), n)
+        self.assertEqual(b["ego"].dtype, torch.uint8)
+        self.assertEqual(b["bev"].shape, (8, 64, 64, 3))
+        self.assertTrue((b["has_image"][~b["mask"]] == 0).all())
+
+    def test_no_visual_memory_hides_pixels(self):
+        c = load_corpus(self.root)
+        ds = CandidateDataset(c, no_visual_memory=True)
+        for k in range(len(c)):
+            it = ds[k]
+            self.assertEqual(it["has_image"].sum(), 0)
+            self.assertEqual(int(it["ego"].max(initial=0)), 0)
+
+    def test_augmentation_is_a_symmetry_of_the_world(self):
+        # Rotations and mirrors of the world keep distances, types, the label
+        # and the angular soft target; they move the BEV, the yaw and (mirror)
+        # the sign of the relative bearing and the ego views.
+        from intentnav_training.objective import angular_soft_target
+        c = load_corpus(self.root)
+        plain = CandidateDataset(c)
+        aug = CandidateDataset(c, augment=True, seed=3)
+        changed_bev = 0
+        for k in range(min(40, len(c))):
+            a, b = plain[k], aug[k]
+            np.testing.assert_allclose(a["geometry"][:, 0], b["geometry"][:, 0])
+            np.testing.assert_allclose(np.abs(a["geometry"][:, 1]),
+                                       np.abs(b["geometry"][:, 1]), atol=1e-6)
+            np.testing.assert_allclose(a["geometry"][:, 2], b["geometry"][:, 2])
+            self.assertEqual(int(a["label"]), int(b["label"]))
+            self.assertEqual(a["ctype"].tolist(), b["ctype"].tolist())
+            n = len(a["ctype"])
+            mask = torch.ones(1, n, dtype=torch.bool)
+            qa = angular_soft_target(torch.tensor(a["bearing"])[None],
+                                     torch.tensor([int(a["label"])]), mask)
+            qb = angular_soft_target(torch.tensor(b["bearing"])[None],
+                                     torch.tensor([int(b["label"])]), mask)
+            torch.testing.assert_close(qa, qb, atol=1e-5, rtol=1e-5)
+            # The BEV is the same picture, moved: same pixel multiset.
+            self.assertEqual(sorted(a["bev"].reshape(-1).tolist()),
+                             sorted(b["bev"].reshape(-1).tolist()))
+            changed_bev += int(not np.array_equal(a["bev"], b["bev"]))
+            # yaw -> yaw + k pi/2, or (mirror) pi - yaw + k pi/2.
+            ya = math.atan2(float(a["state"][0]), float(a["state"][1]))
+            yb = math.atan2(float(b["state"][0]), float(b["state"][1]))
+            mirrored = bool((b["geometry"][:, 1] * a["geometry"][:, 1]
+                             < -1e-9).any())
+            base = math.pi - ya if mirrored else ya
+            off = [abs(math.remainder(yb - base - q * math.pi / 2, 2 * math.pi))
+                   for q in range(4)]
+            self.assertLess(min(off), 1e-4)
+        self.assertGreater(changed_bev, 0)
+
+    def test_split_by_episode(self):
+        c = load_corpus(self.root)
+        tr, va = split_by_episode(c, 0.34, seed=1)
+        self.assertEqual(len(tr) + len(va), len(c))
+        self.assertGreater(len(va), 0)
+        self.assertFalse({c.episode[i] for i in tr} &
+                         {c.episode[i] for i in va})
+        tr2, va2 = split_by_episode(c, 0.34, seed=1)
+        np.testing.assert_array_equal(va, va2)
+
+    def test_missing_file(self):
+        dst, shard = self.copy_shard()
+        os.remove(os.path.join(shard, "ego.u8"))
+        with self.assertRaisesRegex(ValueError, "ego.u8"):
+            load_corpus(dst)
+
+    def test_wrong_byte_size(self):
+        dst, shard = self.copy_shard()
+        p = os.path.join(shard, "bev.u8")
+        with open(p, "r+b") as fh:
+            fh.truncate(os.path.getsize(p) - 5)
+        with self.assertRaisesRegex(ValueError, r"bev\.u8.*size"):
+            load_corpus(dst)
+
+    def _edit_first_sample(self, fn):
+        dst, shard = self.copy_shard()
+        p = os.path.join(shard, "samples.jsonl")
+        lines = open(p).read().splitlines()
+        rec = json.loads(lines[0])
+        fn(rec)
+        lines[0] = json.dumps(rec)
+        open(p, "w").write("\n".join(lines) + "\n")
+        return dst
+
+    def test_bad_label_index(self):
+        dst = self._edit_first_sample(
+            lambda r: r["labels"].__setitem__("1", len(r["candidates"])))
+        with self.assertRaisesRegex(ValueError,
+                                    r"samples\.jsonl:1.*labels\.1"):
+            load_corpus(dst)
+
+    def test_bad_goal_and_image(self):
+        dst = self._edit_first_sample(lambda r: r.__setitem__("goal", "lamp"))
+        with self.assertRaisesRegex(ValueError, "goal.*lamp"):
+            load_corpus(dst)
+        dst = self._edit_first_sample(
+            lambda r: r["candidates"][0].__setitem__("image", 10 ** 6))
+        with self.assertRaisesRegex(ValueError, "candidate 0.*image"):
+            load_corpus(dst)
+
+    def test_bad_format_and_missing_shard(self):
+        dst, shard = self.copy_shard()
+        meta = json.load(open(os.path.join(shard, "shard.json")))
+        meta["format"] = "other/9"
+        json.dump(meta, open(os.path.join(shard, "shard.json"), "w"))
+        with self.assertRaisesRegex(ValueError, "shard.json.*format"):
+            load_corpus(dst)
+        with self.assertRaisesRegex(ValueError, "no shard"):
+            load_corpus(tempfile.mkdtemp(dir=self.tmp))
+
+
+if __name__ == "__main__":
+    unittest.main()

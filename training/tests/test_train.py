@@ -1,0 +1,116 @@
+"""End-to-end: training learns the synthetic rule, writes metrics/checkpoint/
+export; --world-size 2 keeps both ranks identical."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+import torch
+
+from intentnav_training import CATEGORIES, MODEL_FORMAT
+from intentnav_training.corpus import load_corpus, split_by_episode
+from intentnav_training.synthetic import write_synthetic_corpus
+from intentnav_training.train import main as train_main
+
+torch.set_num_threads(1)
+TRAINING_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+class TrainTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="intentnav-train-")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_learns_synthetic_rule_and_exports(self):
+        corpus = os.path.join(self.tmp, "c1")
+        write_synthetic_corpus(corpus, 1200, shards=2, seed=11,
+                               min_candidates=3, max_candidates=6)
+        out = os.path.join(self.tmp, "run1")
+        train_main(["--corpus", corpus, "--out", out, "--epochs", "2",
+                    "--batch-size", "32", "--threads", "1",
+                    "--val-fraction", "0.2", "--quiet"])
+        m = json.load(open(os.path.join(out, "metrics.json")))
+        c = load_corpus(corpus)
+        _, va = split_by_episode(c, 0.2, 42)
+        chance = float(np.mean([1.0 / c.num_candidates(i) for i in va]))
+        top1 = m["final"]["val_top1"]
+        self.assertGreater(top1, chance + 0.25, f"chance {chance:.2f}")
+        self.assertEqual(len(m["history"]), 2)
+        self.assertGreater(m["final"]["val_target_commit"], 0.8)
+        self.assertTrue(os.path.isfile(os.path.join(out, "checkpoint.pt")))
+        meta = json.load(open(os.path.join(out, "model", "model.json")))
+        self.assertEqual(meta["format"], MODEL_FORMAT)
+        self.assertEqual(meta["categories"], CATEGORIES)
+        self.assertEqual((meta["bev_size"], meta["ego_size"],
+                          meta["embed_dim"], meta["max_candidates"]),
+                         (64, 32, 64, 32))
+        tr = meta["training"]
+        self.assertEqual((tr["label_strategy"], tr["objective"],
+                          tr["no_visual_memory"], tr["samples"], tr["seed"]),
+                         (2, "target_safe", False, 1200, 42))
+        self.assertEqual(tr["torch_version"], torch.__version__)
+        # The export CLI reproduces the same directory from the checkpoint.
+        out2 = os.path.join(self.tmp, "model2")
+        env = dict(os.environ, PYTHONPATH=TRAINING_DIR)
+        subprocess.run([sys.executable, "-W", "ignore", "-m",
+                        "intentnav_training.export", "--checkpoint",
+                        os.path.join(out, "checkpoint.pt"), "--out", out2],
+                       check=True, env=env, capture_output=True)
+        for f in ("ego_encoder.pt", "selector_head.pt", "model.json"):
+            self.assertTrue(os.path.isfile(os.path.join(out2, f)))
+            self.assertLess(os.path.getsize(os.path.join(out2, f)), 2 << 20)
+
+    def test_no_visual_memory_run(self):
+        corpus = os.path.join(self.tmp, "c3")
+        write_synthetic_corpus(corpus, 96, shards=1, seed=13,
+                               max_candidates=4)
+        out = os.path.join(self.tmp, "run3")
+        train_main(["--corpus", corpus, "--out", out, "--epochs", "1",
+                    "--batch-size", "16", "--threads", "1",
+                    "--no-visual-memory", "--objective", "hard",
+                    "--label-strategy", "0", "--max-minutes", "0",
+                    "--quiet"])
+        m = json.load(open(os.path.join(out, "metrics.json")))
+        self.assertTrue(m["stopped_by_time_cap"])
+        self.assertEqual(m["history"][-1]["steps"], 1)
+        meta = json.load(open(os.path.join(out, "model", "model.json")))
+        self.assertTrue(meta["training"]["no_visual_memory"])
+        self.assertEqual(meta["training"]["objective"], "hard")
+        self.assertEqual(meta["training"]["label_strategy"], 0)
+        head = torch.jit.load(os.path.join(out, "model", "selector_head.pt"))
+        args = (torch.zeros(1, 64, 64, 3, dtype=torch.uint8),
+                torch.tensor([3]), torch.tensor([[0.0, 1.0]]))
+        geo, ct = torch.randn(1, 4, 3), torch.tensor([[0, 0, 0, 1]])
+        e = torch.randn(1, 4, 64)
+        with torch.no_grad():
+            a = head(*args, e, torch.ones(1, 4), geo, ct)
+            b = head(*args, -e, torch.ones(1, 4), geo, ct)
+        torch.testing.assert_close(a, b, atol=0, rtol=0)
+
+    def test_distributed_two_ranks_stay_identical(self):
+        corpus = os.path.join(self.tmp, "c2")
+        write_synthetic_corpus(corpus, 160, shards=2, seed=12,
+                               max_candidates=5)
+        out = os.path.join(self.tmp, "run2")
+        train_main(["--corpus", corpus, "--out", out, "--epochs", "1",
+                    "--batch-size", "16", "--threads", "1",
+                    "--world-size", "2", "--no-export", "--quiet"])
+        m = json.load(open(os.path.join(out, "metrics.json")))
+        self.assertEqual(m["world_size"], 2)
+        sums = m["rank_param_checksums"]
+        self.assertEqual(len(sums), 2)
+        self.assertEqual(sums[0], sums[1])
+        self.assertTrue(m["ranks_in_sync"])
+        self.assertGreater(m["history"][0]["steps"], 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
