@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libfcl-dev libccd-dev
   cyclonedds-dev cyclonedds-tools
-  python3 python3-numpy python3-torch
+  python3 python3-numpy python3-torch python3-matplotlib
   libtorch-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -20,11 +20,17 @@ struct DemoMemory {
   int32_t current_room = -1;
 };
 
+// One episode's demonstrator: what its selector and its look-around filter both know.
+struct DemoContext {
+  const House* house = nullptr;
+  std::string goal;
+  DemonstratorOptions o;
+  std::shared_ptr<DemoMemory> memory;
+};
+
 class HumanLikeSelector final : public policy::Selector {
  public:
-  HumanLikeSelector(const House* house, std::string goal, const DemonstratorOptions& o,
-                    uint32_t seed, std::shared_ptr<DemoMemory> memory)
-      : house_(house), goal_(std::move(goal)), o_(o), rng_(seed), memory_(std::move(memory)) {}
+  HumanLikeSelector(DemoContext ctx, uint32_t seed) : ctx_(std::move(ctx)), rng_(seed) {}
 
   const char* name() const override { return "demonstrator"; }
 
@@ -38,27 +44,29 @@ class HumanLikeSelector final : public policy::Selector {
     }
     std::set<int32_t> entered;
     {
-      std::lock_guard<std::mutex> lock(memory_->mu);
-      entered = memory_->entered;  // kept by the look-around filter, which sees every step
+      std::lock_guard<std::mutex> lock(ctx_.memory->mu);
+      entered = ctx_.memory->entered;  // kept by the look-around filter, which sees every step
     }
     std::vector<double> score(n);
     double best = -1e300;
     for (std::size_t i = 0; i < n; ++i) {
       const policy::SelectorCandidate& c = in.candidates[i];
-      const int32_t room = house_->RoomAt(c.world);
+      const int32_t room = ctx_.house->RoomAt(c.world);
       const int32_t prior =
-          room >= 0 ? ObjectRoomPrior(goal_, house_->rooms[static_cast<std::size_t>(room)].type)
-                    : 0;
+          room >= 0
+              ? ObjectRoomPrior(ctx_.goal, ctx_.house->rooms[static_cast<std::size_t>(room)].type)
+              : 0;
       const double d = std::isfinite(c.geodesic) ? c.geodesic : (c.world - in.agent).norm();
-      double s = o_.prior_weight * prior - o_.distance_weight * d;
-      if (room >= 0 && entered.count(room) == 0) s += o_.unvisited_bonus;
-      if (has_last_ && (c.world - last_choice_).norm() < o_.commit_radius) s += o_.commitment_bonus;
+      double s = ctx_.o.prior_weight * prior - ctx_.o.distance_weight * d;
+      if (room >= 0 && entered.count(room) == 0) s += ctx_.o.unvisited_bonus;
+      if (has_last_ && (c.world - last_choice_).norm() < ctx_.o.commit_radius)
+        s += ctx_.o.commitment_bonus;
       score[i] = s;
       best = std::max(best, s);
     }
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      score[i] = std::exp((score[i] - best) / o_.temperature);
+      score[i] = std::exp((score[i] - best) / ctx_.o.temperature);
       sum += score[i];
     }
     // Drawn here (one-hot output) so the run is deterministic in the episode seed.
@@ -79,11 +87,8 @@ class HumanLikeSelector final : public policy::Selector {
   }
 
  private:
-  const House* house_;
-  std::string goal_;
-  DemonstratorOptions o_;
+  DemoContext ctx_;
   std::mt19937 rng_;
-  std::shared_ptr<DemoMemory> memory_;
   Eigen::Vector2d last_choice_ = Eigen::Vector2d::Zero();
   bool has_last_ = false;
 };
@@ -91,30 +96,28 @@ class HumanLikeSelector final : public policy::Selector {
 // Looks around (a run of left turns) on first entering a promising room.
 class LookAround {
  public:
-  LookAround(const House* house, std::string goal, const DemonstratorOptions& o, uint32_t seed,
-             std::shared_ptr<DemoMemory> memory)
-      : house_(house), goal_(std::move(goal)), o_(o), rng_(seed), memory_(std::move(memory)) {}
+  LookAround(DemoContext ctx, uint32_t seed) : ctx_(std::move(ctx)), rng_(seed) {}
 
   std::optional<Action> operator()(const AgentState& s, int32_t /*step*/) {
     if (turns_left_ > 0) {
       --turns_left_;
       return Action::kTurnLeft;
     }
-    const int32_t room = house_->RoomAt(s.position);
+    const int32_t room = ctx_.house->RoomAt(s.position);
     bool first_entry = false;
     {
-      std::lock_guard<std::mutex> lock(memory_->mu);
-      if (room != memory_->current_room) {
-        memory_->current_room = room;
-        first_entry = room >= 0 && memory_->entered.insert(room).second;
+      std::lock_guard<std::mutex> lock(ctx_.memory->mu);
+      if (room != ctx_.memory->current_room) {
+        ctx_.memory->current_room = room;
+        first_entry = room >= 0 && ctx_.memory->entered.insert(room).second;
       }
     }
     if (first_entry && seen_start_) {
       const int32_t prior =
-          ObjectRoomPrior(goal_, house_->rooms[static_cast<std::size_t>(room)].type);
-      if (prior >= 1 && std::bernoulli_distribution(o_.scan_probability)(rng_) &&
-          o_.scan_turns > 0) {
-        turns_left_ = o_.scan_turns - 1;
+          ObjectRoomPrior(ctx_.goal, ctx_.house->rooms[static_cast<std::size_t>(room)].type);
+      if (prior >= 1 && std::bernoulli_distribution(ctx_.o.scan_probability)(rng_) &&
+          ctx_.o.scan_turns > 0) {
+        turns_left_ = ctx_.o.scan_turns - 1;
         return Action::kTurnLeft;
       }
     }
@@ -123,11 +126,8 @@ class LookAround {
   }
 
  private:
-  const House* house_;
-  std::string goal_;
-  DemonstratorOptions o_;
+  DemoContext ctx_;
   std::mt19937 rng_;
-  std::shared_ptr<DemoMemory> memory_;
   int32_t turns_left_ = 0;
   bool seen_start_ = false;
 };
@@ -157,11 +157,9 @@ Status MakeDemonstrator(const House* house, const Episode& episode, const Demons
     return Status(
         StatusCode::kInvalidArgument,
         "episode " + episode.episode_id + " is not in house " + std::to_string(house->seed));
-  auto memory = std::make_shared<DemoMemory>();
-  hooks->selector =
-      std::make_unique<HumanLikeSelector>(house, episode.object_category, o, seed, memory);
-  auto look =
-      std::make_shared<LookAround>(house, episode.object_category, o, seed ^ 0x7f4a7c15u, memory);
+  const DemoContext ctx{house, episode.object_category, o, std::make_shared<DemoMemory>()};
+  hooks->selector = std::make_unique<HumanLikeSelector>(ctx, seed);
+  auto look = std::make_shared<LookAround>(ctx, seed ^ 0x7f4a7c15u);
   hooks->action_filter = [look](const AgentState& s, int32_t step) { return (*look)(s, step); };
   return Status::Ok();
 }

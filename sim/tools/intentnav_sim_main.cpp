@@ -24,6 +24,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "intentnav/policy/selector.h"
 #include "intentnav/sim/benchmark.h"
 #include "intentnav/sim/benchmark_report.h"
 #include "intentnav/sim/episode_runner.h"
@@ -403,6 +404,12 @@ int main(int argc, char** argv) {
   score_cmd->add_option("--replay", replay, "reference_replay JSON")->required();
   BenchmarkRequest bench;
   bench.out_dir = "bench-out";
+  // The shipped learned model is the default policy; a library built without libtorch, or a
+  // tree without the model, falls back to the nearest-frontier baseline.
+  const bool learned_default = policy::LearnedSelectorAvailable() &&
+                               std::filesystem::is_regular_file(
+                                   std::filesystem::path(policy::DefaultModelDir()) / "model.json");
+  bench.selector = learned_default ? "learned" : "nearest";
   CLI::App* bench_cmd = app.add_subcommand(
       "bench", "closed-loop ObjectNav benchmark with the SDK's Navigator and WaypointFollower");
   bench_cmd->add_option("--episodes", bench.episodes_file,

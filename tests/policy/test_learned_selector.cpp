@@ -387,18 +387,7 @@ TEST(LearnedSelector, MakeSelectorLoadsTheModel) {
 
 // ---- The Navigator with selection.selector = learned on an analytic room.
 
-sim::BoxScene Room() {
-  sim::BoxScene s;
-  s.AddBox({-3.1, -3.1, 0}, {3.1, -3.0, 2.6}, "wall");
-  s.AddBox({-3.1, 3.0, 0}, {3.1, 3.1, 2.6}, "wall");
-  s.AddBox({-3.1, -3.0, 0}, {-3.0, 3.0, 2.6}, "wall");
-  s.AddBox({3.0, -3.0, 0}, {3.1, -0.6, 2.6}, "wall");
-  s.AddBox({3.0, 0.6, 0}, {3.1, 3.0, 2.6}, "wall");
-  s.AddBox({3.1, -0.7, 0}, {12.0, -0.6, 2.6}, "wall");
-  s.AddBox({3.1, 0.6, 0}, {12.0, 0.7, 2.6}, "wall");
-  s.AddBox({12.0, -0.7, 0}, {12.1, 0.7, 2.6}, "wall");
-  return s;
-}
+sim::BoxScene Room() { return testing::RoomWithCorridor(); }
 
 TEST(LearnedSelector, DrivesTheNavigatorDecisions) {
   runtime::NavigatorOptions o;

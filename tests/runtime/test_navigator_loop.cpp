@@ -20,17 +20,7 @@ using testing::DefaultIntrinsics;
 const Eigen::Vector3d kChairMin(-2.6, 1.9, 0.0), kChairMax(-2.0, 2.5, 0.9);
 
 sim::BoxScene Scene() {
-  sim::BoxScene s;
-  // Room [-3, 3] x [-3, 3]; east wall with a doorway at y in [-0.6, 0.6].
-  s.AddBox({-3.1, -3.1, 0}, {3.1, -3.0, 2.6}, "wall");
-  s.AddBox({-3.1, 3.0, 0}, {3.1, 3.1, 2.6}, "wall");
-  s.AddBox({-3.1, -3.0, 0}, {-3.0, 3.0, 2.6}, "wall");
-  s.AddBox({3.0, -3.0, 0}, {3.1, -0.6, 2.6}, "wall");
-  s.AddBox({3.0, 0.6, 0}, {3.1, 3.0, 2.6}, "wall");
-  // Corridor east to x = 12.
-  s.AddBox({3.1, -0.7, 0}, {12.0, -0.6, 2.6}, "wall");
-  s.AddBox({3.1, 0.6, 0}, {12.0, 0.7, 2.6}, "wall");
-  s.AddBox({12.0, -0.7, 0}, {12.1, 0.7, 2.6}, "wall");
+  sim::BoxScene s = testing::RoomWithCorridor();
   s.AddBox(kChairMin, kChairMax, "chair");
   return s;
 }

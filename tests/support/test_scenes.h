@@ -25,6 +25,21 @@ inline Pose3 CameraPose(const Pose3& body) {
   return body * OpticalFrameOf(PoseFromXyzRpy(0, 0, kCameraHeight, 0, 0, 0));
 }
 
+// A 6 m x 6 m room centred on the origin with a doorway in its east wall (y in [-0.6, 0.6])
+// onto a corridor that runs east to x = 12: the navigator tests' decision scene.
+inline sim::BoxScene RoomWithCorridor() {
+  sim::BoxScene s;
+  s.AddBox({-3.1, -3.1, 0}, {3.1, -3.0, 2.6}, "wall");
+  s.AddBox({-3.1, 3.0, 0}, {3.1, 3.1, 2.6}, "wall");
+  s.AddBox({-3.1, -3.0, 0}, {-3.0, 3.0, 2.6}, "wall");
+  s.AddBox({3.0, -3.0, 0}, {3.1, -0.6, 2.6}, "wall");
+  s.AddBox({3.0, 0.6, 0}, {3.1, 3.0, 2.6}, "wall");
+  s.AddBox({3.1, -0.7, 0}, {12.0, -0.6, 2.6}, "wall");
+  s.AddBox({3.1, 0.6, 0}, {12.0, 0.7, 2.6}, "wall");
+  s.AddBox({12.0, -0.7, 0}, {12.1, 0.7, 2.6}, "wall");
+  return s;
+}
+
 // Renders the scene from `body` and integrates the frame into the map.
 inline map::DepthIntegrationStats IntegrateView(const sim::BoxScene& scene, const Pose3& body,
                                                 map::DepthIntegrator* integrator,

@@ -21,7 +21,8 @@ def load(run_dir: str) -> dict:
     agg = results.get("aggregate")
     if not isinstance(agg, dict) or "success_rate" not in agg or "spl" not in agg:
         raise ValueError(f"{path}: no aggregate success_rate / spl")
-    return {"sr": 100.0 * float(agg["success_rate"]), "spl": 100.0 * float(agg["spl"]),
+    # intentnav-sim writes the aggregate success_rate and spl in percent ("units").
+    return {"sr": float(agg["success_rate"]), "spl": float(agg["spl"]),
             "episodes": len(results.get("episodes", []))}
 
 

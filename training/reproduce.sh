@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The whole learning pipeline of the README, end to end, with the sizes used for the shipped
+# model and the tables: demonstrations -> intent labels -> training -> export -> closed-loop
+# evaluation on held-out test houses, then the ablations and the plot. Run from the
+# repository root after the README's build command. About 2 h on 2 cores; every stage prints
+# progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 EPOCHS=1.
+set -euo pipefail
+SIM=${SIM:-./build/sim/intentnav-sim}
+WORK=${WORK:-pipeline}
+HOUSES=${HOUSES:-240}          # train houses for demonstrations (5 episodes each)
+EVERY=${EVERY:-2}              # label every N replay steps
+EPOCHS=${EPOCHS:-4}
+EVAL_HOUSES=${EVAL_HOUSES:-60} # test houses (5 episodes each: 300 episodes)
+JOBS=${JOBS:-$(nproc)}
+export PYTHONPATH=training PYTHONDONTWRITEBYTECODE=1
+PY=/usr/bin/python3
+
+echo "== demonstrations ($HOUSES train houses x 5)"
+"$SIM" demos --split train --houses "$HOUSES" --per-house 5 --jobs "$JOBS" --video-episodes 1 \
+  --out "$WORK/demos"
+
+echo "== Frontier-based Human-Intent Labeling ($JOBS shards in parallel)"
+for ((i = 0; i < JOBS; ++i)); do
+  "$SIM" label --episodes "$WORK/demos/episodes.json" --demos "$WORK/demos/reference_replay.json" \
+    --out "$WORK/corpus" --shard "$i/$JOBS" --every "$EVERY" --jobs 1 &
+done
+wait
+
+train() {  # name, extra training flags...
+  local name=$1; shift
+  echo "== training $name"
+  "$PY" -m intentnav_training.train --corpus "$WORK/corpus" --out "$WORK/runs/$name" \
+    --epochs "$EPOCHS" --threads "$JOBS" "$@"
+}
+evaluate() {  # name, bench flags...
+  local name=$1; shift
+  echo "== closed-loop evaluation: $name"
+  "$SIM" bench --split test --houses "$EVAL_HOUSES" --episodes-per-house 5 --jobs "$JOBS" \
+    --video-episodes 1 --out "$WORK/eval/$name" "$@"
+}
+
+train main
+for s in random nearest heading; do evaluate "$s" --selector "$s"; done
+evaluate learned --selector learned --model "$WORK/runs/main/model"
+
+# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory.
+train label0 --label-strategy 0
+train label1 --label-strategy 1
+train hard_ce --objective hard
+train soft_everywhere --objective soft_everywhere
+train no_visual_memory --no-visual-memory
+for name in label0 label1 hard_ce soft_everywhere no_visual_memory; do
+  evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
+done
+
+"$PY" -m intentnav_training.plot_results --out "$WORK/results.png" \
+  learned="$WORK/eval/learned" nearest="$WORK/eval/nearest" heading="$WORK/eval/heading" \
+  random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
+  hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
+  no_visual_memory="$WORK/eval/no_visual_memory"
+echo "to ship the main model: cp $WORK/runs/main/model/* models/intentnav_selector/"
