@@ -27,25 +27,12 @@ Status WriteRgb(const std::string& path, const cv::Mat& rgb) {
   return Status::Ok();
 }
 
-json StatsJson(const CorpusStats& s) {
-  json j;
-  j["episodes"] = s.episodes;
-  j["kept"] = s.kept;
-  j["dropped"] = s.dropped;
-  j["samples"] = s.samples;
-  j["target_samples"] = s.target_samples;
-  j["fallbacks"] = s.fallbacks;
-  j["images"] = s.images;
-  j["candidates"] = s.candidates;
-  j["max_candidates"] = s.max_candidates;
-  j["agree_01"] = s.agree_01;
-  j["agree_02"] = s.agree_02;
-  j["agree_12"] = s.agree_12;
-  j["samples_per_goal"] = s.samples_per_goal;
-  return j;
-}
-
 }  // namespace
+
+// stats.json is the struct itself: one declaration serves the writer and the reader.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CorpusStats, episodes, kept, dropped, samples, target_samples,
+                                   fallbacks, images, candidates, max_candidates, agree_01,
+                                   agree_02, agree_12, samples_per_goal)
 
 const std::vector<std::string>& CorpusCategories() {
   static const std::vector<std::string> kCategories = {
@@ -204,7 +191,7 @@ Status CorpusWriter::Close() {
 
 Status WriteCorpusStats(const std::string& path, const CorpusStats& s) {
   std::ofstream f(path, std::ios::trunc);
-  f << StatsJson(s).dump(2) << '\n';
+  f << json(s).dump(2) << '\n';
   if (!f) return Status(StatusCode::kIo, "cannot write " + path);
   return Status::Ok();
 }
@@ -215,23 +202,21 @@ Status MergeCorpusStats(const std::vector<std::string>& dirs, CorpusStats* out) 
   for (const std::string& d : dirs) {
     std::ifstream f(fs::path(d) / "stats.json");
     if (!f) return Status(StatusCode::kIo, "cannot read " + d + "/stats.json");
-    json j;
     try {
-      f >> j;
-      m.episodes += j.at("episodes").get<int32_t>();
-      m.kept += j.at("kept").get<int32_t>();
-      for (const auto& [k, v] : j.at("dropped").items()) m.dropped[k] += v.get<int32_t>();
-      m.samples += j.at("samples").get<int64_t>();
-      m.target_samples += j.at("target_samples").get<int64_t>();
-      m.fallbacks += j.at("fallbacks").get<int64_t>();
-      m.images += j.at("images").get<int64_t>();
-      m.candidates += j.at("candidates").get<int64_t>();
-      m.max_candidates = std::max(m.max_candidates, j.at("max_candidates").get<int32_t>());
-      m.agree_01 += j.at("agree_01").get<int64_t>();
-      m.agree_02 += j.at("agree_02").get<int64_t>();
-      m.agree_12 += j.at("agree_12").get<int64_t>();
-      for (const auto& [k, v] : j.at("samples_per_goal").items())
-        m.samples_per_goal[k] += v.get<int64_t>();
+      const CorpusStats one = json::parse(f).get<CorpusStats>();
+      m.episodes += one.episodes;
+      m.kept += one.kept;
+      for (const auto& [k, v] : one.dropped) m.dropped[k] += v;
+      m.samples += one.samples;
+      m.target_samples += one.target_samples;
+      m.fallbacks += one.fallbacks;
+      m.images += one.images;
+      m.candidates += one.candidates;
+      m.max_candidates = std::max(m.max_candidates, one.max_candidates);
+      m.agree_01 += one.agree_01;
+      m.agree_02 += one.agree_02;
+      m.agree_12 += one.agree_12;
+      for (const auto& [k, v] : one.samples_per_goal) m.samples_per_goal[k] += v;
     } catch (const std::exception& ex) {
       return Status(StatusCode::kConfigParse, d + "/stats.json: " + ex.what());
     }
