@@ -24,6 +24,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "intentnav/core/log.h"
 #include "intentnav/policy/selector.h"
 #include "intentnav/sim/benchmark.h"
 #include "intentnav/sim/benchmark_report.h"
@@ -446,6 +447,11 @@ int main(int argc, char** argv) {
       ->add_option("--video-episodes", bench.video_episodes,
                    "videos (RGB | BEV) of the first K episodes")
       ->capture_default_str();
+  std::string log_level = "warn";
+  bench_cmd
+      ->add_option("--log-level", log_level, "SDK log messages to stderr: debug, info, warn, error")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error"}))
+      ->capture_default_str();
   tools::DemosRequest demos;
   CLI::App* demos_cmd = app.add_subcommand(
       "demos", "human-like demonstrations (reference_replay) with the SDK's pipeline in the loop");
@@ -495,6 +501,11 @@ int main(int argc, char** argv) {
   if (*score_cmd) return ScoreCommand(episodes, replay);
   if (*bench_cmd) {
     if (config_opt->count() == 0) bench.config = FindDefaultConfig(argv[0]);
+    const std::map<std::string, LogLevel> levels = {{"debug", LogLevel::kDebug},
+                                                    {"info", LogLevel::kInfo},
+                                                    {"warn", LogLevel::kWarn},
+                                                    {"error", LogLevel::kError}};
+    SetLogSink(nullptr, levels.at(log_level));  // null sink: stderr
     return BenchCommand(bench);
   }
   return 1;

@@ -106,5 +106,40 @@ TEST(GridPlanner, SnappingAndBadInput) {
   EXPECT_EQ(p.SetMap(m.flags.data(), m.window, -1.0).code(), StatusCode::kInvalidArgument);
 }
 
+// A closed 1-cell ring (rows and cols 44 and 56) leaves, after the 0.18 m inflation, a 3 x 3
+// pocket of traversable cells (rows and cols 49..51) inside; outside, col 61 is the first
+// traversable column on row 50.
+TEST(GridPlanner, SnappingSkipsPocketsWhenALargerRegionIsInReach) {
+  Map m;
+  m.Wall(44, 44, 44, 56);
+  m.Wall(56, 44, 56, 56);
+  m.Wall(44, 44, 56, 44);
+  m.Wall(44, 56, 56, 56);
+  GridPlanner p;
+  ASSERT_TRUE(p.SetMap(m.flags.data(), m.window, 0.05).ok());
+  ASSERT_TRUE(p.Traversable({50, 51}));
+  ASSERT_FALSE(p.Traversable({50, 52}));
+  ASSERT_FALSE(p.Traversable({50, 60}));
+  ASSERT_TRUE(p.Traversable({50, 61}));
+  CellIndex s;
+  // (50, 53): the pocket is 2 cells away, the open floor 8 (inside the 10-cell snap radius).
+  ASSERT_TRUE(p.Snap({50, 53}, &s).ok());
+  EXPECT_EQ(s, (CellIndex{50, 61}));
+  std::vector<CellIndex> path;
+  double len = 0;
+  EXPECT_TRUE(p.PlanPath({50, 53}, {90, 90}, &path, &len).ok());
+  // Only the pocket within reach: it is where the robot is.
+  ASSERT_TRUE(p.Snap({50, 50}, &s).ok());
+  EXPECT_EQ(s, (CellIndex{50, 50}));
+  EXPECT_EQ(p.PlanPath({50, 50}, {90, 90}, &path, &len).code(), StatusCode::kNotReady);
+  // min_region_area 0 restores plain nearest-cell snapping.
+  PlannerOptions plain;
+  plain.min_region_area = 0.0;
+  GridPlanner q(plain);
+  ASSERT_TRUE(q.SetMap(m.flags.data(), m.window, 0.05).ok());
+  ASSERT_TRUE(q.Snap({50, 53}, &s).ok());
+  EXPECT_EQ(s, (CellIndex{50, 51}));
+}
+
 }  // namespace
 }  // namespace intentnav::planning

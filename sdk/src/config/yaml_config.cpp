@@ -141,6 +141,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(pl.Get("unknown_traversable", &o->planner.unknown_traversable));
   INTENTNAV_RETURN_IF_ERROR(pl.Get("close_explored", &o->planner.close_explored));
   INTENTNAV_RETURN_IF_ERROR(pl.Get("snap_radius", &o->planner.snap_radius));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("min_region_area", &o->planner.min_region_area));
   Section fp = pl.Sub("footprint");
   INTENTNAV_RETURN_IF_ERROR(fp.Check());
   std::string shape = o->footprint.shape == planning::FootprintShape::kBox ? "box" : "cylinder";
@@ -323,6 +324,8 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(pl.robot_radius, 0.0, 2.0), "planner.robot_radius", "in [0, 2] m"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(pl.snap_radius, 0.0, 5.0), "planner.snap_radius", "in [0, 5] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(pl.min_region_area, 0.0, 100.0),
+                                    "planner.min_region_area", "in [0, 100] m^2"));
   const auto& fp = o.footprint;
   for (double v : {fp.length, fp.width, fp.radius, fp.height}) {
     INTENTNAV_RETURN_IF_ERROR(

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
 
@@ -51,22 +52,67 @@ bool GridPlanner::Traversable(map::CellIndex c) const {
          0;
 }
 
+bool GridPlanner::InPocket(map::CellIndex cell, std::size_t min_cells,
+                           std::vector<uint8_t>* pocket) const {
+  const map::CellRect& w = traversable_.window;
+  auto index = [&](map::CellIndex c) {
+    return static_cast<std::size_t>(c.row - w.row0) * w.cols + (c.col - w.col0);
+  };
+  if ((*pocket)[index(cell)]) return true;
+  // Bounded flood fill with the planner's moves (no corner cutting): stops as soon as the
+  // region is known to be large, so a non-pocket costs at most min_cells visits.
+  std::vector<map::CellIndex> queue{cell};
+  std::unordered_set<std::size_t> mark{index(cell)};
+  static constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  static constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    if (queue.size() >= min_cells) return false;
+    const map::CellIndex c = queue[head];
+    for (int k = 0; k < 8; ++k) {
+      const map::CellIndex n{c.row + kDr[k], c.col + kDc[k]};
+      if (!Traversable(n) || mark.count(index(n))) continue;
+      if (k >= 4 &&
+          (!Traversable({c.row + kDr[k], c.col}) || !Traversable({c.row, c.col + kDc[k]})))
+        continue;
+      mark.insert(index(n));
+      queue.push_back(n);
+    }
+  }
+  if (queue.size() >= min_cells) return false;
+  for (std::size_t i : mark) (*pocket)[i] = 1;
+  return true;
+}
+
 Status GridPlanner::Snap(map::CellIndex cell, map::CellIndex* out) const {
   if (traversable_.cells.empty()) return Status(StatusCode::kNotReady, "planner has no map");
-  const int32_t r = static_cast<int32_t>(std::ceil(options_.snap_radius / traversable_.resolution));
-  int64_t best = INT64_MAX;
+  const double res = traversable_.resolution;
+  const int32_t r = static_cast<int32_t>(std::ceil(options_.snap_radius / res));
+  // Traversable cells of the snap disc, nearest first (ties in scan order: deterministic).
+  std::vector<std::pair<int64_t, map::CellIndex>> near;
   for (int32_t dr = -r; dr <= r; ++dr) {
     for (int32_t dc = -r; dc <= r; ++dc) {
       const int64_t d2 = static_cast<int64_t>(dr) * dr + static_cast<int64_t>(dc) * dc;
-      if (d2 > static_cast<int64_t>(r) * r || d2 >= best) continue;
-      if (Traversable({cell.row + dr, cell.col + dc})) {
-        best = d2;
-        *out = {cell.row + dr, cell.col + dc};
+      if (d2 > static_cast<int64_t>(r) * r) continue;
+      const map::CellIndex c{cell.row + dr, cell.col + dc};
+      if (Traversable(c)) near.emplace_back(d2, c);
+    }
+  }
+  if (near.empty())
+    return Status(StatusCode::kNotReady, "no traversable cell near the requested cell");
+  std::stable_sort(near.begin(), near.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::size_t min_cells =
+      static_cast<std::size_t>(std::max(1.0, options_.min_region_area / (res * res)));
+  if (min_cells > 1) {
+    std::vector<uint8_t> pocket(traversable_.window.area(), 0);
+    for (const auto& [d2, c] : near) {
+      if (!InPocket(c, min_cells, &pocket)) {
+        *out = c;
+        return Status::Ok();
       }
     }
   }
-  if (best == INT64_MAX)
-    return Status(StatusCode::kNotReady, "no traversable cell near the requested cell");
+  *out = near.front().second;
   return Status::Ok();
 }
 

@@ -311,6 +311,12 @@ struct Navigator::Impl {
     std::vector<candidates::Candidate> cands;
     INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, &cands));
     if (cands.empty()) {
+      if (LogEnabled(LogLevel::kInfo)) {
+        Log(LogLevel::kInfo,
+            "navigator: no reachable candidate: " + std::to_string(current_frontiers.size()) +
+                " frontiers (" + std::to_string(blacklist.size()) + " blacklisted points), " +
+                (has_field ? "distance field ok" : "agent cell not traversable"));
+      }
       latency.Add(LatencyModule::kCycle, MsSince(t0));
       return Status::Ok();
     }

@@ -17,6 +17,9 @@ struct PlannerOptions {
   bool unknown_traversable = false;  // plan through unexplored space
   bool close_explored = true;        // 3x3 closing of the explored layer (sparse far floor)
   double snap_radius = 0.5;          // m; start / goal moved to the nearest traversable cell
+  // A traversable region smaller than this is a pocket (inflation slivers between nearby
+  // obstacles): snapping skips it when a larger region lies within snap_radius.
+  double min_region_area = 0.5;  // m^2
 };
 
 class GridPlanner {
@@ -27,7 +30,9 @@ class GridPlanner {
   Status SetMap(const uint8_t* flags, const map::CellRect& window, double resolution);
 
   bool Traversable(map::CellIndex cell) const;
-  // Nearest traversable cell within snap_radius (kNotReady when there is none).
+  // Nearest traversable cell within snap_radius that is not in a pocket (smaller than
+  // min_region_area); the nearest pocket cell when only pockets are in reach; kNotReady
+  // when there is no traversable cell.
   Status Snap(map::CellIndex cell, map::CellIndex* out) const;
 
   // Shortest path (cells, start and goal included) and its length in metres; start and goal
@@ -41,6 +46,10 @@ class GridPlanner {
   const eval::GridMask& traversable() const { return traversable_; }
 
  private:
+  // True when the region of `cell` holds fewer than `min_cells` cells; marks what it
+  // visited in `pocket` so cells of one pocket are flooded once.
+  bool InPocket(map::CellIndex cell, std::size_t min_cells, std::vector<uint8_t>* pocket) const;
+
   PlannerOptions options_;
   eval::GridMask traversable_;
 };
