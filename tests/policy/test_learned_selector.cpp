@@ -111,6 +111,13 @@ std::unique_ptr<LearnedSelector> LoadRef(LearnedSelectorOptions o = {}) {
   return s;
 }
 
+// Tests that compare the full softmax decode by sampling.
+LearnedSelectorOptions Sampling() {
+  LearnedSelectorOptions o;
+  o.sample = true;
+  return o;
+}
+
 TEST(LearnedSelector, LoadsTheReferenceModel) {
   auto s = LoadRef();
   ASSERT_TRUE(s);
@@ -167,7 +174,8 @@ TEST(LearnedSelector, CommitsToTheTarget) {
 }
 
 TEST(LearnedSelector, ProbabilitiesAreTheSoftmaxOfTheAnalyticLogits) {
-  auto s = LoadRef();
+  auto s = LoadRef(Sampling());
+  auto greedy = LoadRef();
   for (int n : {1, 2, 7, 32}) {
     SelectorInput in = Input(n);
     in.goal = kCategories[n % kK];
@@ -193,11 +201,23 @@ TEST(LearnedSelector, ProbabilitiesAreTheSoftmaxOfTheAnalyticLogits) {
     int index = -1;
     std::mt19937 rng(1);
     EXPECT_TRUE(Decide(p, &rng, &index).ok());
+    // By default the decision is the paper's argmax decoding: one-hot at the softmax's mode.
+    std::vector<double> g;
+    ASSERT_TRUE(greedy->Select(in, &g).ok());
+    const std::size_t mode =
+        static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
+    for (std::size_t i = 0; i < g.size(); ++i)
+      EXPECT_EQ(g[i], i == mode ? 1.0 : 0.0) << n << " " << i;
+    for (uint32_t seed = 0; seed < 20; ++seed) {
+      std::mt19937 r(seed);
+      ASSERT_TRUE(Decide(g, &r, &index).ok());
+      EXPECT_EQ(index, static_cast<int>(mode));
+    }
   }
 }
 
 TEST(LearnedSelector, CachesEmbeddingsPerFrame) {
-  auto s = LoadRef();
+  auto s = LoadRef(Sampling());
   SelectorInput in = Input(3);
   in.images = {Flat({255, 0, 0}), Flat({0, 255, 0}), cv::Mat()};
   in.image_ids = {7, 8, 0};
@@ -236,7 +256,7 @@ TEST(LearnedSelector, CachesEmbeddingsPerFrame) {
 }
 
 TEST(LearnedSelector, EvictsTheLeastRecentlyUsedFrame) {
-  LearnedSelectorOptions o;
+  LearnedSelectorOptions o = Sampling();
   o.cache_entries = 3;
   auto s = LoadRef(o);
   std::vector<double> p;

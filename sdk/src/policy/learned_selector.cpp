@@ -417,6 +417,12 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     sum += p[i];
   }
   for (double& v : p) v /= sum;
+  if (!options.sample) {
+    const std::size_t best =
+        static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+    std::fill(p.begin(), p.end(), 0.0);
+    p[best] = 1.0;
+  }
 
   // Success: commit the new embeddings and the counters.
   {

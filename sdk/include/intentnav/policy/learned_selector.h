@@ -42,6 +42,10 @@ struct LearnedSelectorOptions {
   // Frame embeddings kept (least recently used dropped). 0 disables the cache: every
   // decision decodes and encodes every candidate's frame.
   std::size_t cache_entries = 1024;
+  // The paper's inference (appendix F): the model argmax-decodes one <id_k> token, so Select
+  // returns a one-hot at the most probable candidate (ties: the lowest index). true returns
+  // the softmax itself and the Navigator draws from it (exploration, diagnostics).
+  bool sample = false;
 };
 
 // Monotonic since Load (or ResetCounters); only successful Select calls count.
@@ -74,7 +78,8 @@ class LearnedSelector final : public Selector {
   // candidate with id 0 and a non-empty image is encoded without caching. Errors leave the
   // cache and counters unchanged: kUnknownCategory (goal not in model.json's categories),
   // kInvalidArgument / kNonFinite / kUnsupportedEncoding (input), kSelectorFailed (inference
-  // failed, or non-finite outputs).
+  // failed, or non-finite outputs). probabilities: one-hot at the argmax, or the softmax
+  // with options.sample.
   Status Select(const SelectorInput& input, std::vector<double>* probabilities) override;
 
   LearnedSelectorCounters counters() const;
