@@ -44,14 +44,31 @@ add_library(intentnav_sim_bench STATIC
   tasks/demonstrator.cpp
   tasks/intent_labeling.cpp
   tasks/training_corpus.cpp
+  tasks/soak.cpp
 )
 target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core opencv_videoio
   Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 find_package(CLI11 REQUIRED)
 add_executable(intentnav-sim tools/intentnav_sim_main.cpp tools/demos_command.cpp
-  tools/label_command.cpp)
+  tools/label_command.cpp tools/soak_command.cpp)
 target_link_libraries(intentnav-sim PRIVATE intentnav_sim_bench intentnav_sim_tasks opencv_imgcodecs
   opencv_imgproc CLI11::CLI11)
 include(GNUInstallDirs)
 install(TARGETS intentnav-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+
+# Soak in CI: a bounded run of one Navigator through episode after episode (the 100k-action
+# soak is a documented command). Sanitizer allocators hold freed memory in quarantine, so
+# there the run is shorter and leaks are LeakSanitizer's to find, not the RSS check's.
+if(BUILD_TESTING)
+  if(INTENTNAV_SANITIZE)
+    set(_soak_args --steps 800 --sample-every 100)
+  else()
+    set(_soak_args --steps 3000 --sample-every 100 --max-growth-mb 8)
+  endif()
+  add_test(NAME soak_short
+    COMMAND intentnav-sim soak ${_soak_args} --split val --houses 4
+            --config ${PROJECT_SOURCE_DIR}/configs/habitat_sim.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/soak_short)
+  set_tests_properties(soak_short PROPERTIES TIMEOUT 900)
+endif()

@@ -43,4 +43,19 @@ struct LabelRequest {
 };
 int LabelCommand(const LabelRequest& request);
 
+struct SoakRequest {
+  std::string split = "val";
+  int32_t houses = 8;
+  int32_t per_house = 5;
+  std::string selector = "nearest";
+  std::string config;
+  uint32_t seed = 0;
+  int64_t steps = 100000;
+  int32_t sample_every = 500;
+  std::string out_dir = "soak-out";
+  double max_growth_mb = 0.0;  // > 0: exit 1 when the RSS grows more from half to half
+};
+// Runs RunSoak; prints the plateau figures; writes soak.csv and soak.png to out_dir.
+int SoakCommand(const SoakRequest& request);
+
 }  // namespace intentnav::sim::tools

@@ -452,6 +452,30 @@ int main(int argc, char** argv) {
       ->add_option("--log-level", log_level, "SDK log messages to stderr: debug, info, warn, error")
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}))
       ->capture_default_str();
+  tools::SoakRequest soak;
+  CLI::App* soak_cmd = app.add_subcommand(
+      "soak", "one Navigator through episode after episode, resident memory sampled");
+  soak_cmd->add_option("--split", soak.split, "train, val or test")->capture_default_str();
+  soak_cmd->add_option("--houses", soak.houses, "first N houses of the split")
+      ->capture_default_str();
+  soak_cmd->add_option("--per-house", soak.per_house, "episodes per house")->capture_default_str();
+  soak_cmd->add_option("--selector", soak.selector, "random, nearest, heading or learned")
+      ->capture_default_str();
+  CLI::Option* soak_config = soak_cmd->add_option("--config", soak.config, "navigator YAML");
+  soak_cmd->add_option("--seed", soak.seed, "selector and detector seed")->capture_default_str();
+  soak_cmd->add_option("--steps", soak.steps, "actions in all")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  soak_cmd->add_option("--sample-every", soak.sample_every, "actions between memory samples")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  soak_cmd->add_option("--out", soak.out_dir, "folder for soak.csv and soak.png ('' for none)")
+      ->capture_default_str();
+  soak_cmd
+      ->add_option("--max-growth-mb", soak.max_growth_mb,
+                   "fail when the RSS maximum of the second half exceeds the first half's by "
+                   "more than this (0: no check)")
+      ->capture_default_str();
   tools::DemosRequest demos;
   CLI::App* demos_cmd = app.add_subcommand(
       "demos", "human-like demonstrations (reference_replay) with the SDK's pipeline in the loop");
@@ -499,6 +523,10 @@ int main(int argc, char** argv) {
   if (*episodes_cmd) return EpisodesCommand(split, houses, per_house, episodes);
   if (*run_cmd) return RunCommand(episodes, policy, mode, limit, replay);
   if (*score_cmd) return ScoreCommand(episodes, replay);
+  if (*soak_cmd) {
+    if (soak_config->count() == 0) soak.config = FindDefaultConfig(argv[0]);
+    return tools::SoakCommand(soak);
+  }
   if (*bench_cmd) {
     if (config_opt->count() == 0) bench.config = FindDefaultConfig(argv[0]);
     const std::map<std::string, LogLevel> levels = {{"debug", LogLevel::kDebug},
