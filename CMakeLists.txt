@@ -6,6 +6,7 @@ option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (Debian libtorc
 set(INTENTNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. 'address,undefined' or 'thread'")
 option(INTENTNAV_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(INTENTNAV_BUILD_SAMPLES "Build the samples" ON)
+option(INTENTNAV_BUILD_FUZZERS "Build the fuzz targets in fuzz/ (corpus replay ctests unless INTENTNAV_FUZZ_ENGINE=libfuzzer)" ON)
 include(CTest)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -28,6 +29,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(INTENTNAV_SANITIZE)
   add_compile_options(-fsanitize=${INTENTNAV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${INTENTNAV_SANITIZE})
+endif()
+if(INTENTNAV_BUILD_FUZZERS AND INTENTNAV_FUZZ_ENGINE STREQUAL "libfuzzer")
+  # Coverage instrumentation for libFuzzer in every library; fuzz/ links -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # The C header is the single source of the version; the project version must agree.
@@ -78,6 +83,9 @@ if(BUILD_TESTING)
     # links only when the executable is linked as C++.
     set_target_properties(intentnav_capi_c_test PROPERTIES LINKER_LANGUAGE CXX)
   endif()
+endif()
+if(INTENTNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(INTENTNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)

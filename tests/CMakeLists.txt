@@ -25,6 +25,7 @@ add_executable(intentnav_unit_tests
   sim/test_closed_loop.cpp
   sim/test_velocity_loop.cpp
   sim/test_intent_labeling.cpp
+  sim/test_soak.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -56,6 +57,20 @@ target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Reliability harness (issue 8): fault injection, determinism and concurrent ingest against
+# the Navigator, as its own small executable so a ThreadSanitizer build can build just it.
+add_executable(intentnav_reliability_tests
+  reliability/test_fault_injection.cpp
+  reliability/test_determinism.cpp
+  reliability/test_concurrent_ingest.cpp
+)
+target_include_directories(intentnav_reliability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/capi/include)
+target_link_libraries(intentnav_reliability_tests PRIVATE intentnav_static intentnav_sim
+  intentnav_sim_bench opencv_core GTest::gtest_main)
+gtest_discover_tests(intentnav_reliability_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/reliability/tsan.supp")
 
 add_test(NAME capi_exports_match_header
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>

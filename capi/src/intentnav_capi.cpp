@@ -899,12 +899,16 @@ intentnav_status intentnav_navigator_push_detections(intentnav_navigator* naviga
                       ") .. (" + std::to_string(d->x1) + ", " + std::to_string(d->y1) +
                       ") is empty or inverted");
     }
-    const int64_t area =
-        (static_cast<int64_t>(d->x1) - d->x0) * (static_cast<int64_t>(d->y1) - d->y0);
-    if (area > kMaxBoxPixels) {
+    // Each span is checked before the product: two spans of up to 2^32 - 1 overflow int64
+    // (found by fuzz_capi_ingest).
+    const int64_t w = static_cast<int64_t>(d->x1) - d->x0;
+    const int64_t h = static_cast<int64_t>(d->y1) - d->y0;
+    if (w > kMaxBoxPixels || h > kMaxBoxPixels || w * h > kMaxBoxPixels) {
       return Fail(navigator, StatusCode::kInvalidArgument,
-                  which + " box has " + std::to_string(area) + " pixels, above 2^26");
+                  which + " box is " + std::to_string(w) + " x " + std::to_string(h) +
+                      " pixels, above 2^26");
     }
+    const int64_t area = w * h;
     intentnav::target::Detection& out = dets[i];
     out.label = d->label;
     out.confidence = d->confidence;

@@ -654,6 +654,14 @@ static void test_before_decision(void) {
   dets[1].y1 = 10000; /* 10^8 pixels */
   EXPECT_ERROR(nav, intentnav_navigator_push_detections(nav, 0.0, dets, 2),
                INTENTNAV_ERROR_INVALID_ARGUMENT);
+  /* The widest box: its area overflows int64 unless each span is checked first (fuzzing). */
+  dets[1] = make_detection("tv", 0.9);
+  dets[1].x0 = INT32_MIN;
+  dets[1].y0 = INT32_MIN;
+  dets[1].x1 = INT32_MAX;
+  dets[1].y1 = INT32_MAX;
+  EXPECT_ERROR(nav, intentnav_navigator_push_detections(nav, 0.0, dets, 2),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
   dets[1] = make_detection("tv", 0.9);
   dets[1].x1 = IMG_W + 10; /* beyond the depth image */
   EXPECT_ERROR(nav, intentnav_navigator_push_detections(nav, 0.0, dets, 2),

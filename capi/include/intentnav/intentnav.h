@@ -363,10 +363,13 @@ typedef struct intentnav_update_result {
  *  \param[out] result filled on success and on INTENTNAV_ERROR_SELECTOR_FAILED (the state
  *              without the failed decision); unchanged on any other error.
  *  \return INTENTNAV_ERROR_SELECTOR_FAILED, once, on the call that would have applied a
- *          failed selection (a plug-in returning an error or invalid probabilities): no
- *          waypoint is taken from it, and later updates check the triggers as usual
- *          (intentnav_navigator_request_decision forces a new decision);
- *          INTENTNAV_ERROR_NOT_READY with a goal but no pose yet. */
+ *          failed selection (a plug-in returning an error or invalid probabilities) when
+ *          selection.fallback is none: no waypoint is taken from it, and later updates check
+ *          the triggers as usual (intentnav_navigator_request_decision forces a new
+ *          decision); INTENTNAV_ERROR_TIMEOUT likewise for a selection abandoned after
+ *          selection.timeout s of `now`; INTENTNAV_ERROR_TIME_BACKWARDS when `now` is older
+ *          than the previous update's (nothing changes); INTENTNAV_ERROR_NOT_READY with a
+ *          goal but no pose yet. */
 INTENTNAV_API intentnav_status intentnav_navigator_update(intentnav_navigator* navigator,
                                                           double now,
                                                           intentnav_update_result* result);
@@ -510,7 +513,11 @@ typedef struct intentnav_selector_request {
  *  \return INTENTNAV_OK. Any other status, or non-finite, negative or non-normalised
  *          probabilities, fail the decision: the intentnav_navigator_update that would have
  *          applied it returns INTENTNAV_ERROR_SELECTOR_FAILED and its last error names the
- *          plug-in and the cause. */
+ *          plug-in and the cause; with selection.fallback set (nearest, heading or random)
+ *          that baseline decides on the same candidates instead and update succeeds. A call
+ *          that has not returned selection.timeout seconds (of update's `now`) after the
+ *          request is abandoned the same way (INTENTNAV_ERROR_TIMEOUT without a fallback);
+ *          its late answer is discarded. */
 typedef intentnav_status (*intentnav_select_fn)(const intentnav_selector_request* request,
                                                 double* probabilities, void* user_data);
 
@@ -525,7 +532,10 @@ typedef struct intentnav_selector_plugin {
 /** Replaces the navigator's selector with a C plug-in (copied); NULL restores the configured
  *  baseline (selection.selector). A decision already in flight is still resolved by the
  *  previous selector, so keep its user_data valid until intentnav_navigator_wait_for_decision
- *  returned INTENTNAV_OK after the replacement, or until the navigator is destroyed.
+ *  returned INTENTNAV_OK after the replacement, or until the navigator is destroyed. A
+ *  select call abandoned by the watchdog (selection.timeout) keeps running on a detached
+ *  thread: its user_data must stay valid until that call returns, even after _destroy
+ *  (which waits at most selection.timeout seconds for it).
  *  \return INTENTNAV_ERROR_NULL_ARGUMENT when plugin->select is NULL. */
 INTENTNAV_API intentnav_status intentnav_navigator_set_selector(
     intentnav_navigator* navigator, const intentnav_selector_plugin* plugin);

@@ -108,6 +108,8 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(sel.Get("detection_sync", &o->selection.detection_sync));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("field_margin", &o->selection.field_margin));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("trajectory_points", &o->selection.trajectory_points));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("timeout", &o->selection.timeout));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("fallback", &o->selection.fallback));
   INTENTNAV_RETURN_IF_ERROR(sel.Finish());
 
   Section sc = top.Sub("scheduler");
@@ -285,6 +287,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "selection.trajectory_points", "in [2, 1000000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(se.trajectory_spacing, 0.0, 10.0),
                                     "selection.trajectory_spacing", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(se.timeout, 0.0, 3600.0), "selection.timeout", "in [0, 3600] s"));
+  INTENTNAV_RETURN_IF_ERROR(Require(se.fallback == "nearest" || se.fallback == "heading" ||
+                                        se.fallback == "random" || se.fallback == "none",
+                                    "selection.fallback", "nearest, heading, random or none"));
   const auto& sc = o.scheduler;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(sc.reach_distance, 0.0, 10.0), "scheduler.reach_distance", "in [0, 10] m"));

@@ -1,8 +1,10 @@
 #include "intentnav/runtime/navigator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <random>
 #include <string>
@@ -76,6 +78,102 @@ map::CellRect Intersect(const map::CellRect& a, const map::CellRect& b) {
 
 map::CellRect Around(map::CellIndex c, int32_t margin) {
   return map::CellRect{c.row - margin, c.col - margin, 2 * margin + 1, 2 * margin + 1};
+}
+
+// ---- the selection worker ----
+// One selection handed to the worker. The input is shared (read-only) with the navigator,
+// which keeps it for the fallback baseline.
+struct SelectionRequest {
+  uint64_t id = 0, epoch = 0;
+  std::shared_ptr<policy::Selector> selector;
+  std::shared_ptr<const policy::SelectorInput> input;
+};
+struct SelectionResult {
+  uint64_t id = 0, epoch = 0;
+  Status status;
+  std::vector<double> probabilities;
+  double ms = 0.0;  // wall time of Select
+};
+// Counters a detached (abandoned) worker may still update after the navigator is gone.
+struct WorkerCounters {
+  std::atomic<uint64_t> late_answers{0};
+  std::atomic<uint64_t> hung_workers{0};
+};
+// What one worker thread shares with the navigator: its own mutex, so a worker never takes
+// the navigator's mutex and an abandoned one can outlive the navigator (shared_ptr).
+struct WorkerChannel {
+  std::mutex mutex;
+  std::condition_variable work_cv, done_cv;
+  std::optional<SelectionRequest> pending;
+  std::optional<SelectionResult> done;
+  bool busy = false;       // Select is running
+  bool stop = false;       // exit when free; an answer then is discarded
+  bool abandoned = false;  // given up while busy (timeout or destruction)
+};
+
+void WorkerLoop(const std::shared_ptr<WorkerChannel>& ch,
+                const std::shared_ptr<WorkerCounters>& counters) {
+  std::unique_lock<std::mutex> lock(ch->mutex);
+  for (;;) {
+    ch->work_cv.wait(lock, [&] { return ch->stop || ch->pending.has_value(); });
+    if (ch->stop) break;
+    SelectionRequest req = std::move(*ch->pending);
+    ch->pending.reset();
+    ch->busy = true;
+    lock.unlock();
+    SelectionResult res;
+    res.id = req.id;
+    res.epoch = req.epoch;
+    const auto t0 = Clock::now();
+    try {
+      res.status = req.selector->Select(*req.input, &res.probabilities);
+    } catch (const std::exception& e) {
+      res.status = Status(StatusCode::kSelectorFailed, std::string("selector threw: ") + e.what());
+    } catch (...) {
+      res.status = Status(StatusCode::kSelectorFailed, "selector threw an unknown exception");
+    }
+    res.ms = MsSince(t0);
+    req = SelectionRequest{};  // drop the selector and input outside the lock
+    lock.lock();
+    ch->busy = false;
+    if (ch->abandoned) {
+      counters->late_answers.fetch_add(1);
+      counters->hung_workers.fetch_sub(1);
+      ch->done_cv.notify_all();
+      break;
+    }
+    if (!ch->stop) ch->done = std::move(res);
+    ch->done_cv.notify_all();
+  }
+}
+
+// Validates a selector's answer for n candidates: the failure, or Ok.
+Status CheckAnswer(const SelectionResult& res, std::size_t n, const std::string& name) {
+  if (!res.status.ok()) {
+    return Status(StatusCode::kSelectorFailed,
+                  "selector '" + name + "' failed: " + res.status.message());
+  }
+  if (res.probabilities.size() != n) {
+    return Status(StatusCode::kSelectorFailed,
+                  "selector '" + name + "' returned " + std::to_string(res.probabilities.size()) +
+                      " probabilities for " + std::to_string(n) + " candidates");
+  }
+  double sum = 0.0;
+  for (double v : res.probabilities) {
+    if (!std::isfinite(v) || v < 0.0) {
+      return Status(StatusCode::kSelectorFailed,
+                    "selector '" + name + "' returned an invalid distribution: " +
+                        (std::isfinite(v) ? "negative probability" : "probability is not finite"));
+    }
+    sum += v;
+  }
+  if (std::fabs(sum - 1.0) > 1e-6) {
+    return Status(StatusCode::kSelectorFailed,
+                  "selector '" + name +
+                      "' returned an invalid distribution: probabilities do not sum to 1 (" +
+                      std::to_string(sum) + ")");
+  }
+  return Status::Ok();
 }
 
 }  // namespace
@@ -164,29 +262,26 @@ struct Navigator::Impl {
 
   // ---- selection ----
   std::shared_ptr<policy::Selector> baseline, plugin;
+  std::shared_ptr<policy::Selector> fallback;  // selection.fallback; null: none
   std::mt19937 rng;
-  struct Request {
-    uint64_t id = 0, epoch = 0;
-    double stamp = 0.0;
-    Trigger trigger = Trigger::kNone;
-    std::shared_ptr<policy::Selector> selector;
-    policy::SelectorInput input;
-  };
-  struct Result {
-    uint64_t id = 0, epoch = 0;
-    Status status;
-    std::vector<double> probabilities;
-  };
-  std::optional<Request> pending;
-  std::optional<Result> done;
-  bool in_flight = false;
-  bool stop_worker = false;
-  std::condition_variable work_cv, done_cv;
+  std::shared_ptr<WorkerChannel> channel;  // null until the worker runs (or after abandon)
   std::thread worker;
+  std::shared_ptr<WorkerCounters> counters = std::make_shared<WorkerCounters>();
+  // The selection in flight (queued or running): its decision, episode, request time and
+  // selector; the input of the latest request is kept for the fallback.
+  bool in_flight = false;
+  uint64_t flight_id = 0, flight_epoch = 0;
+  double flight_stamp = 0.0;
+  std::string flight_selector;
+  std::shared_ptr<const policy::SelectorInput> last_input;
+  SelectorStats stats;
+  bool has_update = false;
+  double last_update = 0.0;  // navigator time of the latest Update (since SetGoal/Reset)
   uint64_t next_decision = 1;
   DecisionRecord last;  // the latest requested decision (probabilities once resolved)
   bool has_last = false;
-  uint64_t followed = 0;  // decision whose waypoint is followed
+  uint64_t followed = 0;           // decision whose waypoint is followed
+  bool followed_fallback = false;  // ... made by the fallback
   WaypointCallback callback;
 
   LatencyStats latency;
@@ -321,13 +416,9 @@ struct Navigator::Impl {
       return Status::Ok();
     }
     const std::shared_ptr<policy::Selector> selector = plugin ? plugin : baseline;
-    Request req;
-    req.id = next_decision++;
-    req.epoch = epoch;
-    req.stamp = now;
-    req.trigger = trigger;
-    req.selector = selector;
-    policy::SelectorInput& si = req.input;
+    if (!channel) INTENTNAV_RETURN_IF_ERROR(StartWorker());
+    auto input = std::make_shared<policy::SelectorInput>();
+    policy::SelectorInput& si = *input;
     si.goal = goal;
     si.agent = in.agent;
     si.agent_yaw = in.agent_yaw;
@@ -369,6 +460,11 @@ struct Navigator::Impl {
         (void)CandidateImageOf(c, &si.images[i]);
       }
     }
+    SelectionRequest req;
+    req.id = next_decision++;
+    req.epoch = epoch;
+    req.selector = selector;
+    req.input = input;
     DecisionRecord rec;
     rec.id = req.id;
     rec.stamp = now;
@@ -378,13 +474,22 @@ struct Navigator::Impl {
     rec.prompt = std::move(prompt);
     last = std::move(rec);
     has_last = true;
-    pending = std::move(req);
+    last_input = std::move(input);
     in_flight = true;
+    flight_id = req.id;
+    flight_epoch = epoch;
+    flight_stamp = now;
+    flight_selector = selector->name();
+    ++stats.requests;
     fresh_target = false;
     force_decision = false;
     *queued = true;
+    {
+      std::lock_guard<std::mutex> lock(channel->mutex);
+      channel->pending = std::move(req);
+    }
+    channel->work_cv.notify_one();
     latency.Add(LatencyModule::kCycle, MsSince(t0));
-    work_cv.notify_one();
     return Status::Ok();
   }
 
@@ -393,70 +498,178 @@ struct Navigator::Impl {
     return memory.FrontierImage(c.world.x(), c.world.y(), out);
   }
 
-  void WorkerLoop(std::mutex* mutex) {
-    std::unique_lock<std::mutex> lock(*mutex);
-    for (;;) {
-      work_cv.wait(lock, [&] { return stop_worker || pending.has_value(); });
-      if (stop_worker) return;
-      Request req = std::move(*pending);
-      pending.reset();
-      lock.unlock();
-      Result res;
-      res.id = req.id;
-      res.epoch = req.epoch;
-      const auto t0 = Clock::now();
-      try {
-        res.status = req.selector->Select(req.input, &res.probabilities);
-      } catch (const std::exception& e) {
-        res.status =
-            Status(StatusCode::kSelectorFailed, std::string("selector threw: ") + e.what());
-      } catch (...) {
-        res.status = Status(StatusCode::kSelectorFailed, "selector threw an unknown exception");
-      }
-      const double ms = MsSince(t0);
-      lock.lock();
-      latency.Add(LatencyModule::kSelection, ms);
-      done = std::move(res);
-      in_flight = false;
-      done_cv.notify_all();
+  Status StartWorker() {
+    auto ch = std::make_shared<WorkerChannel>();
+    try {
+      worker = std::thread([ch, c = counters] { WorkerLoop(ch, c); });
+    } catch (const std::system_error& e) {
+      return Status(StatusCode::kInternal,
+                    std::string("cannot start the selector thread: ") + e.what());
     }
+    channel = std::move(ch);
+    return Status::Ok();
   }
 
-  // Applies a finished selection; returns the selector's failure, if any.
-  Status ApplyDone(double now, bool* applied, std::vector<WaypointEvent>* events) {
-    *applied = false;
-    if (!done) return Status::Ok();
-    Result res = std::move(*done);
-    done.reset();
-    if (res.epoch != epoch || !has_last || res.id != last.id) return Status::Ok();
-    if (!res.status.ok()) {
-      return Status(StatusCode::kSelectorFailed,
-                    std::string("selector failed: ") + res.status.message());
+  // Gives the worker up (mutex held): a running Select is left to finish on its detached
+  // thread, which then discards the answer and exits; a fresh worker starts on demand.
+  void AbandonWorker() {
+    if (!channel) return;
+    {
+      std::lock_guard<std::mutex> lock(channel->mutex);
+      channel->stop = true;
+      channel->pending.reset();
+      channel->done.reset();
+      if (channel->busy) {
+        channel->abandoned = true;
+        counters->hung_workers.fetch_add(1);
+      }
     }
-    if (res.probabilities.size() != last.candidates.size()) {
-      return Status(StatusCode::kSelectorFailed,
-                    "selector returned " + std::to_string(res.probabilities.size()) +
-                        " probabilities for " + std::to_string(last.candidates.size()) +
-                        " candidates");
+    channel->work_cv.notify_all();
+    channel->done_cv.notify_all();
+    if (worker.joinable()) worker.detach();
+    channel.reset();
+  }
+
+  // Drops a queued selection and any unapplied answer (SetGoal, Reset); a running one is
+  // left to finish and discarded as stale.
+  void DropSelection() {
+    if (!channel) {
+      in_flight = false;
+      return;
     }
-    int chosen = -1;
-    const Status s = policy::Decide(res.probabilities, &rng, &chosen);
-    if (!s.ok()) {
-      return Status(StatusCode::kSelectorFailed,
-                    "selector returned an invalid distribution: " + s.message());
-    }
+    std::lock_guard<std::mutex> lock(channel->mutex);
+    channel->pending.reset();
+    channel->done.reset();
+    if (!channel->busy) in_flight = false;
+  }
+
+  bool CurrentFlight() const { return flight_epoch == epoch && has_last && last.id == flight_id; }
+
+  // Resolves `last` with `probabilities` from `who` (validated by the caller).
+  Status Commit(double now, int chosen, std::vector<double> probabilities, const std::string& who,
+                bool by_fallback, const std::string& failure, bool* applied,
+                std::vector<WaypointEvent>* events) {
     const candidates::Candidate& c = last.candidates[static_cast<std::size_t>(chosen)];
     Waypoint w;
     w.position = c.world;
     w.is_target = c.type == policy::CandidateType::kTarget;
     INTENTNAV_RETURN_IF_ERROR(scheduler.OnDecision(now, w));
-    last.probabilities = std::move(res.probabilities);
+    last.probabilities = std::move(probabilities);
     last.chosen = chosen;
+    last.selector = who;
+    last.fallback = by_fallback;
+    last.failure = failure;
     followed = last.id;
+    followed_fallback = by_fallback;
     exhausted = false;
     *applied = true;
     events->push_back({WaypointEventKind::kNewWaypoint, now, w, last.id});
     return Status::Ok();
+  }
+
+  // The selector of `last` failed (`failure`, a kSelectorFailed or kTimeout status): the
+  // fallback baseline decides on the same candidates, or, without one, the failure is
+  // returned and nothing changes but the record's `failure`.
+  Status Fallback(double now, const Status& failure, bool* applied,
+                  std::vector<WaypointEvent>* events) {
+    last.failure = failure.message();
+    if (!fallback || !last_input) {
+      Log(LogLevel::kWarn, "navigator: decision " + std::to_string(last.id) + ": " +
+                               failure.message() + "; no fallback (selection.fallback none)");
+      return failure;
+    }
+    std::vector<double> p;
+    Status s;
+    try {
+      s = fallback->Select(*last_input, &p);
+    } catch (const std::exception& e) {
+      s = Status(StatusCode::kInternal, std::string("fallback threw: ") + e.what());
+    }
+    int chosen = -1;
+    if (s.ok() && p.size() != last.candidates.size())
+      s = Status(StatusCode::kInternal, "fallback answered the wrong size");
+    if (s.ok()) s = policy::Decide(p, &rng, &chosen);
+    if (!s.ok()) {
+      Log(LogLevel::kError, "navigator: decision " + std::to_string(last.id) + ": " +
+                                failure.message() + "; the fallback failed too: " + s.message());
+      return Status(failure.code(), failure.message() + "; fallback '" + fallback->name() +
+                                        "' failed: " + s.message());
+    }
+    ++stats.fallbacks;
+    Log(LogLevel::kWarn, "navigator: decision " + std::to_string(last.id) + ": " +
+                             failure.message() + "; decided by fallback '" + fallback->name() +
+                             "'");
+    return Commit(now, chosen, std::move(p), fallback->name(), true, failure.message(), applied,
+                  events);
+  }
+
+  // Applies a finished selection; returns the selector's failure when no fallback decided.
+  Status ApplyDone(double now, SelectionResult res, bool* applied,
+                   std::vector<WaypointEvent>* events) {
+    latency.Add(LatencyModule::kSelection, res.ms);
+    if (res.epoch != epoch || !has_last || res.id != last.id) {
+      ++stats.stale;
+      return Status::Ok();
+    }
+    Status failure = CheckAnswer(res, last.candidates.size(), flight_selector);
+    int chosen = -1;
+    if (failure.ok()) {
+      const Status d = policy::Decide(res.probabilities, &rng, &chosen);
+      if (!d.ok()) {
+        failure = Status(
+            StatusCode::kSelectorFailed,
+            "selector '" + flight_selector + "' returned an invalid distribution: " + d.message());
+      }
+    }
+    if (!failure.ok()) {
+      if (!res.status.ok()) {
+        ++stats.errors;
+      } else {
+        ++stats.invalid;
+      }
+      return Fallback(now, failure, applied, events);
+    }
+    ++stats.answered;
+    return Commit(now, chosen, std::move(res.probabilities), flight_selector, false, "", applied,
+                  events);
+  }
+
+  // Collects a finished selection or, past selection.timeout of navigator time, abandons
+  // the running one; then resolves the decision. Mutex held.
+  Status Resolve(double now, bool* applied, std::vector<WaypointEvent>* events) {
+    *applied = false;
+    if (!in_flight || !channel) return Status::Ok();
+    std::optional<SelectionResult> res;
+    bool timed_out = false;
+    {
+      std::lock_guard<std::mutex> lock(channel->mutex);
+      if (channel->done) {
+        res = std::move(channel->done);
+        channel->done.reset();
+      } else if (options.selection.timeout > 0.0 &&
+                 now - flight_stamp > options.selection.timeout) {
+        timed_out = true;
+      }
+    }
+    if (res) {
+      in_flight = false;
+      return ApplyDone(now, std::move(*res), applied, events);
+    }
+    if (!timed_out) return Status::Ok();
+    AbandonWorker();
+    in_flight = false;
+    if (!CurrentFlight()) {
+      ++stats.stale;
+      return Status::Ok();
+    }
+    ++stats.timeouts;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", options.selection.timeout);
+    return Fallback(
+        now,
+        Status(StatusCode::kTimeout, "selector '" + flight_selector + "' did not answer within " +
+                                         buf + " s (abandoned)"),
+        applied, events);
   }
 
   // Copies a depth frame as float metres for target localisation.
@@ -488,12 +701,37 @@ Navigator::Navigator(const NavigatorOptions& options)
     : impl_(std::make_unique<Impl>(options)), options_(options) {}
 
 Navigator::~Navigator() {
+  // No lock on mutex_ while waiting: a running selector may call back into the navigator
+  // (the C plug-in reads LastDecision). A selector still running after selection.timeout s
+  // of wall time (0: however long it takes) is abandoned on its detached thread.
+  Impl& s = *impl_;
+  const std::shared_ptr<WorkerChannel> ch = s.channel;
+  if (!ch) return;
+  bool busy = false;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    impl_->stop_worker = true;
+    std::unique_lock<std::mutex> lock(ch->mutex);
+    ch->stop = true;
+    ch->pending.reset();
+    ch->work_cv.notify_all();
+    const auto idle = [&] { return !ch->busy; };
+    if (s.options.selection.timeout > 0.0) {
+      ch->done_cv.wait_for(lock, std::chrono::duration<double>(s.options.selection.timeout), idle);
+    } else {
+      ch->done_cv.wait(lock, idle);
+    }
+    busy = ch->busy;
+    if (busy) {
+      ch->abandoned = true;
+      s.counters->hung_workers.fetch_add(1);
+    }
   }
-  impl_->work_cv.notify_all();
-  if (impl_->worker.joinable()) impl_->worker.join();
+  if (busy) {
+    Log(LogLevel::kWarn, "navigator: destroyed while selector '" + s.flight_selector +
+                             "' is still running; its thread is detached");
+    s.worker.detach();
+  } else if (s.worker.joinable()) {
+    s.worker.join();
+  }
 }
 
 Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Navigator>* out) {
@@ -503,16 +741,15 @@ Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Naviga
   std::unique_ptr<policy::Selector> baseline;
   INTENTNAV_RETURN_IF_ERROR(policy::MakeSelector(options.selection.selector, options.selection.seed,
                                                  options.selection.model, &baseline));
+  std::unique_ptr<policy::Selector> fallback;
+  if (options.selection.fallback != "none") {
+    INTENTNAV_RETURN_IF_ERROR(
+        policy::MakeSelector(options.selection.fallback, options.selection.seed, &fallback));
+  }
   std::unique_ptr<Navigator> nav(new Navigator(options));
   nav->impl_->baseline = std::move(baseline);
-  Impl* impl = nav->impl_.get();
-  std::mutex* mutex = &nav->mutex_;
-  try {
-    impl->worker = std::thread([impl, mutex] { impl->WorkerLoop(mutex); });
-  } catch (const std::system_error& e) {
-    return Status(StatusCode::kInternal,
-                  std::string("cannot start the selector thread: ") + e.what());
-  }
+  nav->impl_->fallback = std::move(fallback);
+  INTENTNAV_RETURN_IF_ERROR(nav->impl_->StartWorker());
   *out = std::move(nav);
   return Status::Ok();
 }
@@ -753,8 +990,9 @@ Status Navigator::SetGoal(const std::string& category) {
   s.target_hold_until = -1.0;
   s.has_last = false;
   s.followed = 0;
-  s.done.reset();
-  s.pending.reset();
+  s.followed_fallback = false;
+  s.DropSelection();
+  s.has_update = false;
   ++s.epoch;
   s.sweeping = s.options.selection.sweep_angle > 0.0;
   s.swept = 0.0;
@@ -784,8 +1022,9 @@ Status Navigator::Reset() {
   s.fresh_target = s.force_decision = s.exhausted = s.stop_announced = false;
   s.has_last = false;
   s.followed = 0;
-  s.done.reset();
-  s.pending.reset();
+  s.followed_fallback = false;
+  s.DropSelection();
+  s.has_update = false;
   s.rng.seed(s.options.selection.seed);
   ++s.epoch;
   s.map_dirty = true;
@@ -818,6 +1057,13 @@ Status Navigator::Update(double now, UpdateResult* result) {
       return Status::Ok();
     }
     if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+    if (s.has_update && now < s.last_update) {
+      return Status(StatusCode::kTimeBackwards, "update time " + std::to_string(now) +
+                                                    " s is before the previous update (" +
+                                                    std::to_string(s.last_update) + " s)");
+    }
+    s.has_update = true;
+    s.last_update = now;
     if (s.hold_target_requested) {
       s.hold_target_requested = false;
       s.target_hold_until = now + kTargetHoldSeconds;
@@ -826,7 +1072,7 @@ Status Navigator::Update(double now, UpdateResult* result) {
     }
     const Eigen::Vector2d agent = s.Agent();
     bool applied = false;
-    status = s.ApplyDone(now, &applied, &events);
+    status = s.Resolve(now, &applied, &events);
     r.new_decision = applied;
     if (status.ok()) status = s.RefreshFrontiers();
     if (s.sweeping &&
@@ -853,11 +1099,14 @@ Status Navigator::Update(double now, UpdateResult* result) {
         }
       }
     }
-    if (!status.ok() && status.code() != StatusCode::kSelectorFailed) return status;
+    if (!status.ok() && status.code() != StatusCode::kSelectorFailed &&
+        status.code() != StatusCode::kTimeout)
+      return status;
     const std::optional<Waypoint>& w = s.scheduler.waypoint();
     r.has_waypoint = w.has_value() && !s.exhausted;
     if (w) r.waypoint = *w;
     r.decision = s.followed;
+    r.fallback = s.followed != 0 && s.followed_fallback;
     r.candidates = s.has_last ? static_cast<int32_t>(s.last.candidates.size()) : 0;
     if (s.sweeping) {
       r.state = NavState::kSweeping;
@@ -885,9 +1134,18 @@ Status Navigator::Update(double now, UpdateResult* result) {
 Status Navigator::WaitForDecision(double timeout) {
   if (!std::isfinite(timeout) || timeout < 0.0)
     return Status(StatusCode::kInvalidArgument, "timeout must be finite and >= 0");
-  std::unique_lock<std::mutex> lock(mutex_);
-  const bool idle = impl_->done_cv.wait_for(lock, std::chrono::duration<double>(timeout),
-                                            [&] { return !impl_->in_flight; });
+  std::shared_ptr<WorkerChannel> ch;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!impl_->in_flight) return Status::Ok();
+    ch = impl_->channel;
+  }
+  if (!ch) return Status::Ok();
+  // On the worker's channel, not mutex_: ingest and queries go on while this waits.
+  std::unique_lock<std::mutex> lock(ch->mutex);
+  const bool idle = ch->done_cv.wait_for(lock, std::chrono::duration<double>(timeout), [&] {
+    return ch->stop || (!ch->pending.has_value() && !ch->busy);
+  });
   if (!idle) return Status(StatusCode::kTimeout, "the selector is still running");
   return Status::Ok();
 }
@@ -1065,6 +1323,14 @@ Status Navigator::FootprintCollides(const Eigen::Vector2d& position, double yaw,
   INTENTNAV_RETURN_IF_ERROR(
       s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false));
   return s.footprint.Collides(position, yaw, collides);
+}
+
+SelectorStats Navigator::selector_stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SelectorStats st = impl_->stats;
+  st.late_answers = impl_->counters->late_answers.load();
+  st.hung_workers = impl_->counters->hung_workers.load();
+  return st;
 }
 
 LatencyReport Navigator::Latency() const {

@@ -111,6 +111,24 @@ TEST_F(UnitreeTest, WrongServiceNameIsNoMatchedReader) {
   EXPECT_NE(s.message().find("3102"), std::string::npos) << s.message();
 }
 
+// Fault injection: the robot's participant disappears mid-session (power loss, crash). The
+// client must notice through discovery and refuse to send rather than report success.
+TEST_F(UnitreeTest, RobotVanishingMidSessionTurnsRequestsInto3102) {
+  OpenOn(47);
+  Go2SportClient go2;
+  ASSERT_TRUE(go2.Open(client_p_).ok());
+  ASSERT_TRUE(go2.client().WaitForMatchedReader(2.0).ok());
+  ASSERT_TRUE(go2.Move(0.2, 0.0, 0.0).ok());
+  DeliverTo(1);
+  robot_.Stop();
+  robot_p_.Close();  // the robot's entities are deleted with its participant
+  ASSERT_TRUE(test::WaitUntil([&] { return go2.client().matched_readers() == 0u; }));
+  const Status s = go2.Move(0.2, 0.0, 0.0);
+  EXPECT_EQ(s.code(), StatusCode::kNotReady);
+  EXPECT_NE(s.message().find("3102"), std::string::npos) << s.message();
+  EXPECT_EQ(go2.StopMove().code(), StatusCode::kNotReady);
+}
+
 TEST(UnitreeNoRobot, RequestsFailWith3102OrTimeout3104) {
   Participant p;
   ASSERT_TRUE(p.Open(test::TestDomain(43)).ok());

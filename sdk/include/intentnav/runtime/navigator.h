@@ -5,7 +5,8 @@
 // selection to a worker thread, so Update() never waits for a selector.
 //
 // Threading: every public method is thread-safe (one state mutex; the selector runs outside
-// it on the worker thread). The waypoint callback runs on the thread calling Update(). Every
+// it on the worker thread, which shares only a small channel, with its own mutex, with the
+// navigator). The waypoint callback runs on the thread calling Update(). Every
 // method leaves the state unchanged when it returns an error.
 #pragma once
 
@@ -80,6 +81,8 @@ struct UpdateResult {
   bool new_decision = false;         // a decision was applied during this call
   Trigger trigger = Trigger::kNone;  // of the decision requested during this call, if any
   int32_t candidates = 0;            // in the latest decision
+  // The followed decision was made by selection.fallback (the selector failed or timed out).
+  bool fallback = false;
 };
 
 // One decision, as the selector saw it and as it was resolved.
@@ -92,6 +95,27 @@ struct DecisionRecord {
   int32_t chosen = -1;
   cv::Mat bev;  // RGB 448 x 448 render the selector saw
   policy::Prompt prompt;
+  // Who resolved it: the selector asked (its name()) or, when that one failed, timed out or
+  // answered garbage, the fallback baseline (fallback = true, `failure` says why). Empty
+  // while unresolved; a failure without fallback leaves chosen = -1 and fills `failure`.
+  std::string selector;
+  bool fallback = false;
+  std::string failure;
+};
+
+// Selector health since construction (Reset() keeps it, like Latency()).
+struct SelectorStats {
+  uint64_t requests = 0;   // selections handed to the worker
+  uint64_t answered = 0;   // valid answers applied
+  uint64_t errors = 0;     // the selector returned an error status or threw
+  uint64_t invalid = 0;    // wrong size, non-finite, negative or not summing to 1
+  uint64_t timeouts = 0;   // abandoned after selection.timeout
+  uint64_t fallbacks = 0;  // decisions made by selection.fallback
+  uint64_t stale = 0;      // answers for an older decision or episode (discarded)
+  // Answers of abandoned (timed-out) selectors that arrived later (discarded).
+  uint64_t late_answers = 0;
+  // Abandoned worker threads still blocked in a selector (they exit when it returns).
+  uint64_t hung_workers = 0;
 };
 
 enum class WaypointEventKind : int {
@@ -136,11 +160,22 @@ class Navigator {
   Status Reset();
   // Replaces the selector (the C plug-in or a learned model). NULL: back to the configured
   // baseline. A decision in flight is still resolved by the previous selector.
+  // Watchdog (selection.timeout / fallback): a selector that does not answer in time is
+  // abandoned: its worker thread is detached and left to finish (the late answer is
+  // discarded; the thread keeps the Selector alive through a shared_ptr and touches nothing
+  // of the navigator), and a fresh worker serves the next decision. ~Navigator() waits at
+  // most selection.timeout s of wall time for a running selector, then detaches it the same
+  // way (timeout 0: it waits until the selector returns). So a plug-in must keep whatever it
+  // uses (its user_data) valid until its Select returns, even past the navigator's life.
   Status SetSelector(std::unique_ptr<policy::Selector> selector);
   void SetWaypointCallback(WaypointCallback callback);
 
   // Applies a finished selection, checks the decision triggers and, when one fires, hands a
   // new candidate set to the worker. Never waits for the selector.
+  // Update() with `now` before the previous Update()'s (since SetGoal/Reset) is
+  // kTimeBackwards and changes nothing. A selector failure, invalid answer or timeout with
+  // selection.fallback none is kSelectorFailed / kTimeout, with `result` filled (the previous
+  // waypoint, unchanged); with a fallback the decision is the fallback's and Update() is Ok.
   Status Update(double now, UpdateResult* result);
   // Blocks until no selection is in flight or `timeout` seconds passed (kTimeout). For
   // deterministic offline runs: Update(); WaitForDecision(); Update().
@@ -173,6 +208,9 @@ class Navigator {
   Status MarkCollision(const Eigen::Vector2d& position, double yaw);
   // Footprint collision of a pose on the current map (FCL).
   Status FootprintCollides(const Eigen::Vector2d& position, double yaw, bool* collides) const;
+
+  // Watchdog and validation counters of the selector.
+  SelectorStats selector_stats() const;
 
   // Latency of every module since construction or ResetLatency() (Reset() keeps it, so one
   // navigator reused across episodes reports the whole run).

@@ -41,6 +41,17 @@ struct SelectionOptions {
   std::size_t trajectory_points = 20000;  // BEV trajectory polyline cap (oldest dropped)
   double trajectory_spacing = 0.1;        // m between stored trajectory points
   double field_margin = 2.0;  // m around agent and frontiers of the decision's distance field
+  // Selector watchdog. A selection still unanswered when Update() is called with a `now` more
+  // than `timeout` seconds after the decision was requested is abandoned (0 disables the
+  // watchdog). The clock is the caller's `now` (sim time offline, so runs stay deterministic),
+  // never the wall clock. An abandoned, a failing (error or exception) or an invalid answer
+  // (wrong size, NaN/inf, negative, not summing to 1) is replaced by the `fallback` baseline's
+  // decision on the same candidate set: nearest | heading | random | none (none: Update()
+  // returns kTimeout / kSelectorFailed and no waypoint changes).
+  double timeout = 2.0;  // s of navigator time
+  // Default none: the documented C API / Python contract (a failing plug-in makes that
+  // update return SELECTOR_FAILED and no waypoint changes) and their tests rely on it.
+  std::string fallback = "none";
 };
 
 struct NavigatorOptions {
