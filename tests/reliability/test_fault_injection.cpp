@@ -31,6 +31,18 @@ NavigatorOptions WithFallback(const char* fallback, double timeout = 2.0) {
   return o;
 }
 
+// Installs `selector`, sets the goal and finishes the sweep, so the next Update requests a
+// decision from it. Returns the selector (owned by the navigator).
+FaultySelector* StartSearch(Rig* rig, std::unique_ptr<FaultySelector> selector) {
+  FaultySelector* raw = selector.get();
+  const bool installed = rig->nav().SetSelector(std::move(selector)).ok();
+  const bool goal = rig->nav().SetGoal("chair").ok();
+  EXPECT_TRUE(installed);
+  EXPECT_TRUE(goal);
+  rig->LookAround();
+  return installed && goal ? raw : nullptr;
+}
+
 // ---- configuration ---------------------------------------------------------------------
 
 TEST(FaultInjection, WatchdogKeysAreParsedAndBadValuesAreConfigInvalidValue) {
@@ -136,11 +148,8 @@ TEST(FaultInjection, GarbageAfterAGoodDecisionKeepsThePreviousWaypointWithoutFal
 TEST(FaultInjection, HungSelectorTimesOutOnTheCallersClockAndTheFallbackDecides) {
   Rig rig(WithFallback("nearest", 2.0));
   auto gate = std::make_shared<Gate>();
-  auto sel = std::make_unique<FaultySelector>(Fault::kNone, gate);
-  FaultySelector* raw = sel.get();
-  ASSERT_TRUE(rig.nav().SetSelector(std::move(sel)).ok());
-  ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
-  rig.LookAround();
+  FaultySelector* raw = StartSearch(&rig, std::make_unique<FaultySelector>(Fault::kNone, gate));
+  ASSERT_NE(raw, nullptr);
   const double t0 = rig.now();
   UpdateResult r;
   ASSERT_TRUE(rig.nav().Update(t0, &r).ok());
@@ -191,11 +200,8 @@ TEST(FaultInjection, HungSelectorTimesOutOnTheCallersClockAndTheFallbackDecides)
 TEST(FaultInjection, HungSelectorWithoutFallbackIsTimeoutAndNoWaypoint) {
   Rig rig(WithFallback("none", 0.5));
   auto gate = std::make_shared<Gate>();
-  auto sel = std::make_unique<FaultySelector>(Fault::kNone, gate);
-  FaultySelector* raw = sel.get();
-  ASSERT_TRUE(rig.nav().SetSelector(std::move(sel)).ok());
-  ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
-  rig.LookAround();
+  FaultySelector* raw = StartSearch(&rig, std::make_unique<FaultySelector>(Fault::kNone, gate));
+  ASSERT_NE(raw, nullptr);
   const double t0 = rig.now();
   UpdateResult r;
   ASSERT_TRUE(rig.nav().Update(t0, &r).ok());
@@ -215,9 +221,7 @@ TEST(FaultInjection, HungSelectorWithoutFallbackIsTimeoutAndNoWaypoint) {
 TEST(FaultInjection, TimeoutZeroDisablesTheWatchdog) {
   Rig rig(WithFallback("nearest", 0.0));
   auto gate = std::make_shared<Gate>();
-  ASSERT_TRUE(rig.nav().SetSelector(std::make_unique<FaultySelector>(Fault::kNone, gate)).ok());
-  ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
-  rig.LookAround();
+  ASSERT_NE(StartSearch(&rig, std::make_unique<FaultySelector>(Fault::kNone, gate)), nullptr);
   UpdateResult r;
   ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
   ASSERT_TRUE(rig.nav().Update(rig.now() + 100.0, &r).ok());
@@ -236,11 +240,9 @@ TEST(FaultInjection, DestroyingANavigatorWithAHungSelectorReturnsAfterTheTimeout
   double seconds = 0.0;
   {
     Rig rig(WithFallback("nearest", 0.3));
-    auto sel = std::make_unique<FaultySelector>(Fault::kNone, gate, destroyed);
-    FaultySelector* raw = sel.get();
-    ASSERT_TRUE(rig.nav().SetSelector(std::move(sel)).ok());
-    ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
-    rig.LookAround();
+    FaultySelector* raw =
+        StartSearch(&rig, std::make_unique<FaultySelector>(Fault::kNone, gate, destroyed));
+    ASSERT_NE(raw, nullptr);
     UpdateResult r;
     ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
     ASSERT_TRUE(Eventually([&] { return raw->calls.load() == 1; }));  // running, blocked
