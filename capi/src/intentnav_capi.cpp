@@ -300,6 +300,7 @@ class CSelector final : public intentnav::policy::Selector {
         v.geodesic = c.geodesic;
         cands[i] = v;
       }
+      cands[i].followed = in.candidates[i].followed ? 1 : 0;
     }
     std::vector<intentnav_image_view> images;
     if (wants_images_) {
@@ -1052,6 +1053,7 @@ intentnav_status intentnav_navigator_get_candidate(const intentnav_navigator* na
   intentnav_candidate v = ToCandidate(rec.candidates[index]);
   v.chosen = rec.chosen >= 0 && static_cast<std::size_t>(rec.chosen) == index ? 1 : 0;
   v.probability = index < rec.probabilities.size() ? rec.probabilities[index] : 0.0;
+  v.followed = rec.followed >= 0 && static_cast<std::size_t>(rec.followed) == index ? 1 : 0;
   CopyOut(candidate, v);
   return INTENTNAV_OK;
   INTENTNAV_CAPI_END(navigator)

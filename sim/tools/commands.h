@@ -5,6 +5,7 @@
 #include <string>
 
 #include "intentnav/core/status.h"
+#include "intentnav/sim/demonstrator.h"
 
 namespace intentnav::sim::tools {
 
@@ -25,6 +26,7 @@ struct DemosRequest {
   std::string config;
   std::string out_dir = "demos";
   int32_t video_episodes = 1;
+  DemonstratorOptions demonstrator;  // the person's habits (validated before the run)
 };
 // Runs the human-like demonstrator; writes episodes.json, reference_replay.json,
 // results.json, final-map PNGs and a video to out_dir.

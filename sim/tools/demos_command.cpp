@@ -33,7 +33,8 @@ int DemosCommand(const DemosRequest& r) {
   options.navigator = DemonstratorNavigatorOptions(options.navigator);
   options.keep_recordings = true;
   options.policy_name = "demonstrator";
-  const DemonstratorOptions demo;
+  const DemonstratorOptions demo = r.demonstrator;
+  if (const Status s = ValidateDemonstratorOptions(demo); !s.ok()) return Fail(s);
   const uint32_t seed = r.seed;
   options.hooks = [demo, seed](const Episode& e, HouseWorld* world, EpisodeHooks* hooks) {
     return MakeDemonstrator(&world->house(), e, demo, EpisodeSeed(seed ^ 0xde30u, e.episode_id),

@@ -493,6 +493,21 @@ int main(int argc, char** argv) {
   demos_cmd->add_option("--out", demos.out_dir, "output folder")->capture_default_str();
   demos_cmd->add_option("--video-episodes", demos.video_episodes, "videos of the first K")
       ->capture_default_str();
+  DemonstratorOptions& dm = demos.demonstrator;
+  demos_cmd->add_option("--prior-weight", dm.prior_weight, "score per object-room prior level")
+      ->capture_default_str();
+  demos_cmd->add_option("--distance-weight", dm.distance_weight, "score lost per metre of path")
+      ->capture_default_str();
+  demos_cmd->add_option("--unvisited-bonus", dm.unvisited_bonus, "frontier opens an unentered room")
+      ->capture_default_str();
+  demos_cmd->add_option("--commitment-bonus", dm.commitment_bonus, "near the previous choice")
+      ->capture_default_str();
+  demos_cmd->add_option("--temperature", dm.temperature, "softmax temperature over scores")
+      ->capture_default_str();
+  demos_cmd
+      ->add_option("--scan-probability", dm.scan_probability,
+                   "look around on first entering a promising room")
+      ->capture_default_str();
   tools::LabelRequest label;
   CLI::App* label_cmd = app.add_subcommand(
       "label", "Frontier-based Human-Intent Labeling of demonstrations into a corpus shard");

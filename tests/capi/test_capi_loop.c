@@ -309,7 +309,7 @@ typedef struct plugin_state {
 static intentnav_status plugin_select(const intentnav_selector_request* request,
                                       double* probabilities, void* user_data) {
   plugin_state* st = (plugin_state*)user_data;
-  size_t k, n = request->candidate_count;
+  size_t k, n = request->candidate_count, followed = 0;
   ++st->calls;
   st->candidate_count = n;
   st->ids_ok = n >= 1 && request->candidate_stride >= sizeof(intentnav_candidate);
@@ -318,8 +318,12 @@ static intentnav_status plugin_select(const intentnav_selector_request* request,
                                                                 k * request->candidate_stride);
     if (c->id != (int32_t)k || c->type != INTENTNAV_CANDIDATE_FRONTIER || probabilities[k] != 0.0)
       st->ids_ok = 0;
+    if (c->followed != 0 && c->followed != 1) st->ids_ok = 0;
+    followed += (size_t)c->followed;
     if (k + 1 == n) st->last_candidate = *c;
   }
+  /* The first decision follows nothing; later ones mark at most one frontier. */
+  if (followed > (st->calls == 1 ? 0u : 1u)) st->ids_ok = 0;
   st->prompt_ok = request->prompt != NULL && strstr(request->prompt, "<id_0>") != NULL &&
                   strlen(request->prompt) == request->prompt_length;
   st->bev_ok = request->bev.data != NULL && request->bev.width == 448 &&

@@ -34,6 +34,11 @@ TEST(TiledGrid, MergeOrAcrossTileBoundariesAndNegativeIndices) {
   EXPECT_EQ(g.Get({-66, -65}), 0);  // outside the block, inside an allocated tile
   g.Set({-65, -65}, 4);
   EXPECT_EQ(g.Get({-65, -65}), 5);  // OR semantics
+  g.Unset({-65, -65}, 1);
+  EXPECT_EQ(g.Get({-65, -65}), 4);  // only the named bit is cleared
+  EXPECT_EQ(g.Get({-65, -64}), 2);
+  g.Unset({1000, 1000}, 0xff);  // an unallocated tile stays unallocated
+  EXPECT_EQ(g.tile_count(), 16u);
 }
 
 TEST(TiledGrid, ZeroSpansAllocateNothing) {

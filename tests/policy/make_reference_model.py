@@ -7,7 +7,7 @@ ego_encoder(images uint8 [M, S, S, 3]) = the mean colour per channel / 255  (E =
 selector_head logits, per candidate i (test_learned_selector.cpp computes the same):
     A * has_image[i] * dot(ego[i], goal_colour(goal))
   - B * geometry[i, 0]
-  + C * ctype[i]
+  + C * ctype[i]           (0 frontier, 1 target, 2 the followed frontier: candidate_types 3)
   + D * (state[0] * geometry[i, 1] + state[1] * geometry[i, 2])
   + mean(bev) / 255        (the same for every candidate: no effect on the probabilities)
 goal_colour(k) = [cos(2 pi k / K), sin(2 pi k / K), 0.5 if k is odd else -0.5], K categories.
@@ -61,7 +61,7 @@ def main():
     torch.jit.script(EgoEncoder()).save(os.path.join(out, "ego_encoder.pt"))
     torch.jit.script(SelectorHead()).save(os.path.join(out, "selector_head.pt"))
     meta = {"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3,
-            "max_candidates": 32, "categories": CATEGORIES,
+            "max_candidates": 32, "candidate_types": 3, "categories": CATEGORIES,
             "training": {"kind": "analytic reference (tests/policy/make_reference_model.py)",
                          "A": A, "B": B, "C": C, "D": D}}
     with open(os.path.join(out, "model.json"), "w") as f:

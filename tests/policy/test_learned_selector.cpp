@@ -84,7 +84,10 @@ std::vector<double> ExpectedLogits(const SelectorInput& in) {
     }
     const double turn =
         std::sin(in.agent_yaw) * c.feature[1] + std::cos(in.agent_yaw) * c.feature[2];
-    z.push_back(kA * match - kB * c.feature[0] + kC * (c.type == CandidateType::kTarget) +
+    z.push_back(kA * match - kB * c.feature[0] +
+                kC * (c.type == CandidateType::kTarget ? 1
+                      : c.followed                     ? 2
+                                                       : 0) +
                 kD * turn + shift);
   }
   return z;
@@ -389,6 +392,37 @@ TEST_F(ModelDirTest, MalformedModelJsonIsInvalidConfig) {
       R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )" +
           cats + "}");
   EXPECT_TRUE(Load().ok());
+}
+
+TEST_F(ModelDirTest, TheFollowedFrontierIsTypeTwoOnlyForModelsWithThreeTypes) {
+  // The reference model adds C per type unit: a followed frontier (type 2) outweighs a nearer
+  // one. A model.json without candidate_types (older models) never sees type 2.
+  SelectorInput in = Input(3);
+  in.candidates[0] = Frontier(0.05, 0.0);  // the nearest
+  in.candidates[2] = Frontier(0.6, 1.0);
+  in.candidates[2].followed = true;
+  std::unique_ptr<LearnedSelector> s;
+  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
+  std::vector<double> p;
+  ASSERT_TRUE(s->Select(in, &p).ok());
+  EXPECT_EQ(Argmax(p), 2u);
+  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
+  const std::string cats = R"("categories": ["chair", "bed"])";
+  Write(
+      "model.json",
+      R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )" +
+          cats + "}");
+  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
+  ASSERT_TRUE(s->Select(in, &p).ok());
+  EXPECT_EQ(Argmax(p), 0u);
+  for (const char* bad : {"1", "4", "\"3\""}) {
+    Write(
+        "model.json",
+        std::string(
+            R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, "candidate_types": )") +
+            bad + ", " + cats + "}");
+    EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
+  }
 }
 
 TEST(LearnedSelector, MakeSelectorLoadsTheModel) {

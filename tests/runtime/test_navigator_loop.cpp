@@ -487,17 +487,26 @@ TEST(NavigatorLoop, PlannedPathStaysOnExploredFreeSpace) {
   EXPECT_EQ(rig.nav().PlanPath({std::nan(""), 0.0}, &path).code(), StatusCode::kNonFinite);
 }
 
-TEST(NavigatorLoop, BlacklistedWaypointIsNotOfferedAgain) {
-  // The corridor's end is the only frontier: once the follower gives up on it, nothing is
-  // left to explore and the navigator says so instead of offering it again.
-  Rig rig;
-  rig.Sweep(0.0, 0.0);
+// Sweeps at the origin and returns the first decision (its only candidate: the corridor's end).
+DecisionRecord FirstCorridorDecision(Rig* rig) {
+  rig->Sweep(0.0, 0.0);
   UpdateResult r;
-  ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+  EXPECT_TRUE(rig->nav().Update(rig->now(), &r).ok());
   DecisionRecord d;
-  ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+  EXPECT_TRUE(rig->nav().LastDecision(&d).ok());
+  return d;
+}
+
+TEST(NavigatorLoop, BlacklistedWaypointIsNotOfferedAgain) {
+  // The corridor's end is the only frontier: once the follower gives up on it (and recovery
+  // is off), nothing is left to explore and the navigator says so instead of offering it again.
+  NavigatorOptions o;
+  o.selection.recoveries = 0;
+  Rig rig(o);
+  DecisionRecord d = FirstCorridorDecision(&rig);
   ASSERT_EQ(d.candidates.size(), 1u);
   ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+  UpdateResult r;
   rig.Observe(0, 0, 0);
   r = rig.Step();
   EXPECT_EQ(r.state, NavState::kExhausted);
@@ -506,7 +515,7 @@ TEST(NavigatorLoop, BlacklistedWaypointIsNotOfferedAgain) {
   ASSERT_TRUE(rig.nav().ExtractFrontiers(&f).ok());
   EXPECT_TRUE(f.empty());
   // A request without blacklisting re-offers the same frontier.
-  Rig again;
+  Rig again(o);
   again.Sweep(0.0, 0.0);
   ASSERT_TRUE(again.nav().RequestDecision(false).ok());
   again.Observe(0, 0, 0);
@@ -514,6 +523,111 @@ TEST(NavigatorLoop, BlacklistedWaypointIsNotOfferedAgain) {
   ASSERT_TRUE(again.nav().LastDecision(&d).ok());
   EXPECT_EQ(d.trigger, Trigger::kRequested);
   EXPECT_EQ(r.state, NavState::kNavigating);
+}
+
+TEST(NavigatorLoop, GivenUpFrontierIsRetriedOncePerRecoveryBeforeExhausted) {
+  // Same corridor, two recoveries: with nothing else left, the given-up frontier is
+  // forgotten and offered again, twice; the third give-up is final.
+  NavigatorOptions o;
+  o.selection.recoveries = 2;
+  Rig rig(o);
+  const DecisionRecord first = FirstCorridorDecision(&rig);
+  ASSERT_EQ(first.candidates.size(), 1u);
+  UpdateResult r;
+  for (int retry = 1; retry <= 2; ++retry) {
+    ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    rig.Observe(0, 0, 0);
+    r = rig.Step();
+    EXPECT_EQ(r.state, NavState::kNavigating) << "retry " << retry;
+    DecisionRecord d;
+    ASSERT_TRUE(rig.nav().LastDecision(&d).ok());
+    ASSERT_EQ(d.candidates.size(), 1u);
+    EXPECT_LT((d.candidates[0].world - first.candidates[0].world).norm(), 0.5);
+  }
+  ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+  rig.Observe(0, 0, 0);
+  r = rig.Step();
+  EXPECT_EQ(r.state, NavState::kExhausted);
+  // A new goal starts with its recoveries again.
+  ASSERT_TRUE(rig.nav().SetGoal("chair").ok());
+  rig.Sweep(0.0, 0.0);
+  ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+  rig.Observe(0, 0, 0);
+  r = rig.Step();
+  EXPECT_EQ(r.state, NavState::kNavigating);
+}
+
+TEST(NavigatorLoop, BumpMarksThatCloseTheWayAreForgottenWhenNothingIsReachable) {
+  // Bump marks across the corridor cut the agent off from its only frontier. Without recovery
+  // that is EXHAUSTED; with it the marked cells are cleared (cells depth saw stay occupied)
+  // and the frontier is reachable again.
+  for (const int recoveries : {0, 1}) {
+    NavigatorOptions o;
+    o.selection.recoveries = recoveries;
+    Rig rig(o);
+    rig.Sweep(0.0, 0.0);
+    UpdateResult r;
+    ASSERT_TRUE(rig.nav().Update(rig.now(), &r).ok());
+    ASSERT_EQ(r.state, NavState::kNavigating);
+    std::vector<uint8_t> before;
+    map::CellRect window;
+    ASSERT_TRUE(rig.nav().Window(MapWindow::kGlobal, &window).ok());
+    before.resize(window.area());
+    ASSERT_TRUE(
+        rig.nav()
+            .ReadLayer(MapWindow::kGlobal, map::Layer::kOccupancy, before.data(), window.cols)
+            .ok());
+    // Bumps facing east in the corridor's entrance (x = 3.0-3.1, |y| < 0.6) close it.
+    for (double y = -0.5; y <= 0.5 + 1e-9; y += 0.1) {
+      ASSERT_TRUE(rig.nav().MarkCollision({2.8, y}, 0.0).ok());
+    }
+    std::vector<Eigen::Vector2d> path;
+    EXPECT_FALSE(rig.nav().PlanPath({4.0, 0.0}, &path).ok()) << "the bumps close the corridor";
+    ASSERT_TRUE(rig.nav().RequestDecision(true).ok());
+    rig.Observe(0, 0, 0);
+    r = rig.Step();
+    if (recoveries == 0) {
+      EXPECT_EQ(r.state, NavState::kExhausted);
+      continue;
+    }
+    EXPECT_EQ(r.state, NavState::kNavigating);
+    ASSERT_TRUE(rig.nav().PlanPath({4.0, 0.0}, &path).ok());
+    std::vector<uint8_t> after(window.area());
+    ASSERT_TRUE(
+        rig.nav()
+            .ReadLayer(MapWindow::kGlobal, map::Layer::kOccupancy, after.data(), window.cols)
+            .ok());
+    EXPECT_EQ(after, before) << "exactly the bump-marked cells were cleared";
+  }
+}
+
+TEST(NavigatorLoop, TheNextDecisionMarksTheFrontierBeingFollowed) {
+  // The first decision has nothing to follow; the periodic one 5 s later (same pose, same
+  // map) marks exactly the frontier the first one chose, for the selector and in the record.
+  Rig rig;
+  rig.Sweep(0.0, 0.0);
+  DecisionRecord first;
+  ASSERT_TRUE(rig.nav().LastDecision(&first).ok());
+  ASSERT_GE(first.chosen, 0);
+  EXPECT_EQ(first.followed, -1);
+  const Eigen::Vector2d chosen = first.candidates[static_cast<std::size_t>(first.chosen)].world;
+  DecisionRecord next;
+  for (int i = 0; i < 40; ++i) {
+    rig.Observe(0.0, 0.0, 0.0);
+    rig.Step();
+    ASSERT_TRUE(rig.nav().LastDecision(&next).ok());
+    if (next.id != first.id) break;
+  }
+  ASSERT_NE(next.id, first.id) << "no periodic decision within 10 s";
+  EXPECT_EQ(next.trigger, Trigger::kPeriodic);
+  ASSERT_GE(next.followed, 0);
+  const std::size_t f = static_cast<std::size_t>(next.followed);
+  EXPECT_EQ(next.candidates[f].type, policy::CandidateType::kFrontier);
+  for (std::size_t i = 0; i < next.candidates.size(); ++i) {
+    EXPECT_LE((next.candidates[f].world - chosen).norm(),
+              (next.candidates[i].world - chosen).norm() + 1e-9);
+  }
+  EXPECT_LT((next.candidates[f].world - chosen).norm(), policy::kFollowedRadius);
 }
 
 TEST(NavigatorLoop, ClosedRoomIsExhausted) {

@@ -23,6 +23,10 @@ from . import BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES
 BEV_BYTES = BEV_SIZE * BEV_SIZE * 3
 EGO_BYTES = EGO_SIZE * EGO_SIZE * 3
 CTYPE = {"frontier": 0, "target": 1}
+# Candidate type of a frontier that continues the previous decision's intent (the model's
+# third type embedding); the SDK marks the same frontier (policy::SelectorCandidate::followed).
+FOLLOWED_CTYPE = 2
+FOLLOWED_RADIUS = 1.5  # m, policy::kFollowedRadius
 _CAT_INDEX = {c: i for i, c in enumerate(CATEGORIES)}
 
 
@@ -100,6 +104,8 @@ class Corpus:
     bearing: np.ndarray        # [T] float32 world bearing from the agent
     image: np.ndarray          # [T] int64 global row into ego, -1 = none
     ctype: np.ndarray          # [T] int64 0 frontier / 1 target
+    world: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))  # [T, 2] m
+    step: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [S] replay step
     episode: List[str] = field(default_factory=list)
     shards: List[str] = field(default_factory=list)
 
@@ -133,6 +139,7 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     bearing = np.zeros(n, np.float32)
     image = np.full(n, -1, np.int64)
     ctype = np.zeros(n, np.int64)
+    world = np.zeros((n, 2), np.float32)
     for j, c in enumerate(cands):
         cw = f"{where} candidate {j}"
         t = c.get("type")
@@ -150,6 +157,11 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
         _check(isinstance(r, int) and -1 <= r < n_img, cw,
                f"field 'image' = {r!r} out of range [-1, {n_img})")
         image[j] = r
+        w = c.get("world", [0.0, 0.0])
+        _check(isinstance(w, list) and len(w) == 2 and
+               all(isinstance(x, (int, float)) and math.isfinite(x) for x in w),
+               cw, "field 'world' must be [x, y] in metres")
+        world[j] = w
     # The C++ tool guarantees frontiers first and at most one target, last.
     n_target = int(ctype.sum())
     _check(n_target <= 1 and (n_target == 0 or ctype[-1] == 1), where,
@@ -167,7 +179,11 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     if ts:
         _check(n_target == 1 and all(int(x) == n - 1 for x in lab), where,
                "target_step sample must label the target candidate")
-    return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal],
+    step = obj.get("step", 0)
+    _check(isinstance(step, int) and step >= 0, where,
+           "field 'step' must be a non-negative integer")
+    return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal], step=step,
+                world=world,
                 yaw=float(obj["yaw"]), bev=bev, labels=lab, target_step=ts,
                 fallback=bool(obj.get("fallback", False)), feature=feat,
                 bearing=bearing, image=image, ctype=ctype)
@@ -238,7 +254,34 @@ def load_corpus(paths: Sequence[str] | str) -> Corpus:
         bearing=cat("bearing", (0,), np.float32),
         image=cat("image", (0,), np.int64),
         ctype=cat("ctype", (0,), np.int64),
+        world=cat("world", (0, 2), np.float32),
+        step=np.array([p["step"] for p in parsed], np.int64),
         episode=episodes, shards=shards)
+
+
+def followed_flags(corpus: Corpus, label_strategy: int,
+                   radius: float = FOLLOWED_RADIUS) -> np.ndarray:
+    """bool [T]: the frontier of each sample that continues the previous
+    sample's labelled intent (same episode, earlier step, a frontier label):
+    the frontier nearest that label's position, within `radius`. This is what
+    the SDK marks at run time from the waypoint it is following, so the policy
+    can learn the demonstrator's commitment to a direction."""
+    flags = np.zeros(corpus.ctype.shape[0], bool)
+    for i in range(1, len(corpus)):
+        if corpus.episode[i] != corpus.episode[i - 1] or \
+                corpus.step[i] <= corpus.step[i - 1]:
+            continue
+        pa = int(corpus.offsets[i - 1])
+        prev = pa + int(corpus.labels[i - 1, label_strategy])
+        if corpus.ctype[prev] != CTYPE["frontier"]:
+            continue
+        a, b = int(corpus.offsets[i]), int(corpus.offsets[i + 1])
+        d = np.linalg.norm(corpus.world[a:b] - corpus.world[prev], axis=1)
+        d[corpus.ctype[a:b] != CTYPE["frontier"]] = np.inf
+        j = int(np.argmin(d))
+        if d[j] < radius:
+            flags[a + j] = True
+    return flags
 
 
 def split_by_episode(corpus: Corpus, val_fraction: float, seed: int
@@ -276,7 +319,7 @@ class CandidateDataset(Dataset):
     def __init__(self, corpus: Corpus, indices: Optional[Iterable[int]] = None,
                  label_strategy: int = 2, permute: bool = False,
                  no_visual_memory: bool = False, seed: int = 0,
-                 augment: bool = False) -> None:
+                 augment: bool = False, followed: bool = False) -> None:
         if label_strategy not in (0, 1, 2):
             raise ValueError(f"label_strategy must be 0, 1 or 2, got "
                              f"{label_strategy!r}")
@@ -288,6 +331,9 @@ class CandidateDataset(Dataset):
         self.no_visual_memory = no_visual_memory
         self.seed = seed
         self.augment = augment
+        # The followed frontier becomes candidate type 2 (models with 3 types).
+        self.followed = followed_flags(corpus, label_strategy) if followed \
+            else None
         self.epoch = 0
 
     def set_epoch(self, epoch: int) -> None:
@@ -317,6 +363,10 @@ class CandidateDataset(Dataset):
         bev = c.bev[i]
         geometry = c.feature[a:b][order]
         bearing = c.bearing[a:b][order]
+        ctype = c.ctype[a:b]
+        if self.followed is not None:
+            ctype = np.where(self.followed[a:b], FOLLOWED_CTYPE, ctype)
+        ctype = ctype[order]
         if self.augment:
             k, mirror = int(rng.integers(4)), bool(rng.integers(2))
             if mirror:
@@ -339,7 +389,7 @@ class CandidateDataset(Dataset):
             bev=bev, goal=np.int64(c.goal[i]),
             state=np.array([math.sin(yaw), math.cos(yaw)], np.float32),
             ego=ego, has_image=has.astype(np.float32),
-            geometry=geometry, ctype=c.ctype[a:b][order],
+            geometry=geometry, ctype=ctype,
             bearing=bearing, label=np.int64(label),
             target_step=np.bool_(c.target_step[i]))
 

@@ -29,7 +29,8 @@ from .model import CandidatePolicy, ModelConfig, SelectorHead
 
 def load_checkpoint(path: str) -> Tuple[CandidatePolicy, dict]:
     ck = torch.load(path, map_location="cpu")
-    model = CandidatePolicy(ModelConfig(**ck["config"]))
+    # Checkpoints from before the followed type have two candidate types.
+    model = CandidatePolicy(ModelConfig(**{"candidate_types": 2, **ck["config"]}))
     model.load_state_dict(ck["model"])
     model.eval()
     return model, ck
@@ -60,6 +61,7 @@ def export_checkpoint(checkpoint: str, out_dir: str) -> str:
     meta = {"format": MODEL_FORMAT, "bev_size": BEV_SIZE,
             "ego_size": EGO_SIZE, "embed_dim": model.embed_dim,
             "max_candidates": MAX_CANDIDATES,
+            "candidate_types": model.cfg.candidate_types,
             "categories": list(ck["categories"]),
             "training": tr}
     with open(os.path.join(out_dir, "model.json"), "w") as fh:

@@ -5,7 +5,8 @@
   renders and egocentric photos have very different statistics;
 * agent-centric geometry f_i injected per candidate through an MLP
   (PairwiseSpatialEncoder-like, 3 -> 64 -> d, GELU);
-* candidate type embedding (frontier/target) and a learned "no image"
+* candidate type embedding (frontier / target / the followed frontier, which
+  carries the previous decision's intent) and a learned "no image"
   embedding for candidates without an ego memory;
 * goal and state tokens, then a TransformerEncoder over
   [goal, state, candidate_1..n] without positional encoding over candidates,
@@ -36,6 +37,9 @@ class ModelConfig:
     dropout: float = 0.0
     num_categories: int = len(CATEGORIES)
     use_visual_memory: bool = True
+    # 2: frontier / target; 3: also "the followed frontier" (the previous
+    # decision's intent, corpus.followed_flags / SelectorCandidate::followed).
+    candidate_types: int = 3
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -103,7 +107,7 @@ class PolicyHead(nn.Module):
         self.ego_proj = nn.Linear(e, d)
         self.geo_mlp = nn.Sequential(nn.Linear(3, 64), nn.GELU(),
                                      nn.Linear(64, d))
-        self.type_emb = nn.Embedding(2, d)
+        self.type_emb = nn.Embedding(cfg.candidate_types, d)
         layer = nn.TransformerEncoderLayer(
             d, cfg.heads, cfg.ff_dim, cfg.dropout, activation="gelu",
             batch_first=True, norm_first=True)

@@ -51,6 +51,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-visual-memory", action="store_true",
                     help="zero every has_image: the model never sees ego "
                          "images")
+    ap.add_argument("--no-followed", action="store_true",
+                    help="no 'followed frontier' candidate type: the policy "
+                         "does not see which frontier it was heading for")
     ap.add_argument("--epochs", type=int, default=6)
     ap.add_argument("--batch-size", type=int, default=64,
                     help="per process")
@@ -161,10 +164,12 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
     train_ds = CandidateDataset(corpus, tr_idx, args.label_strategy,
                                 permute=True,
                                 no_visual_memory=args.no_visual_memory,
-                                seed=args.seed, augment=not args.no_augment)
+                                seed=args.seed, augment=not args.no_augment,
+                                followed=not args.no_followed)
     val_ds = CandidateDataset(corpus, va_idx, args.label_strategy,
                               permute=False,
-                              no_visual_memory=args.no_visual_memory)
+                              no_visual_memory=args.no_visual_memory,
+                              followed=not args.no_followed)
     if distributed:
         sampler = DistributedSampler(train_ds, num_replicas=world, rank=rank,
                                      shuffle=True, seed=args.seed,
@@ -180,7 +185,8 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         if len(val_ds) and rank == 0 else None
 
     cfg = ModelConfig(embed_dim=args.embed_dim, dropout=args.dropout,
-                      use_visual_memory=not args.no_visual_memory)
+                      use_visual_memory=not args.no_visual_memory,
+                      candidate_types=2 if args.no_followed else 3)
     model = CandidatePolicy(cfg)
     # find_unused_parameters: the ego encoder gets no gradient on batches
     # without any ego image (always, under --no-visual-memory).
@@ -256,6 +262,7 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 "objective": args.objective,
                                 "no_visual_memory": args.no_visual_memory,
                                 "augment": not args.no_augment,
+                                "followed": not args.no_followed,
                                 "dropout": args.dropout,
                                 "epochs": epoch + 1,
                                 "samples": len(corpus),

@@ -10,8 +10,10 @@ import numpy as np
 import torch
 
 from intentnav_training import CATEGORIES
-from intentnav_training.corpus import (CandidateDataset, collate, find_shards,
-                                       load_corpus, split_by_episode)
+from intentnav_training.corpus import (FOLLOWED_CTYPE, CandidateDataset,
+                                       Corpus, collate, find_shards,
+                                       followed_flags, load_corpus,
+                                       split_by_episode)
 from intentnav_training.synthetic import write_synthetic_corpus
 
 torch.set_num_threads(1)
@@ -215,6 +217,54 @@ class CorpusTest(unittest.TestCase):
             load_corpus(dst)
         with self.assertRaisesRegex(ValueError, "no shard"):
             load_corpus(tempfile.mkdtemp(dir=self.tmp))
+
+
+class FollowedFlagsTest(unittest.TestCase):
+    """The frontier continuing the previous sample's labelled intent."""
+
+    def corpus(self, worlds, ctypes, labels, episodes, steps):
+        offsets = np.cumsum([0] + [len(w) for w in worlds])
+        S, T = len(worlds), int(offsets[-1])
+        return Corpus(
+            bev=np.zeros((S, 64, 64, 3), np.uint8),
+            ego=np.zeros((0, 32, 32, 3), np.uint8),
+            goal=np.zeros(S, np.int64), yaw=np.zeros(S, np.float32),
+            labels=np.array([[l, l, l] for l in labels], np.int64),
+            target_step=np.zeros(S, bool), fallback=np.zeros(S, bool),
+            offsets=offsets.astype(np.int64),
+            feature=np.tile(np.array([0.1, 0.0, 1.0], np.float32), (T, 1)),
+            bearing=np.zeros(T, np.float32), image=np.full(T, -1, np.int64),
+            ctype=np.array([t for ts in ctypes for t in ts], np.int64),
+            world=np.array([w for ws in worlds for w in ws], np.float32),
+            step=np.array(steps, np.int64), episode=list(episodes))
+
+    def test_marks_the_frontier_nearest_the_previous_label(self):
+        c = self.corpus(
+            worlds=[[(0, 0), (5, 0)],            # label 1: heading for (5, 0)
+                    [(0.5, 0), (5.8, 0.5), (4.0, 0.2)],  # (5.8, 0.5) is 0.94 m away
+                    [(9, 9), (0, 3)],            # nothing within 1.5 m of (5.8, 0.5)
+                    [(9, 9.5), (1, 1)],          # new episode: no previous intent
+                    [(9, 9.2), (2, 2), (9, 9.4)]],  # previous label is the target
+            ctypes=[[0, 0], [0, 0, 0], [0, 0], [0, 1], [0, 0, 1]],
+            labels=[1, 1, 0, 1, 0], episodes=["a", "a", "a", "b", "b"],
+            steps=[12, 14, 16, 12, 14])
+        f = followed_flags(c, 2)
+        self.assertEqual(f.tolist(), [False, False,
+                                      False, True, False,
+                                      False, False,
+                                      False, False,
+                                      False, False, False])
+        # The radius is the SDK's: 1.5 m; a tighter one drops the 0.94 m match.
+        self.assertFalse(followed_flags(c, 2, radius=0.9).any())
+
+    def test_dataset_turns_followed_frontiers_into_type_two(self):
+        c = self.corpus(worlds=[[(0, 0), (5, 0)], [(5.2, 0), (0, 1)]],
+                        ctypes=[[0, 0], [0, 0]], labels=[1, 0],
+                        episodes=["a", "a"], steps=[12, 14])
+        on = CandidateDataset(c, followed=True)[1]["ctype"].tolist()
+        off = CandidateDataset(c, followed=False)[1]["ctype"].tolist()
+        self.assertEqual(on, [FOLLOWED_CTYPE, 0])
+        self.assertEqual(off, [0, 0])
 
 
 if __name__ == "__main__":

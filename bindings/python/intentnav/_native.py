@@ -175,6 +175,7 @@ class Candidate(Structure):
         ("frontier_size", c_uint32),
         ("chosen", c_int32),
         ("probability", c_double),
+        ("followed", c_int32),
     ]
 
 

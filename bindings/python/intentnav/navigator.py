@@ -173,6 +173,7 @@ class Candidate:
     frontier_size: int
     chosen: bool
     probability: float
+    followed: bool = False  # the frontier nearest the waypoint being followed
 
 
 @dataclass(frozen=True)
@@ -226,7 +227,7 @@ class SelectorRequest:
 def _candidate(c: Any) -> "Candidate":
     return Candidate(c.id, CandidateType(c.type), bool(c.inside_crop), c.x, c.y, c.row,
                      c.col, c.pixel_row, c.pixel_col, tuple(c.feature), c.geodesic,
-                     int(c.frontier_size), bool(c.chosen), c.probability)
+                     int(c.frontier_size), bool(c.chosen), c.probability, bool(c.followed))
 
 
 @dataclass(frozen=True)

@@ -411,6 +411,10 @@ typedef struct intentnav_candidate {
   uint32_t frontier_size; /**< cells (frontiers only) */
   int32_t chosen;         /**< 1 for the chosen candidate (0 while unresolved, in a request) */
   double probability;     /**< the selector's output (0 while unresolved, in a selector request) */
+  /** 1 for the frontier nearest the waypoint being followed (within 1.5 m): the previous
+   *  decision's intent, which a policy may keep. Appended last: a caller built against an
+   *  older header passes a smaller struct_size and does not receive it. */
+  int32_t followed;
 } intentnav_candidate;
 
 /** Summary of the latest decision. */

@@ -110,6 +110,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(sel.Get("trajectory_points", &o->selection.trajectory_points));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("timeout", &o->selection.timeout));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("fallback", &o->selection.fallback));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("recoveries", &o->selection.recoveries));
   INTENTNAV_RETURN_IF_ERROR(sel.Finish());
 
   Section sc = top.Sub("scheduler");
@@ -289,6 +290,8 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "selection.trajectory_spacing", "in [0, 10] m"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(se.timeout, 0.0, 3600.0), "selection.timeout", "in [0, 3600] s"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(se.recoveries >= 0 && se.recoveries <= 1000, "selection.recoveries", "in [0, 1000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(se.fallback == "nearest" || se.fallback == "heading" ||
                                         se.fallback == "random" || se.fallback == "none",
                                     "selection.fallback", "nearest, heading, random or none"));

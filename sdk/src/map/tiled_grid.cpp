@@ -56,6 +56,12 @@ void TiledGrid::Set(CellIndex cell, uint8_t flags) {
   (*tile)[InTile(cell.row) * kTileSize + InTile(cell.col)] |= flags;
 }
 
+void TiledGrid::Unset(CellIndex cell, uint8_t flags) {
+  const auto it = tiles_.find(Key(TileOf(cell.row), TileOf(cell.col)));
+  if (it == tiles_.end()) return;
+  (*it->second)[InTile(cell.row) * kTileSize + InTile(cell.col)] &= static_cast<uint8_t>(~flags);
+}
+
 void TiledGrid::Read(const CellRect& rect, uint8_t* dst, std::size_t stride) const {
   ForEachTileSpan(rect, [&](int32_t tr, int32_t tc, int32_t lr, int32_t lc, int32_t rr, int32_t rc,
                             int32_t rows, int32_t cols) {

@@ -58,6 +58,8 @@ struct ModelInfo {
   int ego_size = 32;
   int embed_dim = 0;
   int max_candidates = kMaxCandidateIds;
+  // 2: frontier / target; 3: a followed frontier is type 2 (SelectorCandidate::followed).
+  int candidate_types = 2;
   std::vector<std::string> categories;
 };
 
@@ -95,6 +97,10 @@ Status ReadModelJson(const std::string& path, ModelInfo* info) {
   INTENTNAV_RETURN_IF_ERROR(ReadIntField(j, path, "embed_dim", 1, 65536, &info->embed_dim));
   INTENTNAV_RETURN_IF_ERROR(
       ReadIntField(j, path, "max_candidates", 1, kMaxCandidateIds, &info->max_candidates));
+  if (j.contains("candidate_types")) {  // optional: models before it have two
+    INTENTNAV_RETURN_IF_ERROR(
+        ReadIntField(j, path, "candidate_types", 2, 3, &info->candidate_types));
+  }
   if (!j.contains("categories") || !j.at("categories").is_array() || j.at("categories").empty()) {
     return Invalid(path, "\"categories\" must be a non-empty list of names");
   }
@@ -397,7 +403,7 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
   for (std::size_t i = 0; i < n; ++i) {
     const SelectorCandidate& c = in.candidates[i];
     for (int k = 0; k < 3; ++k) g[i * 3 + k] = static_cast<float>(c.feature[k]);
-    t[i] = c.type == CandidateType::kTarget ? 1 : 0;
+    t[i] = c.type == CandidateType::kTarget ? 1 : c.followed && info.candidate_types > 2 ? 2 : 0;
   }
   torch::Tensor bev = torch::empty({1, info.bev_size, info.bev_size, 3}, torch::kUInt8);
   CopyImage(bev_small, bev.data_ptr<uint8_t>());

@@ -28,6 +28,8 @@ constexpr double kMaxAbsPosition = 1e6;
 constexpr double kMaxCameraOffset = 50.0;
 // A blacklisted frontier suppresses frontiers within this distance for the episode.
 constexpr double kBlacklistRadius = 0.75;
+// Bump-marked cells remembered for recovery (45 per mark at the default radius).
+constexpr std::size_t kMaxBumpCells = 1u << 16;
 // A target the robot cannot reach now (the follower gave up on it) is held back from the
 // candidates this long, so the selector explores, the map grows, and the target is offered
 // again; without it the selector re-picks the same unreachable target at every decision.
@@ -251,6 +253,11 @@ struct Navigator::Impl {
   bool force_decision = false;
   bool exhausted = false, stop_announced = false;
   std::vector<Eigen::Vector2d> blacklist;
+  // Cells MarkCollision turned occupied (they were free or unknown before), oldest first, and
+  // how many times this goal the navigator has forgotten them and the blacklist because no
+  // candidate was reachable (selection.recoveries).
+  std::deque<map::CellIndex> bump_cells;
+  int recoveries = 0;
   bool hold_target_requested = false;  // set by RequestDecision(true) on the target
   double target_hold_until = -1.0;     // navigator time; the target is offered from then on
   std::deque<Eigen::Vector2d> trajectory;
@@ -378,8 +385,37 @@ struct Navigator::Impl {
     return renderer.Render(scene, out);
   }
 
+  // Nothing reachable is left: forgets the given-up frontiers and the bump marks, which are
+  // guesses (the map has changed since), so that the next candidate set may hold them again.
+  // False when there is nothing to forget or the goal's recoveries are spent.
+  bool Recover() {
+    if (recoveries >= options.selection.recoveries || (blacklist.empty() && bump_cells.empty()))
+      return false;
+    ++recoveries;
+    Log(LogLevel::kInfo, "navigator: nothing reachable; forgetting " +
+                             std::to_string(blacklist.size()) + " given-up frontiers and " +
+                             std::to_string(bump_cells.size()) + " bump-marked cells (recovery " +
+                             std::to_string(recoveries) + " of " +
+                             std::to_string(options.selection.recoveries) + ")");
+    blacklist.clear();
+    for (const map::CellIndex& c : bump_cells) map.grid().Unset(c, map::kOccupied);
+    bump_cells.clear();
+    map_dirty = true;
+    return true;
+  }
+
   // Builds the candidate set, render and prompt of a decision and queues it for the worker.
   Status RequestDecision(double now, Trigger trigger, bool* queued) {
+    INTENTNAV_RETURN_IF_ERROR(BuildDecision(now, trigger, queued));
+    // Without a queued decision this is exhaustion when nothing is followed or the follower
+    // asked (see Update), so recover first.
+    const bool exhausting = !scheduler.waypoint() || trigger == Trigger::kRequested;
+    if (*queued || !exhausting || !Recover()) return Status::Ok();
+    INTENTNAV_RETURN_IF_ERROR(RefreshFrontiers());
+    return BuildDecision(now, trigger, queued);
+  }
+
+  Status BuildDecision(double now, Trigger trigger, bool* queued) {
     *queued = false;
     const auto t0 = Clock::now();
     // A held-back target is still offered when there is nothing else to choose.
@@ -428,12 +464,24 @@ struct Navigator::Impl {
     pin.agent_row = a.row - in.crop.row0;
     pin.agent_col = a.col - in.crop.col0;
     pin.agent_yaw_deg = in.agent_yaw * 180.0 / M_PI;
+    // The frontier nearest the followed waypoint carries the intent over (policy::kFollowedRadius).
+    const std::optional<Waypoint>& followed_wp = scheduler.waypoint();
+    int32_t followed_index = -1;
+    double followed_d = policy::kFollowedRadius;
+    for (std::size_t i = 0; followed_wp && !followed_wp->is_target && i < cands.size(); ++i) {
+      const double d = (cands[i].world - followed_wp->position).norm();
+      if (cands[i].type == policy::CandidateType::kFrontier && d < followed_d) {
+        followed_d = d;
+        followed_index = static_cast<int32_t>(i);
+      }
+    }
     for (const candidates::Candidate& c : cands) {
       policy::SelectorCandidate sc;
       sc.type = c.type;
       sc.world = c.world;
       sc.feature = c.feature;
       sc.geodesic = c.geodesic;
+      sc.followed = static_cast<int32_t>(si.candidates.size()) == followed_index;
       si.candidates.push_back(sc);
       policy::PromptCandidate pc;
       pc.type = c.type;
@@ -469,6 +517,7 @@ struct Navigator::Impl {
     rec.id = req.id;
     rec.stamp = now;
     rec.trigger = trigger;
+    rec.followed = followed_index;
     rec.candidates = std::move(cands);
     rec.bev = si.bev;
     rec.prompt = std::move(prompt);
@@ -986,6 +1035,7 @@ Status Navigator::SetGoal(const std::string& category) {
   s.exhausted = false;
   s.stop_announced = false;
   s.blacklist.clear();
+  s.recoveries = 0;
   s.hold_target_requested = false;
   s.target_hold_until = -1.0;
   s.has_last = false;
@@ -1016,6 +1066,8 @@ Status Navigator::Reset() {
   s.current_frontiers.clear();
   s.trajectory.clear();
   s.blacklist.clear();
+  s.bump_cells.clear();
+  s.recoveries = 0;
   s.hold_target_requested = false;
   s.target_hold_until = -1.0;
   s.sweeping = false;
@@ -1301,9 +1353,14 @@ Status Navigator::MarkCollision(const Eigen::Vector2d& position, double yaw) {
     for (double w = -r; w <= r + 1e-9; w += 0.5 * res) {
       const Eigen::Vector2d p = position + d * ahead + w * side;
       const map::CellIndex c = s.geometry().WorldToCell(p.x(), p.y());
-      s.map.grid().Set(c, s.map.grid().Get(c) | map::kOccupied | map::kExplored);
+      const uint8_t before = s.map.grid().Get(c);
+      if (before & map::kOccupied) continue;
+      s.map.grid().Set(c, before | map::kOccupied | map::kExplored);
+      s.bump_cells.push_back(c);
     }
   }
+  // Bounded: the oldest marks beyond the cap are kept as obstacles for good.
+  while (s.bump_cells.size() > kMaxBumpCells) s.bump_cells.pop_front();
   s.map_dirty = true;
   return Status::Ok();
 }
@@ -1353,7 +1410,8 @@ std::size_t Navigator::memory_bytes() const {
   const Impl& s = *impl_;
   return s.map.grid().memory_bytes() + s.memory.bytes() +
          s.trajectory.size() * sizeof(Eigen::Vector2d) + s.poses.size() * sizeof(StampedPose) +
-         s.depth_m.capacity() * sizeof(float) + s.rgb.total() * s.rgb.elemSize();
+         s.bump_cells.size() * sizeof(map::CellIndex) + s.depth_m.capacity() * sizeof(float) +
+         s.rgb.total() * s.rgb.elemSize();
 }
 
 }  // namespace intentnav::runtime

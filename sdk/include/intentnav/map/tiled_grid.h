@@ -29,6 +29,8 @@ class TiledGrid {
 
   // ORs `flags` into one cell.
   void Set(CellIndex cell, uint8_t flags);
+  // Clears `flags` of one cell (an unallocated tile is already clear and stays unallocated).
+  void Unset(CellIndex cell, uint8_t flags);
 
   // Bounding rectangle of all allocated tiles; false when the grid is empty.
   bool AllocatedBounds(CellRect* rect) const;

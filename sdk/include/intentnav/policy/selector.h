@@ -29,7 +29,15 @@ struct SelectorCandidate {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();             // m
   candidates::GeometryFeature feature{0.0, 0.0, 1.0};          // eq. 4
   double geodesic = std::numeric_limits<double>::quiet_NaN();  // m from the agent; NaN unknown
+  // The frontier the agent is heading for: the one nearest the followed waypoint, within
+  // kFollowedRadius (the Navigator marks at most one). Lets a policy keep its intent between
+  // decisions, the way a person commits to a direction.
+  bool followed = false;
 };
+
+// Metres between the followed waypoint and a frontier that still counts as the same intent
+// (the training corpus reader uses the same radius).
+inline constexpr double kFollowedRadius = 1.5;
 
 struct SelectorInput {
   std::string goal;

@@ -93,6 +93,9 @@ struct DecisionRecord {
   std::vector<candidates::Candidate> candidates;
   std::vector<double> probabilities;
   int32_t chosen = -1;
+  // The candidate nearest the waypoint followed when the decision was requested
+  // (policy::SelectorCandidate::followed); -1 when none.
+  int32_t followed = -1;
   cv::Mat bev;  // RGB 448 x 448 render the selector saw
   policy::Prompt prompt;
   // Who resolved it: the selector asked (its name()) or, when that one failed, timed out or

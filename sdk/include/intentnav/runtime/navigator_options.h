@@ -41,6 +41,12 @@ struct SelectionOptions {
   std::size_t trajectory_points = 20000;  // BEV trajectory polyline cap (oldest dropped)
   double trajectory_spacing = 0.1;        // m between stored trajectory points
   double field_margin = 2.0;  // m around agent and frontiers of the decision's distance field
+  // When no candidate is reachable, the navigator forgets the frontiers the follower gave up
+  // (RequestDecision(true)) and the cells MarkCollision marked, and tries again, at most this
+  // many times per goal, before reporting EXHAUSTED. Both are guesses made on an older map:
+  // a doorway closed by bump marks or a frontier given up from the far side of a room is
+  // often reachable now. 0 reports EXHAUSTED at once.
+  int recoveries = 5;
   // Selector watchdog. A selection still unanswered when Update() is called with a `now` more
   // than `timeout` seconds after the decision was requested is abandoned (0 disables the
   // watchdog). The clock is the caller's `now` (sim time offline, so runs stay deterministic),

@@ -28,7 +28,9 @@ struct DemonstratorOptions {
   double unvisited_bonus = 0.6;   // the frontier opens a room not entered yet
   double commitment_bonus = 1.0;  // the frontier is near the previously chosen one
   double commit_radius = 1.5;     // m
-  double temperature = 0.35;      // softmax temperature over scores
+  // Softmax temperature over scores. 0.15 on 60 val episodes: 70.0 SR / 49.4 SPL, against
+  // 68.3 / 45.1 at 0.35 and 66.7 / 45.7 at 0.08 (fewer glances, still not an argmax).
+  double temperature = 0.15;
   double scan_probability = 0.6;  // look around on first entering a room with prior >= 1
   int32_t scan_turns = 12;        // 30 deg turns of a look-around (12: a full turn)
 };
