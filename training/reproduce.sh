@@ -7,9 +7,9 @@
 set -euo pipefail
 SIM=${SIM:-./build/sim/intentnav-sim}
 WORK=${WORK:-pipeline}
-HOUSES=${HOUSES:-240}          # train houses for demonstrations (5 episodes each)
+HOUSES=${HOUSES:-160}          # train houses for demonstrations (5 episodes each)
 EVERY=${EVERY:-2}              # label every N replay steps
-EPOCHS=${EPOCHS:-4}
+EPOCHS=${EPOCHS:-3}
 EVAL_HOUSES=${EVAL_HOUSES:-60} # test houses (5 episodes each: 300 episodes)
 JOBS=${JOBS:-$(nproc)}
 export PYTHONPATH=training PYTHONDONTWRITEBYTECODE=1
@@ -43,13 +43,15 @@ train main
 for s in random nearest heading; do evaluate "$s" --selector "$s"; done
 evaluate learned --selector learned --model "$WORK/runs/main/model"
 
-# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory.
+# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, and
+# no "followed frontier" candidate type.
 train label0 --label-strategy 0
 train label1 --label-strategy 1
 train hard_ce --objective hard
 train soft_everywhere --objective soft_everywhere
 train no_visual_memory --no-visual-memory
-for name in label0 label1 hard_ce soft_everywhere no_visual_memory; do
+train no_followed --no-followed
+for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed; do
   evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
 done
 
@@ -57,5 +59,5 @@ done
   learned="$WORK/eval/learned" nearest="$WORK/eval/nearest" heading="$WORK/eval/heading" \
   random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
-  no_visual_memory="$WORK/eval/no_visual_memory"
+  no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed"
 echo "to ship the main model: cp $WORK/runs/main/model/* models/intentnav_selector/"
