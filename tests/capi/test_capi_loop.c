@@ -322,8 +322,8 @@ static intentnav_status plugin_select(const intentnav_selector_request* request,
     followed += (size_t)c->followed;
     if (k + 1 == n) st->last_candidate = *c;
   }
-  /* The first decision follows nothing; later ones mark at most one frontier. */
-  if (followed > (st->calls == 1 ? 0u : 1u)) st->ids_ok = 0;
+  /* At most one frontier continues the followed waypoint's intent. */
+  if (followed > 1) st->ids_ok = 0;
   st->prompt_ok = request->prompt != NULL && strstr(request->prompt, "<id_0>") != NULL &&
                   strlen(request->prompt) == request->prompt_length;
   st->bev_ok = request->bev.data != NULL && request->bev.width == 448 &&

@@ -117,6 +117,7 @@ int main(void) {
   FIELD(intentnav_candidate, frontier_size);
   FIELD(intentnav_candidate, chosen);
   FIELD(intentnav_candidate, probability);
+  FIELD(intentnav_candidate, followed);
   END();
   BEGIN("DecisionInfo", intentnav_decision_info);
   FIELD(intentnav_decision_info, struct_size);
