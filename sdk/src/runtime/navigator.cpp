@@ -404,13 +404,17 @@ struct Navigator::Impl {
     return true;
   }
 
-  // Builds the candidate set, render and prompt of a decision and queues it for the worker.
+  // A decision that queued nothing exhausts the search when nothing is followed or the
+  // follower asked for it; otherwise the current waypoint stays.
+  bool Exhausts(bool queued, Trigger trigger) const {
+    return !queued && (!scheduler.waypoint() || trigger == Trigger::kRequested);
+  }
+
+  // Builds the candidate set, render and prompt of a decision and queues it for the worker;
+  // recovers first when it would exhaust the search.
   Status RequestDecision(double now, Trigger trigger, bool* queued) {
     INTENTNAV_RETURN_IF_ERROR(BuildDecision(now, trigger, queued));
-    // Without a queued decision this is exhaustion when nothing is followed or the follower
-    // asked (see Update), so recover first.
-    const bool exhausting = !scheduler.waypoint() || trigger == Trigger::kRequested;
-    if (*queued || !exhausting || !Recover()) return Status::Ok();
+    if (!Exhausts(*queued, trigger) || !Recover()) return Status::Ok();
     INTENTNAV_RETURN_IF_ERROR(RefreshFrontiers());
     return BuildDecision(now, trigger, queued);
   }
@@ -1140,11 +1144,9 @@ Status Navigator::Update(double now, UpdateResult* result) {
         status = s.RequestDecision(now, trigger, &queued);
         if (status.ok()) {
           r.trigger = trigger;
-          if (!queued && !s.scheduler.waypoint()) {
-            if (!s.exhausted) events.push_back({WaypointEventKind::kExhausted, now, {}, 0});
-            s.exhausted = true;
-          } else if (!queued && trigger == Trigger::kRequested) {
-            s.force_decision = false;
+          if (s.Exhausts(queued, trigger)) {
+            // A request made while following is answered; without a waypoint it stays.
+            if (s.scheduler.waypoint()) s.force_decision = false;
             if (!s.exhausted) events.push_back({WaypointEventKind::kExhausted, now, {}, 0});
             s.exhausted = true;
           }
