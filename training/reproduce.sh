@@ -43,15 +43,16 @@ train main
 for s in random nearest heading; do evaluate "$s" --selector "$s"; done
 evaluate learned --selector learned --model "$WORK/runs/main/model"
 
-# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, and
-# no "followed frontier" candidate type.
+# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, no
+# "followed frontier" candidate type, and no path-length geometry feature.
 train label0 --label-strategy 0
 train label1 --label-strategy 1
 train hard_ce --objective hard
 train soft_everywhere --objective soft_everywhere
 train no_visual_memory --no-visual-memory
 train no_followed --no-followed
-for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed; do
+train no_path_distance --no-path-distance
+for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed no_path_distance; do
   evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
 done
 
@@ -59,5 +60,6 @@ done
   learned="$WORK/eval/learned" nearest="$WORK/eval/nearest" heading="$WORK/eval/heading" \
   random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
-  no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed"
+  no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed" \
+  no_path_distance="$WORK/eval/no_path_distance"
 echo "to ship the main model: cp $WORK/runs/main/model/* models/intentnav_selector/"

@@ -53,6 +53,17 @@ foreach(f ego_encoder.pt selector_head.pt model.json)
   require("${WORK_DIR}/run/model/${f}")
 endforeach()
 require("${WORK_DIR}/run/metrics.json")
+# The labeller wrote each candidate's path length and the model takes it as a 4th feature.
+file(STRINGS "${shard}/samples.jsonl" first_sample LIMIT_COUNT 1)
+string(JSON geodesic ERROR_VARIABLE no_geodesic GET "${first_sample}" candidates 0 geodesic)
+if(no_geodesic)
+  message(FATAL_ERROR "the corpus has no candidate path length: ${no_geodesic}")
+endif()
+file(READ "${WORK_DIR}/run/model/model.json" model_json)
+string(JSON geometry_features GET "${model_json}" geometry_features)
+if(NOT geometry_features EQUAL 4)
+  message(FATAL_ERROR "model.json geometry_features = ${geometry_features}, expected 4")
+endif()
 
 stage(bench "${SIM}" bench --split val --houses 1 --episodes-per-house 2 --selector learned
       --model "${WORK_DIR}/run/model" --jobs 1 --video-episodes 0 --config "${CONFIG}"

@@ -124,6 +124,12 @@ Status CorpusWriter::Add(const LabeledEpisode& e) {
       jc["world"] = {cd.world.x(), cd.world.y()};
       jc["pixel"] = {cd.pixel.row, cd.pixel.col};
       jc["feature"] = {cd.feature[0], cd.feature[1], cd.feature[2]};
+      // Path length on the agent's own map (what the navigator's planner would drive); null
+      // when unknown (a target the current map cannot reach).
+      if (std::isfinite(cd.geodesic))
+        jc["geodesic"] = cd.geodesic;
+      else
+        jc["geodesic"] = nullptr;
       const Eigen::Vector2d d = cd.world - s.agent;
       jc["bearing"] = std::atan2(d.y(), d.x());
       const uint64_t id = c < s.image_ids.size() ? s.image_ids[c] : 0;

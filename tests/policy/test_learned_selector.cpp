@@ -21,7 +21,7 @@
 namespace intentnav::policy {
 namespace {
 
-constexpr double kA = 8.0, kB = 4.0, kC = 50.0, kD = 0.5;
+constexpr double kA = 8.0, kB = 4.0, kC = 50.0, kD = 0.5, kP = 4.0;
 const char* const kCategories[] = {"chair",   "table",      "picture",       "cabinet",
                                    "cushion", "sofa",       "bed",           "chest_of_drawers",
                                    "plant",   "sink",       "toilet",        "stool",
@@ -66,7 +66,8 @@ SelectorInput Input(int n) {
 }
 
 // The analytic model's logits for `in` (images exactly as the selector will see them).
-std::vector<double> ExpectedLogits(const SelectorInput& in) {
+// geometry_features: what the loaded model.json says (the reference model: 4).
+std::vector<double> ExpectedLogits(const SelectorInput& in, int geometry_features = 4) {
   const std::array<double, 3> gc = GoalColour(GoalIndex(in.goal));
   cv::Mat bev_small;
   EXPECT_TRUE(PrepareBevInput(in.bev, 64, &bev_small).ok());
@@ -88,7 +89,7 @@ std::vector<double> ExpectedLogits(const SelectorInput& in) {
                 kC * (c.type == CandidateType::kTarget ? 1
                       : c.followed                     ? 2
                                                        : 0) +
-                kD * turn + shift);
+                kD * turn - (geometry_features > 3 ? kP * PathFeature(c, in.agent) : 0.0) + shift);
   }
   return z;
 }
@@ -423,6 +424,50 @@ TEST_F(ModelDirTest, TheFollowedFrontierIsTypeTwoOnlyForModelsWithThreeTypes) {
             bad + ", " + cats + "}");
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
   }
+}
+
+TEST_F(ModelDirTest, ThePathLengthIsTheFourthFeatureOnlyForModelsWithFour) {
+  // Candidate 0 is nearest in a straight line (2 m) but 16 m away by path; candidate 1 is 3 m
+  // both ways. The reference model charges the path feature (P = 4) on top of d_norm (B = 4):
+  // with four features 1 wins, with the three of eq. 4 (older model.json) 0 does.
+  SelectorInput in = Input(2);
+  in.candidates[0] = Frontier(0.2, 0.0);
+  in.candidates[0].geodesic = 16.0;
+  in.candidates[1] = Frontier(0.3, 0.0);
+  in.candidates[1].geodesic = 3.0;
+  EXPECT_NEAR(PathFeature(in.candidates[0], in.agent), 1.6, 1e-12);
+  EXPECT_NEAR(PathFeature(in.candidates[1], in.agent), 0.3, 1e-12);
+  std::unique_ptr<LearnedSelector> s;
+  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
+  std::vector<double> p;
+  ASSERT_TRUE(s->Select(in, &p).ok());
+  EXPECT_EQ(Argmax(p), 1u);
+  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
+  const std::string cats = R"("categories": ["chair", "bed"])";
+  const std::string head =
+      R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )";
+  Write("model.json", head + cats + "}");
+  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
+  ASSERT_TRUE(s->Select(in, &p).ok());
+  EXPECT_EQ(Argmax(p), 0u);
+  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in, 3)));
+  for (const char* bad : {"2", "5", "\"4\"", "4.0"}) {
+    Write("model.json", head + R"("geometry_features": )" + bad + ", " + cats + "}");
+    EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
+  }
+}
+
+TEST(LearnedSelector, PathFeatureFallsBackToTheStraightLine) {
+  SelectorCandidate c = Frontier(0.25, 0.0);  // 2.5 m straight ahead of the origin
+  EXPECT_DOUBLE_EQ(PathFeature(c, Eigen::Vector2d::Zero()), 0.25);  // geodesic unknown (NaN)
+  c.geodesic = 5.0;
+  EXPECT_DOUBLE_EQ(PathFeature(c, Eigen::Vector2d::Zero()), 0.5);
+  c.geodesic = 1000.0;  // the detour ratio is clipped at kMaxDetour
+  EXPECT_DOUBLE_EQ(PathFeature(c, Eigen::Vector2d::Zero()), 0.25 * kMaxDetour);
+  c.geodesic = 0.0;  // reachable within the reach radius: no detour at all
+  EXPECT_DOUBLE_EQ(PathFeature(c, Eigen::Vector2d::Zero()), 0.0);
+  c.geodesic = 3.0;  // the agent on the candidate: the ratio is undefined
+  EXPECT_DOUBLE_EQ(PathFeature(c, c.world), 0.25);
 }
 
 TEST(LearnedSelector, MakeSelectorLoadsTheModel) {

@@ -27,6 +27,11 @@ CTYPE = {"frontier": 0, "target": 1}
 # third type embedding); the SDK marks the same frontier (policy::SelectorCandidate::followed).
 FOLLOWED_CTYPE = 2
 FOLLOWED_RADIUS = 1.5  # m, policy::kFollowedRadius
+# PathFeature (sdk/include/intentnav/policy/learned_inputs.h): below this
+# straight-line distance the detour ratio is taken as 1; above MAX_DETOUR it is
+# clipped.
+EUCLID_EPS_M = 1e-3
+MAX_DETOUR = 10.0
 _CAT_INDEX = {c: i for i, c in enumerate(CATEGORIES)}
 
 
@@ -105,6 +110,10 @@ class Corpus:
     image: np.ndarray          # [T] int64 global row into ego, -1 = none
     ctype: np.ndarray          # [T] int64 0 frontier / 1 target
     world: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))  # [T, 2] m
+    # [T] m, path length from the agent on its own map; NaN where unknown
+    # (corpora written before the field, or a target the map cannot reach).
+    geodesic: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))
+    agent: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))  # [S, 2] m
     step: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [S] replay step
     episode: List[str] = field(default_factory=list)
     shards: List[str] = field(default_factory=list)
@@ -140,6 +149,7 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     image = np.full(n, -1, np.int64)
     ctype = np.zeros(n, np.int64)
     world = np.zeros((n, 2), np.float32)
+    geodesic = np.full(n, np.nan, np.float32)
     for j, c in enumerate(cands):
         cw = f"{where} candidate {j}"
         t = c.get("type")
@@ -162,6 +172,12 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
                all(isinstance(x, (int, float)) and math.isfinite(x) for x in w),
                cw, "field 'world' must be [x, y] in metres")
         world[j] = w
+        gd = c.get("geodesic")
+        _check(gd is None or (isinstance(gd, (int, float)) and math.isfinite(gd)
+                              and gd >= 0), cw,
+               "field 'geodesic' must be a non-negative number of metres or null")
+        if gd is not None:
+            geodesic[j] = gd
     # The C++ tool guarantees frontiers first and at most one target, last.
     n_target = int(ctype.sum())
     _check(n_target <= 1 and (n_target == 0 or ctype[-1] == 1), where,
@@ -182,8 +198,12 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     step = obj.get("step", 0)
     _check(isinstance(step, int) and step >= 0, where,
            "field 'step' must be a non-negative integer")
+    agent = obj.get("agent", [0.0, 0.0])
+    _check(isinstance(agent, list) and len(agent) == 2 and
+           all(isinstance(x, (int, float)) and math.isfinite(x) for x in agent),
+           where, "field 'agent' must be [x, y] in metres")
     return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal], step=step,
-                world=world,
+                world=world, geodesic=geodesic, agent=np.array(agent, np.float32),
                 yaw=float(obj["yaw"]), bev=bev, labels=lab, target_step=ts,
                 fallback=bool(obj.get("fallback", False)), feature=feat,
                 bearing=bearing, image=image, ctype=ctype)
@@ -255,8 +275,30 @@ def load_corpus(paths: Sequence[str] | str) -> Corpus:
         image=cat("image", (0,), np.int64),
         ctype=cat("ctype", (0,), np.int64),
         world=cat("world", (0, 2), np.float32),
+        geodesic=cat("geodesic", (0,), np.float32),
+        agent=np.stack([p["agent"] for p in parsed]) if parsed else
+        np.zeros((0, 2), np.float32),
         step=np.array([p["step"] for p in parsed], np.int64),
         episode=episodes, shards=shards)
+
+
+def path_feature(corpus: Corpus) -> np.ndarray:
+    """float32 [T]: the fourth geometry feature, the path length to each
+    candidate in the units of d_norm (feature[0] scaled by geodesic over
+    straight-line distance, the ratio clipped to [0, 10]); d_norm itself where
+    the path length is unknown. Same formula as the SDK's PathFeature, so a
+    frontier behind a wall looks as far as the planner would drive."""
+    seg = np.repeat(np.arange(len(corpus)), np.diff(corpus.offsets))
+    d_norm = corpus.feature[:, 0].astype(np.float64)
+    if corpus.geodesic.shape[0] != d_norm.shape[0] or not len(seg):
+        return d_norm.astype(np.float32)
+    euclid = np.linalg.norm(corpus.world.astype(np.float64) -
+                            corpus.agent[seg].astype(np.float64), axis=1)
+    gd = corpus.geodesic.astype(np.float64)
+    ok = np.isfinite(gd) & (euclid > EUCLID_EPS_M)
+    ratio = np.ones_like(d_norm)
+    ratio[ok] = np.clip(gd[ok] / euclid[ok], 0.0, MAX_DETOUR)
+    return (d_norm * ratio).astype(np.float32)
 
 
 def followed_flags(corpus: Corpus, label_strategy: int,
@@ -319,7 +361,8 @@ class CandidateDataset(Dataset):
     def __init__(self, corpus: Corpus, indices: Optional[Iterable[int]] = None,
                  label_strategy: int = 2, permute: bool = False,
                  no_visual_memory: bool = False, seed: int = 0,
-                 augment: bool = False, followed: bool = False) -> None:
+                 augment: bool = False, followed: bool = False,
+                 path: bool = False) -> None:
         if label_strategy not in (0, 1, 2):
             raise ValueError(f"label_strategy must be 0, 1 or 2, got "
                              f"{label_strategy!r}")
@@ -334,6 +377,8 @@ class CandidateDataset(Dataset):
         # The followed frontier becomes candidate type 2 (models with 3 types).
         self.followed = followed_flags(corpus, label_strategy) if followed \
             else None
+        # A fourth geometry column, path_feature (models with 4 features).
+        self.path = path_feature(corpus) if path else None
         self.epoch = 0
 
     def set_epoch(self, epoch: int) -> None:
@@ -361,7 +406,10 @@ class CandidateDataset(Dataset):
             ego[has] = c.ego[rows[has]]
         yaw = float(c.yaw[i])
         bev = c.bev[i]
-        geometry = c.feature[a:b][order]
+        geometry = c.feature[a:b]
+        if self.path is not None:
+            geometry = np.concatenate([geometry, self.path[a:b, None]], axis=1)
+        geometry = geometry[order]
         bearing = c.bearing[a:b][order]
         ctype = c.ctype[a:b]
         if self.followed is not None:
@@ -375,7 +423,9 @@ class CandidateDataset(Dataset):
                 ego = ego[:, :, ::-1]
                 yaw = math.pi - yaw
                 bearing = math.pi - bearing
-                geometry = geometry * np.array([1.0, -1.0, 1.0], np.float32)
+                # Distances (columns 0 and 3) are unchanged, the sine flips.
+                geometry = geometry.copy()
+                geometry[:, 1] = -geometry[:, 1]
             if k:
                 # North-up map: a counter-clockwise image rotation is a
                 # counter-clockwise world rotation.
@@ -391,7 +441,19 @@ class CandidateDataset(Dataset):
             ego=ego, has_image=has.astype(np.float32),
             geometry=geometry, ctype=ctype,
             bearing=bearing, label=np.int64(label),
-            target_step=np.bool_(c.target_step[i]))
+            target_step=np.bool_(c.target_step[i]),
+            decision=np.bool_(self.is_decision(i)))
+
+    def is_decision(self, i: int) -> bool:
+        """A frontier-label step whose label is not the followed frontier: a
+        fresh decision or a change of mind, not "keep going". Without the
+        followed marks every frontier-label step counts."""
+        if self.c.target_step[i]:
+            return False
+        if self.followed is None:
+            return True
+        return not bool(self.followed[int(self.c.offsets[i]) +
+                                      int(self.c.labels[i, self.strategy])])
 
 
 def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
@@ -400,7 +462,7 @@ def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
     N = max(len(it["ctype"]) for it in items)
     ego = np.zeros((B, N, EGO_SIZE, EGO_SIZE, 3), np.uint8)
     has = np.zeros((B, N), np.float32)
-    geo = np.zeros((B, N, 3), np.float32)
+    geo = np.zeros((B, N, items[0]["geometry"].shape[1]), np.float32)
     ctype = np.zeros((B, N), np.int64)
     bearing = np.zeros((B, N), np.float32)
     mask = np.zeros((B, N), bool)
@@ -421,4 +483,5 @@ def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
         bearing=torch.from_numpy(bearing), mask=torch.from_numpy(mask),
         label=torch.tensor([int(it["label"]) for it in items],
                            dtype=torch.int64),
-        target_step=torch.tensor([bool(it["target_step"]) for it in items]))
+        target_step=torch.tensor([bool(it["target_step"]) for it in items]),
+        decision=torch.tensor([bool(it["decision"]) for it in items]))

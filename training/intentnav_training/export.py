@@ -3,9 +3,11 @@
     ego_encoder.pt    TorchScript, uint8 [N, 32, 32, 3] -> float32 [N, E]
     selector_head.pt  TorchScript, (bev uint8 [1,64,64,3], goal int64 [1],
                       state float32 [1,2], ego float32 [1,N,E],
-                      has_image float32 [1,N], geometry float32 [1,N,3],
+                      has_image float32 [1,N], geometry float32 [1,N,G],
                       ctype int64 [1,N]) -> logits float32 [1,N]
-    model.json        format, sizes, categories and training provenance
+    model.json        format, sizes, candidate types, geometry features G
+                      (3: eq. 4; 4: plus the path length), categories and
+                      training provenance
 
 The split lets the SDK encode each ego memory once, when it is created, and
 cache the embedding; ego_encoder followed by selector_head reproduces the full
@@ -29,8 +31,11 @@ from .model import CandidatePolicy, ModelConfig, SelectorHead
 
 def load_checkpoint(path: str) -> Tuple[CandidatePolicy, dict]:
     ck = torch.load(path, map_location="cpu")
-    # Checkpoints from before the followed type have two candidate types.
-    model = CandidatePolicy(ModelConfig(**{"candidate_types": 2, **ck["config"]}))
+    # Checkpoints from before the followed type have two candidate types, and
+    # those from before the path feature three geometry features.
+    model = CandidatePolicy(ModelConfig(**{"candidate_types": 2,
+                                           "geometry_features": 3,
+                                           **ck["config"]}))
     model.load_state_dict(ck["model"])
     model.eval()
     return model, ck
@@ -55,13 +60,15 @@ def export_checkpoint(checkpoint: str, out_dir: str) -> str:
     ego.save(os.path.join(out_dir, "ego_encoder.pt"))
     head.save(os.path.join(out_dir, "selector_head.pt"))
     tr = dict(ck.get("training", {}))
-    for k in ("val_top1", "val_target_commit"):
+    for k in ("val_top1", "val_target_commit", "val_decision_top1",
+              "val_balanced_top1"):
         if k in tr:
             tr[k] = _finite_or_none(tr[k])
     meta = {"format": MODEL_FORMAT, "bev_size": BEV_SIZE,
             "ego_size": EGO_SIZE, "embed_dim": model.embed_dim,
             "max_candidates": MAX_CANDIDATES,
             "candidate_types": model.cfg.candidate_types,
+            "geometry_features": model.cfg.geometry_features,
             "categories": list(ck["categories"]),
             "training": tr}
     with open(os.path.join(out_dir, "model.json"), "w") as fh:

@@ -40,6 +40,9 @@ class ModelConfig:
     # 2: frontier / target; 3: also "the followed frontier" (the previous
     # decision's intent, corpus.followed_flags / SelectorCandidate::followed).
     candidate_types: int = 3
+    # 3: (d_norm, sin, cos) of eq. 4; 4: also the path length on the agent's
+    # map in d_norm units (corpus.path_feature / policy::PathFeature).
+    geometry_features: int = 4
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -105,7 +108,8 @@ class PolicyHead(nn.Module):
                                        nn.Linear(64, d))
         self.no_image = nn.Parameter(torch.zeros(e))
         self.ego_proj = nn.Linear(e, d)
-        self.geo_mlp = nn.Sequential(nn.Linear(3, 64), nn.GELU(),
+        self.geo_mlp = nn.Sequential(nn.Linear(cfg.geometry_features, 64),
+                                     nn.GELU(),
                                      nn.Linear(64, d))
         self.type_emb = nn.Embedding(cfg.candidate_types, d)
         layer = nn.TransformerEncoderLayer(

@@ -15,6 +15,7 @@ Modes:
 from __future__ import annotations
 
 import math
+from typing import Optional
 
 import torch
 from torch import Tensor
@@ -44,8 +45,10 @@ def angular_soft_target(bearing: Tensor, label: Tensor, mask: Tensor,
 def intent_aligned_loss(logits: Tensor, label: Tensor, mask: Tensor,
                         bearing: Tensor, is_target_label: Tensor,
                         mode: str = "target_safe", lam: float = LAMBDA,
-                        sigma: float = SIGMA_RAD) -> Tensor:
-    """Mean loss over the batch.
+                        sigma: float = SIGMA_RAD,
+                        weight: Optional[Tensor] = None) -> Tensor:
+    """Mean loss over the batch (weighted by `weight` [B] when given: each
+    sample's loss is still eq. 5-6, only its share of the batch changes).
 
     logits [B, N] (padded entries may be anything, they are masked here),
     label [B] int64, mask [B, N] bool (True = active candidate),
@@ -60,13 +63,16 @@ def intent_aligned_loss(logits: Tensor, label: Tensor, mask: Tensor,
     logp = torch.where(mask, logp, torch.zeros_like(logp))
     hard = -logp.gather(1, label.unsqueeze(1)).squeeze(1)
     if mode == "hard":
-        return hard.mean()
-    q = angular_soft_target(bearing, label, mask, sigma).detach()
-    soft = -(q * logp).sum(dim=1)
-    blended = (1.0 - lam) * hard + lam * soft
-    if mode == "soft_everywhere":
-        return blended.mean()
-    return torch.where(is_target_label, hard, blended).mean()
+        per = hard
+    else:
+        q = angular_soft_target(bearing, label, mask, sigma).detach()
+        soft = -(q * logp).sum(dim=1)
+        blended = (1.0 - lam) * hard + lam * soft
+        per = blended if mode == "soft_everywhere" else \
+            torch.where(is_target_label, hard, blended)
+    if weight is None:
+        return per.mean()
+    return (weight * per).sum() / weight.sum()
 
 
 def kappa_for(sigma: float = SIGMA_RAD) -> float:

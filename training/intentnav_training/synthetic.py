@@ -104,6 +104,10 @@ def write_shard(shard_dir: str, samples: int, rng: np.random.Generator,
                 "feature": [round(dist / CROP_WIDTH_M, 6),
                             round(math.sin(rel), 6), round(math.cos(rel), 6)],
                 "bearing": round(bearing, 6),
+                # A deterministic detour (no rng draw: the other fields keep
+                # their streams); a target's path length is sometimes unknown.
+                "geodesic": None if is_target and k % 3 == 0 else
+                round(dist * (1.0 + 0.5 * abs(math.sin(3.0 * bearing))), 4),
                 "image": image,
                 "image_file": f"ego/{image:06d}.jpg" if image >= 0 else None,
             })

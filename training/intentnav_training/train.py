@@ -54,6 +54,23 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-followed", action="store_true",
                     help="no 'followed frontier' candidate type: the policy "
                          "does not see which frontier it was heading for")
+    ap.add_argument("--decision-weight", type=float, default=1.0,
+                    help="loss weight of decision steps (frontier labels that "
+                         "are not the followed frontier) relative to the "
+                         "others; most steps just keep going, so the few "
+                         "real decisions are outweighed without it")
+    ap.add_argument("--select-by", choices=sorted(SELECT_KEYS),
+                    default="balanced",
+                    help="which validation score picks the exported epoch: "
+                         "top1 over all steps, or balanced = the mean of "
+                         "top1 on decision steps and on the others (all-step "
+                         "top1 is mostly 'keep going')")
+    ap.add_argument("--keep-epochs", action="store_true",
+                    help="also save checkpoint_epochN.pt after every epoch")
+    ap.add_argument("--no-path-distance", action="store_true",
+                    help="geometry is eq. 4 only (d_norm, sin, cos): the "
+                         "policy does not see each candidate's path length "
+                         "on the agent's map")
     ap.add_argument("--epochs", type=int, default=6)
     ap.add_argument("--batch-size", type=int, default=64,
                     help="per process")
@@ -76,6 +93,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="skip writing OUT/model/")
     ap.add_argument("--quiet", action="store_true")
     return ap
+
+
+# --select-by: the validation score that picks the exported epoch.
+SELECT_KEYS = {"top1": "val_top1", "balanced": "val_balanced_top1"}
 
 
 def lr_lambda(total_steps: int):
@@ -103,26 +124,36 @@ def _is_target_label(b: Dict[str, torch.Tensor]) -> torch.Tensor:
 def evaluate(model: torch.nn.Module, loader: Optional[DataLoader]
              ) -> Dict[str, float]:
     """top1: argmax == label; target_commit: on target steps, argmax is the
-    target candidate."""
+    target candidate; decision_top1: top1 on decision steps only (the
+    corpus's is_decision), where keeping going is not the answer."""
     if loader is None:
         return {"val_top1": float("nan"), "val_target_commit": float("nan"),
-                "val_samples": 0}
+                "val_decision_top1": float("nan"),
+                "val_balanced_top1": float("nan"), "val_samples": 0}
     was = model.training
     model.eval()
-    correct = n = tgt_hit = tgt_n = 0
+    correct = n = tgt_hit = tgt_n = dec_hit = dec_n = 0
     for b in loader:
         pred = _forward(model, b).argmax(dim=1)
         correct += int((pred == b["label"]).sum())
         n += int(pred.numel())
+        dec = b["decision"]
+        dec_hit += int(((pred == b["label"]) & dec).sum())
+        dec_n += int(dec.sum())
         ts = b["target_step"]
         if bool(ts.any()):
             hit = b["ctype"].gather(1, pred.unsqueeze(1)).squeeze(1) == 1
             tgt_hit += int((hit & ts).sum())
             tgt_n += int(ts.sum())
     model.train(was)
+    rest = (correct - dec_hit) / (n - dec_n) if n > dec_n else float("nan")
+    parts = [v for v in (dec_hit / dec_n if dec_n else None,
+                         rest if n > dec_n else None) if v is not None]
+    balanced = sum(parts) / len(parts) if parts else float("nan")
     return {"val_top1": correct / max(n, 1),
             "val_target_commit": tgt_hit / tgt_n if tgt_n else float("nan"),
-            "val_samples": n}
+            "val_decision_top1": dec_hit / dec_n if dec_n else float("nan"),
+            "val_balanced_top1": balanced, "val_samples": n}
 
 
 def _param_checksum(model: torch.nn.Module) -> float:
@@ -157,6 +188,9 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
     log = (lambda *a: None) if (rank != 0 or args.quiet) else \
         (lambda *a: print(*a, flush=True))
 
+    if not (math.isfinite(args.decision_weight) and args.decision_weight > 0):
+        raise ValueError(f"--decision-weight must be a positive number, got "
+                         f"{args.decision_weight!r}")
     corpus = load_corpus(args.corpus)
     if len(corpus) == 0:
         raise ValueError("corpus has no samples")
@@ -165,11 +199,13 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 permute=True,
                                 no_visual_memory=args.no_visual_memory,
                                 seed=args.seed, augment=not args.no_augment,
-                                followed=not args.no_followed)
+                                followed=not args.no_followed,
+                                path=not args.no_path_distance)
     val_ds = CandidateDataset(corpus, va_idx, args.label_strategy,
                               permute=False,
                               no_visual_memory=args.no_visual_memory,
-                              followed=not args.no_followed)
+                              followed=not args.no_followed,
+                              path=not args.no_path_distance)
     if distributed:
         sampler = DistributedSampler(train_ds, num_replicas=world, rank=rank,
                                      shuffle=True, seed=args.seed,
@@ -186,7 +222,8 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
 
     cfg = ModelConfig(embed_dim=args.embed_dim, dropout=args.dropout,
                       use_visual_memory=not args.no_visual_memory,
-                      candidate_types=2 if args.no_followed else 3)
+                      candidate_types=2 if args.no_followed else 3,
+                      geometry_features=3 if args.no_path_distance else 4)
     model = CandidatePolicy(cfg)
     # find_unused_parameters: the ego encoder gets no gradient on batches
     # without any ego image (always, under --no-visual-memory).
@@ -217,9 +254,11 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         seen = 0
         for b in train_loader:
             logits = _forward(net, b)
+            weight = None if args.decision_weight == 1.0 else torch.where(
+                b["decision"], args.decision_weight, 1.0)
             loss = intent_aligned_loss(logits, b["label"], b["mask"],
                                        b["bearing"], _is_target_label(b),
-                                       args.objective)
+                                       args.objective, weight=weight)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), GRAD_CLIP)
@@ -248,13 +287,15 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         history.append(rec)
         log(f"epoch {epoch + 1}/{args.epochs} loss {rec['train_loss']:.4f} "
             f"val_top1 {ev.get('val_top1', float('nan')):.3f} "
-            f"val_target_commit {ev.get('val_target_commit', float('nan')):.3f}"
+            f"val_target_commit {ev.get('val_target_commit', float('nan')):.3f} "
+            f"val_decision_top1 {ev.get('val_decision_top1', float('nan')):.3f} "
+            f"val_balanced_top1 {ev.get('val_balanced_top1', float('nan')):.3f}"
             f" {rec['samples_per_s']:.0f} samples/s ({dt:.1f}s)")
         if rank == 0:
-            score = ev["val_top1"] if math.isfinite(ev["val_top1"]) else epoch
-            if score > best:
-                best = score
-                torch.save({"model": model.state_dict(),
+            score = ev[SELECT_KEYS[args.select_by]]
+            if not math.isfinite(score):
+                score = epoch
+            ck = {"model": model.state_dict(),
                             "config": cfg.to_dict(),
                             "categories": CATEGORIES,
                             "training": {
@@ -263,14 +304,24 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 "no_visual_memory": args.no_visual_memory,
                                 "augment": not args.no_augment,
                                 "followed": not args.no_followed,
+                                "path_distance": not args.no_path_distance,
+                                "decision_weight": args.decision_weight,
                                 "dropout": args.dropout,
                                 "epochs": epoch + 1,
                                 "samples": len(corpus),
                                 "val_top1": ev["val_top1"],
                                 "val_target_commit": ev["val_target_commit"],
+                                "val_decision_top1": ev["val_decision_top1"],
+                                "val_balanced_top1": ev["val_balanced_top1"],
+                                "select_by": args.select_by,
                                 "seed": args.seed,
-                                "torch_version": torch.__version__}},
-                           ckpt_path)
+                                "torch_version": torch.__version__}}
+            if args.keep_epochs:
+                torch.save(ck, os.path.join(args.out,
+                                            f"checkpoint_epoch{epoch + 1}.pt"))
+            if score > best:
+                best = score
+                torch.save(ck, ckpt_path)
         if stop:
             log("time cap reached, stopping")
             break
@@ -290,8 +341,10 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         last = history[-1] if history else {}
         metrics["final"] = {k: last.get(k) for k in
                             ("train_loss", "val_top1", "val_target_commit",
+                             "val_decision_top1", "val_balanced_top1",
                              "samples_per_s")}
-        metrics["best_val_top1"] = best if val_loader is not None else None
+        metrics["best_val_score"] = best if val_loader is not None else None
+        metrics["select_by"] = args.select_by
         with open(os.path.join(args.out, "metrics.json"), "w") as fh:
             json.dump(_json_safe(metrics), fh, indent=2)
         if not args.no_export:

@@ -13,7 +13,7 @@ from intentnav_training import CATEGORIES
 from intentnav_training.corpus import (FOLLOWED_CTYPE, CandidateDataset,
                                        Corpus, collate, find_shards,
                                        followed_flags, load_corpus,
-                                       split_by_episode)
+                                       path_feature, split_by_episode)
 from intentnav_training.synthetic import write_synthetic_corpus
 
 torch.set_num_threads(1)
@@ -64,6 +64,11 @@ class CorpusTest(unittest.TestCase):
             for j, cand in enumerate(rec["candidates"]):
                 np.testing.assert_allclose(c.feature[a + j], cand["feature"],
                                            rtol=1e-6)
+                if cand["geodesic"] is None:
+                    self.assertTrue(math.isnan(c.geodesic[a + j]))
+                else:
+                    self.assertAlmostEqual(float(c.geodesic[a + j]),
+                                           cand["geodesic"], places=4)
                 self.assertEqual(int(c.ctype[a + j]),
                                  int(cand["type"] == "target"))
                 r = cand["image"]
@@ -208,6 +213,26 @@ class CorpusTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "candidate 0.*image"):
             load_corpus(dst)
 
+    def test_bad_geodesic_and_agent(self):
+        for bad in (-1.0, "far", [2.0]):
+            dst = self._edit_first_sample(
+                lambda r: r["candidates"][0].__setitem__("geodesic", bad))
+            with self.assertRaisesRegex(ValueError, "candidate 0.*geodesic"):
+                load_corpus(dst)
+        dst = self._edit_first_sample(lambda r: r.__setitem__("agent", [1.0]))
+        with self.assertRaisesRegex(ValueError, "samples\\.jsonl:1.*agent"):
+            load_corpus(dst)
+
+    def test_corpora_without_path_lengths_still_load(self):
+        def drop(r):
+            for cand in r["candidates"]:
+                del cand["geodesic"]
+        c = load_corpus(self._edit_first_sample(drop))
+        n = c.num_candidates(0)
+        self.assertTrue(np.isnan(c.geodesic[:n]).all())
+        # Unknown path length: the feature falls back to d_norm.
+        np.testing.assert_array_equal(path_feature(c)[:n], c.feature[:n, 0])
+
     def test_bad_format_and_missing_shard(self):
         dst, shard = self.copy_shard()
         meta = json.load(open(os.path.join(shard, "shard.json")))
@@ -265,6 +290,63 @@ class FollowedFlagsTest(unittest.TestCase):
         off = CandidateDataset(c, followed=False)[1]["ctype"].tolist()
         self.assertEqual(on, [FOLLOWED_CTYPE, 0])
         self.assertEqual(off, [0, 0])
+
+    def test_decisions_are_frontier_labels_off_the_followed_frontier(self):
+        # Sample 1 keeps going (its label, candidate 0, is the followed
+        # frontier); sample 2 changes its mind (label 1, not the followed
+        # candidate 0); sample 0 has nothing to follow; sample 3 is a target
+        # step, never a decision.
+        c = self.corpus(worlds=[[(0, 0), (5, 0)], [(5.2, 0), (0, 1)],
+                                [(5.3, 0), (0, 2)], [(5.3, 0), (0, 2)]],
+                        ctypes=[[0, 0], [0, 0], [0, 0], [0, 1]],
+                        labels=[1, 0, 1, 1], episodes=["a"] * 4,
+                        steps=[12, 14, 16, 18])
+        c.target_step[3] = True
+        ds = CandidateDataset(c, followed=True)
+        self.assertEqual([bool(ds[i]["decision"]) for i in range(4)],
+                         [True, False, True, False])
+        # Without followed marks every frontier-label step is a decision.
+        ds = CandidateDataset(c, followed=False)
+        self.assertEqual([bool(ds[i]["decision"]) for i in range(4)],
+                         [True, True, True, False])
+        self.assertEqual(collate([ds[i] for i in range(4)])["decision"].tolist(),
+                         [True, True, True, False])
+
+
+class PathFeatureTest(unittest.TestCase):
+    """The fourth geometry column: path length in d_norm units."""
+
+    def test_scales_d_norm_by_the_detour(self):
+        # Agent at (1, 1). Candidate 0: 3 m away in a straight line, 6 m by
+        # path (d_norm 0.15 -> 0.30). Candidate 1: path unknown (d_norm kept).
+        # Candidate 2: a 50x detour is clipped to 10x. Candidate 3: on the
+        # agent (ratio undefined, d_norm kept).
+        c = Corpus(
+            bev=np.zeros((1, 64, 64, 3), np.uint8),
+            ego=np.zeros((0, 32, 32, 3), np.uint8),
+            goal=np.zeros(1, np.int64), yaw=np.zeros(1, np.float32),
+            labels=np.zeros((1, 3), np.int64), target_step=np.zeros(1, bool),
+            fallback=np.zeros(1, bool), offsets=np.array([0, 4], np.int64),
+            feature=np.array([[0.15, 0, 1], [0.2, 0, 1], [0.05, 0, 1],
+                              [0.0, 0, 1]], np.float32),
+            bearing=np.zeros(4, np.float32), image=np.full(4, -1, np.int64),
+            ctype=np.zeros(4, np.int64),
+            world=np.array([[4, 1], [1, 5], [1, 2], [1, 1]], np.float32),
+            geodesic=np.array([6.0, np.nan, 50.0, 0.4], np.float32),
+            agent=np.array([[1, 1]], np.float32),
+            step=np.zeros(1, np.int64), episode=["a"])
+        np.testing.assert_allclose(path_feature(c), [0.30, 0.2, 0.5, 0.0],
+                                   rtol=1e-6)
+        g = CandidateDataset(c, path=True)[0]["geometry"]
+        self.assertEqual(g.shape, (4, 4))
+        np.testing.assert_allclose(g[:, 3], [0.30, 0.2, 0.5, 0.0], rtol=1e-6)
+        self.assertEqual(CandidateDataset(c)[0]["geometry"].shape, (4, 3))
+        # Mirror / rotation augmentation leaves the distances alone.
+        for seed in range(8):
+            ga = CandidateDataset(c, path=True, augment=True,
+                                  seed=seed)[0]["geometry"]
+            np.testing.assert_array_equal(ga[:, [0, 2, 3]], g[:, [0, 2, 3]])
+            np.testing.assert_array_equal(np.abs(ga[:, 1]), np.abs(g[:, 1]))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 """Model structure: permutation equivariance, export split == eager model,
 no-visual-memory hides images, size budget."""
+import json
 import os
 import shutil
 import tempfile
@@ -14,7 +15,7 @@ from intentnav_training.model import (CandidatePolicy, ModelConfig,
 torch.set_num_threads(1)
 
 
-def random_inputs(B, N, seed=0, pad=None):
+def random_inputs(B, N, seed=0, pad=None, geometry_features=4):
     g = torch.Generator().manual_seed(seed)
     mask = torch.ones(B, N, dtype=torch.bool)
     if pad:
@@ -29,7 +30,8 @@ def random_inputs(B, N, seed=0, pad=None):
         state=torch.tensor([[0.6, 0.8]] * B),
         ego=torch.randint(0, 256, (B, N, 32, 32, 3), generator=g,
                           dtype=torch.uint8),
-        has_image=has, geometry=torch.randn(B, N, 3, generator=g),
+        has_image=has, geometry=torch.randn(B, N, geometry_features,
+                                                      generator=g),
         ctype=ctype, mask=mask)
 
 
@@ -109,6 +111,33 @@ class ModelTest(unittest.TestCase):
                                x["has_image"], x["geometry"], x["ctype"])
                 self.assertEqual(tuple(got.shape), (1, N))
                 torch.testing.assert_close(got, ref, atol=1e-5, rtol=0)
+        finally:
+            shutil.rmtree(tmp)
+
+    def test_export_records_the_geometry_width(self):
+        # A four-feature model says so in model.json (the SDK then appends
+        # PathFeature); a checkpoint from before the field loads as three.
+        tmp = tempfile.mkdtemp(prefix="intentnav-export-")
+        try:
+            for cfg, stored, want in (
+                    (ModelConfig(), None, 4),
+                    (ModelConfig(geometry_features=3), "drop", 3)):
+                m = trained_like(CandidatePolicy(cfg))
+                conf = m.cfg.to_dict()
+                if stored == "drop":
+                    del conf["geometry_features"]
+                ck = os.path.join(tmp, f"ck{want}.pt")
+                torch.save({"model": m.state_dict(), "config": conf,
+                            "categories": ["chair"], "training": {}}, ck)
+                out = export_checkpoint(ck, os.path.join(tmp, f"m{want}"))
+                meta = json.load(open(os.path.join(out, "model.json")))
+                self.assertEqual(meta["geometry_features"], want)
+                head = torch.jit.load(os.path.join(out, "selector_head.pt"))
+                x = random_inputs(1, 5, geometry_features=want)
+                emb = torch.zeros(1, 5, 64)
+                got = head(x["bev"], x["goal"], x["state"], emb,
+                           torch.zeros(1, 5), x["geometry"], x["ctype"])
+                self.assertTrue(torch.isfinite(got).all())
         finally:
             shutil.rmtree(tmp)
 

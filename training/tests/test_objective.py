@@ -96,6 +96,19 @@ class ObjectiveTest(unittest.TestCase):
         got = intent_aligned_loss(lg, torch.tensor([0, 2]), mask, br,
                                   torch.tensor([False, True]))
         self.assertAlmostEqual(got.item(), (a + b) / 2, places=5)
+        # Per-sample weights (decision steps): a weighted mean of the same
+        # per-step losses; all-ones weights are the plain mean.
+        for mode in ("target_safe", "hard", "soft_everywhere"):
+            plain = intent_aligned_loss(lg, torch.tensor([0, 2]), mask, br,
+                                        torch.tensor([False, True]), mode)
+            ones = intent_aligned_loss(lg, torch.tensor([0, 2]), mask, br,
+                                       torch.tensor([False, True]), mode,
+                                       weight=torch.ones(2))
+            self.assertAlmostEqual(ones.item(), plain.item(), places=6)
+        got = intent_aligned_loss(lg, torch.tensor([0, 2]), mask, br,
+                                  torch.tensor([False, True]),
+                                  weight=torch.tensor([4.0, 1.0]))
+        self.assertAlmostEqual(got.item(), (4 * a + b) / 5, places=5)
 
     def test_bad_mode(self):
         lg, br, mask = self.batch()

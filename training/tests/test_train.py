@@ -14,10 +14,51 @@ import torch
 from intentnav_training import CATEGORIES, MODEL_FORMAT
 from intentnav_training.corpus import load_corpus, split_by_episode
 from intentnav_training.synthetic import write_synthetic_corpus
+from intentnav_training.train import evaluate
 from intentnav_training.train import main as train_main
 
 torch.set_num_threads(1)
 TRAINING_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+class FixedChoice(torch.nn.Module):
+    """A 'model' that always picks candidate 0."""
+
+    def forward(self, bev, goal, state, ego, has_image, geometry, ctype,
+                mask):
+        z = torch.zeros(mask.shape)
+        z[:, 0] = 1.0
+        return z
+
+
+class EvaluateTest(unittest.TestCase):
+    def test_decision_and_balanced_top1(self):
+        # Four steps, all answered 0: two keep-going steps (labels 0 and 1)
+        # and two decisions (labels 0 and 2) -> top1 2/4, decision top1 1/2,
+        # the rest 1/2, balanced 1/2. Then 3 of 4 right, the miss a decision.
+        def batch(labels, decision):
+            n = len(labels)
+            return dict(bev=torch.zeros(n, 1), goal=torch.zeros(n), state=None,
+                        ego=None, has_image=None, geometry=None,
+                        ctype=torch.zeros(n, 3, dtype=torch.int64),
+                        mask=torch.ones(n, 3, dtype=torch.bool),
+                        label=torch.tensor(labels),
+                        target_step=torch.zeros(n, dtype=torch.bool),
+                        decision=torch.tensor(decision))
+        ev = evaluate(FixedChoice(), [batch([0, 1, 0, 2],
+                                            [False, False, True, True])])
+        self.assertAlmostEqual(ev["val_top1"], 0.5)
+        self.assertAlmostEqual(ev["val_decision_top1"], 0.5)
+        self.assertAlmostEqual(ev["val_balanced_top1"], 0.5)
+        ev = evaluate(FixedChoice(), [batch([0, 0, 0, 2],
+                                            [False, False, True, True])])
+        self.assertAlmostEqual(ev["val_top1"], 0.75)
+        self.assertAlmostEqual(ev["val_decision_top1"], 0.5)
+        self.assertAlmostEqual(ev["val_balanced_top1"], 0.75)  # (1/2 + 1)/2
+        # No decision steps: balanced is plain top1.
+        ev = evaluate(FixedChoice(), [batch([0, 1], [False, False])])
+        self.assertTrue(np.isnan(ev["val_decision_top1"]))
+        self.assertAlmostEqual(ev["val_balanced_top1"], 0.5)
 
 
 class TrainTest(unittest.TestCase):
@@ -77,7 +118,7 @@ class TrainTest(unittest.TestCase):
                     "--batch-size", "16", "--threads", "1",
                     "--no-visual-memory", "--objective", "hard",
                     "--label-strategy", "0", "--max-minutes", "0",
-                    "--quiet"])
+                    "--decision-weight", "3", "--keep-epochs", "--quiet"])
         m = json.load(open(os.path.join(out, "metrics.json")))
         self.assertTrue(m["stopped_by_time_cap"])
         self.assertEqual(m["history"][-1]["steps"], 1)
@@ -85,10 +126,19 @@ class TrainTest(unittest.TestCase):
         self.assertTrue(meta["training"]["no_visual_memory"])
         self.assertEqual(meta["training"]["objective"], "hard")
         self.assertEqual(meta["training"]["label_strategy"], 0)
+        self.assertEqual(meta["training"]["decision_weight"], 3.0)
+        self.assertEqual(meta["training"]["select_by"], "balanced")
+        self.assertEqual(m["select_by"], "balanced")
+        self.assertTrue(os.path.isfile(os.path.join(out,
+                                                    "checkpoint_epoch1.pt")))
+        for bad in ("0", "-2", "nan", "inf"):
+            with self.assertRaisesRegex(ValueError, "decision-weight"):
+                train_main(["--corpus", corpus, "--out", out,
+                            "--decision-weight", bad, "--quiet"])
         head = torch.jit.load(os.path.join(out, "model", "selector_head.pt"))
         args = (torch.zeros(1, 64, 64, 3, dtype=torch.uint8),
                 torch.tensor([3]), torch.tensor([[0.0, 1.0]]))
-        geo, ct = torch.randn(1, 4, 3), torch.tensor([[0, 0, 0, 1]])
+        geo, ct = torch.randn(1, 4, 4), torch.tensor([[0, 0, 0, 1]])
         e = torch.randn(1, 4, 64)
         with torch.no_grad():
             a = head(*args, e, torch.ones(1, 4), geo, ct)

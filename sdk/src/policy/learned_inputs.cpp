@@ -1,5 +1,8 @@
 #include "intentnav/policy/learned_inputs.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace intentnav::policy {
@@ -26,6 +29,12 @@ Status PrepareBevInput(const cv::Mat& rgb, int size, cv::Mat* out) {
 
 Status PrepareEgoInput(const cv::Mat& rgb, int size, cv::Mat* out) {
   return PrepareSquare(rgb, size, "ego", out);
+}
+
+double PathFeature(const SelectorCandidate& c, const Eigen::Vector2d& agent) {
+  const double euclid = (c.world - agent).norm();
+  if (!std::isfinite(c.geodesic) || !(euclid > kPathEpsilon)) return c.feature[0];
+  return c.feature[0] * std::clamp(c.geodesic / euclid, 0.0, kMaxDetour);
 }
 
 }  // namespace intentnav::policy

@@ -60,6 +60,8 @@ struct ModelInfo {
   int max_candidates = kMaxCandidateIds;
   // 2: frontier / target; 3: a followed frontier is type 2 (SelectorCandidate::followed).
   int candidate_types = 2;
+  // 3: eq. 4 (d_norm, sin, cos); 4: plus PathFeature (learned_inputs.h).
+  int geometry_features = 3;
   std::vector<std::string> categories;
 };
 
@@ -100,6 +102,10 @@ Status ReadModelJson(const std::string& path, ModelInfo* info) {
   if (j.contains("candidate_types")) {  // optional: models before it have two
     INTENTNAV_RETURN_IF_ERROR(
         ReadIntField(j, path, "candidate_types", 2, 3, &info->candidate_types));
+  }
+  if (j.contains("geometry_features")) {  // optional: models before it have three
+    INTENTNAV_RETURN_IF_ERROR(
+        ReadIntField(j, path, "geometry_features", 3, 4, &info->geometry_features));
   }
   if (!j.contains("categories") || !j.at("categories").is_array() || j.at("categories").empty()) {
     return Invalid(path, "\"categories\" must be a non-empty list of names");
@@ -269,7 +275,8 @@ Status LearnedSelector::Load(const std::string& model_dir, const LearnedSelector
     std::vector<double> logits;
     s = impl->Head(torch::zeros({1, mi.bev_size, mi.bev_size, 3}, torch::kUInt8), 0, 0.0,
                    torch::zeros({1, 1, mi.embed_dim}, torch::kFloat32),
-                   torch::zeros({1, 1}, torch::kFloat32), torch::zeros({1, 1, 3}, torch::kFloat32),
+                   torch::zeros({1, 1}, torch::kFloat32),
+                   torch::zeros({1, 1, mi.geometry_features}, torch::kFloat32),
                    torch::zeros({1, 1}, torch::kInt64), &logits);
     if (!s.ok()) return Status(StatusCode::kConfigInvalidValue, head_path + ": " + s.message());
   } catch (const std::exception& e) {
@@ -396,13 +403,15 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     }
   }
 
-  torch::Tensor geometry = torch::empty({1, static_cast<int64_t>(n), 3}, torch::kFloat32);
+  const int gf = info.geometry_features;
+  torch::Tensor geometry = torch::empty({1, static_cast<int64_t>(n), gf}, torch::kFloat32);
   torch::Tensor ctype = torch::empty({1, static_cast<int64_t>(n)}, torch::kInt64);
   float* g = geometry.data_ptr<float>();
   int64_t* t = ctype.data_ptr<int64_t>();
   for (std::size_t i = 0; i < n; ++i) {
     const SelectorCandidate& c = in.candidates[i];
-    for (int k = 0; k < 3; ++k) g[i * 3 + k] = static_cast<float>(c.feature[k]);
+    for (int k = 0; k < 3; ++k) g[i * gf + k] = static_cast<float>(c.feature[k]);
+    if (gf > 3) g[i * gf + 3] = static_cast<float>(PathFeature(c, in.agent));
     t[i] = c.type == CandidateType::kTarget ? 1 : c.followed && info.candidate_types > 2 ? 2 : 0;
   }
   torch::Tensor bev = torch::empty({1, info.bev_size, info.bev_size, 3}, torch::kUInt8);

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "intentnav/core/status.h"
+#include "intentnav/policy/selector.h"
 
 namespace intentnav::policy {
 
@@ -18,5 +19,15 @@ struct LearnedInputSizes {
 // `rgb`: CV_8UC3, non-empty. `out`: a continuous CV_8UC3 `size` x `size` image.
 Status PrepareBevInput(const cv::Mat& rgb, int size, cv::Mat* out);
 Status PrepareEgoInput(const cv::Mat& rgb, int size, cv::Mat* out);
+
+// The fourth geometry feature of models with "geometry_features": 4: the path length to the
+// candidate on the agent's map, in the units of feature[0] (d_norm scaled by geodesic over
+// straight-line distance, that ratio clipped to [0, kMaxDetour]); d_norm itself when the path
+// length is unknown (NaN) or the candidate is within kPathEpsilon of the agent. Eq. 4 sees
+// only straight lines, so a frontier behind a wall looks near; the planner would drive around.
+// training/intentnav_training/corpus.py path_feature computes the same from the corpus.
+inline constexpr double kMaxDetour = 10.0;
+inline constexpr double kPathEpsilon = 1e-3;  // m
+double PathFeature(const SelectorCandidate& c, const Eigen::Vector2d& agent);
 
 }  // namespace intentnav::policy

@@ -1,19 +1,23 @@
 // The learned selector: an exported TorchScript model (the training package's
 // `intentnav-selector/1` format) scores the candidates from the BEV render, the goal, the
-// agent's heading, each candidate's geometry (eq. 4) and the embedding of its memory frame.
+// agent's heading, each candidate's geometry (eq. 4, and for four-feature models the path
+// length, PathFeature in learned_inputs.h) and the embedding of its memory frame.
 //
 // A model directory holds three files:
 //   ego_encoder.pt    forward(images: uint8 [M, S, S, 3]) -> float32 [M, E]
 //   selector_head.pt  forward(bev: uint8 [1, B, B, 3], goal: int64 [1], state: float32 [1, 2],
 //                             ego: float32 [1, N, E], has_image: float32 [1, N],
-//                             geometry: float32 [1, N, 3], ctype: int64 [1, N])
+//                             geometry: float32 [1, N, G], ctype: int64 [1, N])
 //                     -> logits float32 [1, N]
 //   model.json        {"format": "intentnav-selector/1", "bev_size": B, "ego_size": S,
-//                      "embed_dim": E, "max_candidates": <= 32, "categories": [...], ...}
-// state = [sin(agent_yaw), cos(agent_yaw)]; ctype 0 frontier, 1 target; has_image 1 where the
-// candidate has a memory frame (its ego row is then the frame's embedding, else zeros). The
-// images are preprocessed with PrepareBevInput / PrepareEgoInput (learned_inputs.h), as the
-// labeling tool does.
+//                      "embed_dim": E, "max_candidates": <= 32, "categories": [...],
+//                      "candidate_types": 2 | 3 (optional, 2), "geometry_features": 3 | 4
+//                      (optional, 3), ...}
+// state = [sin(agent_yaw), cos(agent_yaw)]; geometry = (d_norm, sin, cos) of eq. 4, then
+// PathFeature when G = 4; ctype 0 frontier, 1 target, 2 the followed frontier (3 types only);
+// has_image 1 where the candidate has a memory frame (its ego row is then the frame's
+// embedding, else zeros). The images are preprocessed with PrepareBevInput / PrepareEgoInput
+// (learned_inputs.h), as the labeling tool does.
 //
 // Embeddings are cached per memory frame (SelectorInput::image_ids, LRU-bounded), so in steady
 // state a frame is decoded and encoded once, when it is born; all cache misses of a decision
