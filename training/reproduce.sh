@@ -44,15 +44,18 @@ for s in random nearest heading; do evaluate "$s" --selector "$s"; done
 evaluate learned --selector learned --model "$WORK/runs/main/model"
 
 # Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, no
-# "followed frontier" candidate type, and no path-length geometry feature.
+# "followed frontier" candidate type, and two additions that did not help at this scale:
+# the path-length geometry feature and decision-weighted training.
 train label0 --label-strategy 0
 train label1 --label-strategy 1
 train hard_ce --objective hard
 train soft_everywhere --objective soft_everywhere
 train no_visual_memory --no-visual-memory
 train no_followed --no-followed
-train no_path_distance --no-path-distance
-for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed no_path_distance; do
+train path_distance --path-distance
+train decision_weight --decision-weight 10 --select-by balanced
+for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed path_distance \
+  decision_weight; do
   evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
 done
 
@@ -61,5 +64,5 @@ done
   random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
   no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed" \
-  no_path_distance="$WORK/eval/no_path_distance"
+  path_distance="$WORK/eval/path_distance" decision_weight="$WORK/eval/decision_weight"
 echo "to ship the main model: cp $WORK/runs/main/model/* models/intentnav_selector/"

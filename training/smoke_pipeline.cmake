@@ -48,7 +48,8 @@ endif()
 set(ENV{PYTHONPATH} "${TRAINING_DIR}")
 set(ENV{PYTHONDONTWRITEBYTECODE} 1)
 stage(train "${PYTHON3}" -m intentnav_training.train --corpus "${WORK_DIR}/corpus"
-      --out "${WORK_DIR}/run" --epochs 1 --batch-size 16 --threads 2 --val-fraction 0.34)
+      --out "${WORK_DIR}/run" --epochs 1 --batch-size 16 --threads 2 --val-fraction 0.34
+      --path-distance --decision-weight 4 --select-by balanced)
 foreach(f ego_encoder.pt selector_head.pt model.json)
   require("${WORK_DIR}/run/model/${f}")
 endforeach()

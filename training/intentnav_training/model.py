@@ -41,8 +41,9 @@ class ModelConfig:
     # decision's intent, corpus.followed_flags / SelectorCandidate::followed).
     candidate_types: int = 3
     # 3: (d_norm, sin, cos) of eq. 4; 4: also the path length on the agent's
-    # map in d_norm units (corpus.path_feature / policy::PathFeature).
-    geometry_features: int = 4
+    # map in d_norm units (corpus.path_feature / policy::PathFeature,
+    # train --path-distance).
+    geometry_features: int = 3
 
     def to_dict(self) -> dict:
         return asdict(self)

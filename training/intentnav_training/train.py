@@ -60,17 +60,17 @@ def build_parser() -> argparse.ArgumentParser:
                          "others; most steps just keep going, so the few "
                          "real decisions are outweighed without it")
     ap.add_argument("--select-by", choices=sorted(SELECT_KEYS),
-                    default="balanced",
+                    default="top1",
                     help="which validation score picks the exported epoch: "
                          "top1 over all steps, or balanced = the mean of "
                          "top1 on decision steps and on the others (all-step "
                          "top1 is mostly 'keep going')")
     ap.add_argument("--keep-epochs", action="store_true",
                     help="also save checkpoint_epochN.pt after every epoch")
-    ap.add_argument("--no-path-distance", action="store_true",
-                    help="geometry is eq. 4 only (d_norm, sin, cos): the "
-                         "policy does not see each candidate's path length "
-                         "on the agent's map")
+    ap.add_argument("--path-distance", action="store_true",
+                    help="a 4th geometry feature: each candidate's path "
+                         "length on the agent's map (corpus.path_feature); "
+                         "without it, eq. 4 only (d_norm, sin, cos)")
     ap.add_argument("--epochs", type=int, default=6)
     ap.add_argument("--batch-size", type=int, default=64,
                     help="per process")
@@ -200,12 +200,12 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 no_visual_memory=args.no_visual_memory,
                                 seed=args.seed, augment=not args.no_augment,
                                 followed=not args.no_followed,
-                                path=not args.no_path_distance)
+                                path=args.path_distance)
     val_ds = CandidateDataset(corpus, va_idx, args.label_strategy,
                               permute=False,
                               no_visual_memory=args.no_visual_memory,
                               followed=not args.no_followed,
-                              path=not args.no_path_distance)
+                              path=args.path_distance)
     if distributed:
         sampler = DistributedSampler(train_ds, num_replicas=world, rank=rank,
                                      shuffle=True, seed=args.seed,
@@ -223,7 +223,7 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
     cfg = ModelConfig(embed_dim=args.embed_dim, dropout=args.dropout,
                       use_visual_memory=not args.no_visual_memory,
                       candidate_types=2 if args.no_followed else 3,
-                      geometry_features=3 if args.no_path_distance else 4)
+                      geometry_features=4 if args.path_distance else 3)
     model = CandidatePolicy(cfg)
     # find_unused_parameters: the ego encoder gets no gradient on batches
     # without any ego image (always, under --no-visual-memory).
@@ -304,7 +304,7 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 "no_visual_memory": args.no_visual_memory,
                                 "augment": not args.no_augment,
                                 "followed": not args.no_followed,
-                                "path_distance": not args.no_path_distance,
+                                "path_distance": args.path_distance,
                                 "decision_weight": args.decision_weight,
                                 "dropout": args.dropout,
                                 "epochs": epoch + 1,

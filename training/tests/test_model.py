@@ -15,7 +15,7 @@ from intentnav_training.model import (CandidatePolicy, ModelConfig,
 torch.set_num_threads(1)
 
 
-def random_inputs(B, N, seed=0, pad=None, geometry_features=4):
+def random_inputs(B, N, seed=0, pad=None, geometry_features=3):
     g = torch.Generator().manual_seed(seed)
     mask = torch.ones(B, N, dtype=torch.bool)
     if pad:
@@ -120,8 +120,8 @@ class ModelTest(unittest.TestCase):
         tmp = tempfile.mkdtemp(prefix="intentnav-export-")
         try:
             for cfg, stored, want in (
-                    (ModelConfig(), None, 4),
-                    (ModelConfig(geometry_features=3), "drop", 3)):
+                    (ModelConfig(geometry_features=4), None, 4),
+                    (ModelConfig(), "drop", 3)):
                 m = trained_like(CandidatePolicy(cfg))
                 conf = m.cfg.to_dict()
                 if stored == "drop":

@@ -127,8 +127,9 @@ class TrainTest(unittest.TestCase):
         self.assertEqual(meta["training"]["objective"], "hard")
         self.assertEqual(meta["training"]["label_strategy"], 0)
         self.assertEqual(meta["training"]["decision_weight"], 3.0)
-        self.assertEqual(meta["training"]["select_by"], "balanced")
-        self.assertEqual(m["select_by"], "balanced")
+        self.assertEqual(meta["training"]["select_by"], "top1")
+        self.assertEqual(m["select_by"], "top1")
+        self.assertEqual(meta["geometry_features"], 3)
         self.assertTrue(os.path.isfile(os.path.join(out,
                                                     "checkpoint_epoch1.pt")))
         for bad in ("0", "-2", "nan", "inf"):
@@ -138,7 +139,7 @@ class TrainTest(unittest.TestCase):
         head = torch.jit.load(os.path.join(out, "model", "selector_head.pt"))
         args = (torch.zeros(1, 64, 64, 3, dtype=torch.uint8),
                 torch.tensor([3]), torch.tensor([[0.0, 1.0]]))
-        geo, ct = torch.randn(1, 4, 4), torch.tensor([[0, 0, 0, 1]])
+        geo, ct = torch.randn(1, 4, 3), torch.tensor([[0, 0, 0, 1]])
         e = torch.randn(1, 4, 64)
         with torch.no_grad():
             a = head(*args, e, torch.ones(1, 4), geo, ct)
