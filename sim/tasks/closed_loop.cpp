@@ -152,7 +152,7 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   res.recorded.scene_id = episode.scene_id;
   res.recorded.object_category = episode.object_category;
   AgentState state{episode.start_position, episode.start_yaw};
-  res.recorded.steps.push_back({Action::kStop, state});
+  res.recorded.steps.push_back({Action::kStop, state, std::nullopt});
   eval::TrajectoryStep first;
   first.x = state.position.x();
   first.y = state.position.y();
@@ -245,7 +245,9 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     bool collided = false;
     INTENTNAV_RETURN_IF_ERROR(agent.Step(a, &state, &collided));
     res.collisions += collided ? 1 : 0;
-    res.recorded.steps.push_back({a, state});
+    std::optional<Eigen::Vector2d> intent;
+    if (u.has_waypoint) intent = u.waypoint.position;
+    res.recorded.steps.push_back({a, state, intent});
     eval::TrajectoryStep ts;
     ts.x = state.position.x();
     ts.y = state.position.y();

@@ -49,7 +49,7 @@ RecordedEpisode Start(const Episode& e) {
   r.episode_id = e.episode_id;
   r.scene_id = e.scene_id;
   r.object_category = e.object_category;
-  r.steps.push_back({Action::kStop, AgentState{e.start_position, e.start_yaw}});
+  r.steps.push_back({Action::kStop, AgentState{e.start_position, e.start_yaw}, std::nullopt});
   return r;
 }
 
@@ -79,7 +79,7 @@ Status RunDiscreteEpisode(const WorldGrid& grid, const Episode& episode,
   for (int32_t i = 0; i < episode.max_actions; ++i) {
     const Action a = policy(state, i, collided);
     INTENTNAV_RETURN_IF_ERROR(agent.Step(a, &state, &collided));
-    rec.steps.push_back({a, state});
+    rec.steps.push_back({a, state, std::nullopt});
     if (a == Action::kStop) break;
   }
   *out = std::move(rec);
@@ -102,9 +102,9 @@ Status RunContinuousEpisode(const WorldGrid& grid, const Episode& episode,
     if (!v.allFinite()) break;
     INTENTNAV_RETURN_IF_ERROR(
         agent.StepVelocity(profile, v.x(), v.y(), v.z(), period, &state, &collided));
-    rec.steps.push_back({Action::kOther, state});
+    rec.steps.push_back({Action::kOther, state, std::nullopt});
   }
-  rec.steps.push_back({Action::kStop, state});
+  rec.steps.push_back({Action::kStop, state, std::nullopt});
   *out = std::move(rec);
   return Status::Ok();
 }
@@ -240,11 +240,13 @@ Status SaveReferenceReplay(const std::string& path, const std::vector<RecordedEp
     je["object_category"] = e.object_category;
     je["reference_replay"] = nlohmann::json::array();
     for (const RecordedStep& s : e.steps) {
-      je["reference_replay"].push_back(
-          {{"action", ActionName(s.action)},
-           {"agent_state",
-            {{"position", {s.state.position.x(), s.state.position.y(), 0.0}},
-             {"rotation", {std::cos(0.5 * s.state.yaw), 0.0, 0.0, std::sin(0.5 * s.state.yaw)}}}}});
+      nlohmann::json js = {
+          {"action", ActionName(s.action)},
+          {"agent_state",
+           {{"position", {s.state.position.x(), s.state.position.y(), 0.0}},
+            {"rotation", {std::cos(0.5 * s.state.yaw), 0.0, 0.0, std::sin(0.5 * s.state.yaw)}}}}};
+      if (s.intent) js["intent"] = {s.intent->x(), s.intent->y()};
+      je["reference_replay"].push_back(std::move(js));
     }
     root["episodes"].push_back(je);
   }
@@ -284,6 +286,19 @@ Status LoadReferenceReplay(const std::string& path, std::vector<RecordedEpisode>
         } else {
           s.state.position = Eigen::Vector2d(p.at(0).get<double>(), p.at(1).get<double>());
           s.state.yaw = 2.0 * std::atan2(q.at(3).get<double>(), q.at(0).get<double>());
+          if (js.contains("intent")) {
+            const auto& w = js.at("intent");
+            if (!w.is_array() || w.size() != 2 || !w.at(0).is_number() || !w.at(1).is_number())
+              return Status(StatusCode::kInvalidArgument,
+                            "reference_replay file '" + path + "', episode " + e.episode_id +
+                                ": \"intent\" must be [x, y] in metres");
+            const Eigen::Vector2d p2(w.at(0).get<double>(), w.at(1).get<double>());
+            if (!p2.allFinite())
+              return Status(StatusCode::kNonFinite, "reference_replay file '" + path +
+                                                        "', episode " + e.episode_id +
+                                                        ": \"intent\" is not finite");
+            s.intent = p2;
+          }
         }
         e.steps.push_back(s);
       }

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "intentnav/map/depth_image.h"
+#include "intentnav/policy/selector.h"
 #include "intentnav/sim/sensor_feed.h"
 
 namespace intentnav::sim {
@@ -107,6 +108,25 @@ double FieldDistance(const eval::GeodesicField* field, const Eigen::Vector2d& p,
 
 bool IsTargetStep(const std::vector<candidates::Candidate>& c) {
   return !c.empty() && c.back().type == policy::CandidateType::kTarget;
+}
+
+// The frontier nearest the recorded waypoint, within the navigator's followed radius; -1 when
+// nothing was recorded or no frontier is that near (the waypoint was the target, or the
+// frontier it was born from has moved on).
+int32_t IntentLabel(const std::vector<candidates::Candidate>& c,
+                    const std::optional<Eigen::Vector2d>& intent) {
+  if (!intent) return -1;
+  int32_t best = -1;
+  double best_d = policy::kFollowedRadius;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i].type != policy::CandidateType::kFrontier) continue;
+    const double d = (c[i].world - *intent).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int32_t>(i);
+    }
+  }
+  return best;
 }
 
 int32_t FrontierCount(const std::vector<candidates::Candidate>& c) {
@@ -385,6 +405,7 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
   if (static_cast<int32_t>(demo.steps.size()) - 1 > o.max_steps) return drop("too long");
   const Agent agent(&grid, loop.actions);
   std::vector<Action> actions;
+  std::vector<std::optional<Eigen::Vector2d>> intents;  // per action, when recorded
   AgentState s = demo.steps[0].state;
   for (std::size_t i = 1; i < demo.steps.size(); ++i) {
     const Action a = demo.steps[i].action;
@@ -401,11 +422,15 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
       return drop("replay state mismatch at step " + std::to_string(i));
     if (a == Action::kMoveForward && (next.position - s.position).norm() < 1e-9) continue;  // idle
     actions.push_back(a);
+    intents.push_back(demo.steps[i].intent);
     s = next;
   }
   // The 12-step panoramic start, turning the way the navigator's own sweep does.
   std::vector<Action> replay(static_cast<std::size_t>(o.sweep_steps), Action::kTurnLeft);
   replay.insert(replay.end(), actions.begin(), actions.end());
+  std::vector<std::optional<Eigen::Vector2d>> replay_intents(
+      static_cast<std::size_t>(o.sweep_steps));
+  replay_intents.insert(replay_intents.end(), intents.begin(), intents.end());
 
   std::unique_ptr<runtime::Navigator> nav;
   INTENTNAV_RETURN_IF_ERROR(runtime::Navigator::Create(nav_options, &nav));
@@ -463,6 +488,7 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
       ls.prompt = rec.prompt.text;
       ls.candidates = rec.candidates;
       ls.image_ids = seen.ids;
+      ls.intent = replay_intents[i];
       for (std::size_t c = 0; c < seen.ids.size(); ++c) {
         if (seen.ids[c] != 0 && !seen.images[c].empty() && res.images.count(seen.ids[c]) == 0)
           res.images[seen.ids[c]] = seen.images[c];
@@ -482,6 +508,7 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
       ls.labels.fill(static_cast<int32_t>(ls.candidates.size()) - 1);
       continue;
     }
+    ls.intent_label = IntentLabel(ls.candidates, ls.intent);
     LabelingStep st;
     st.agent = ls.agent;
     st.yaw = ls.yaw;

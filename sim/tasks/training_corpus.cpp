@@ -30,9 +30,12 @@ Status WriteRgb(const std::string& path, const cv::Mat& rgb) {
 }  // namespace
 
 // stats.json is the struct itself: one declaration serves the writer and the reader.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CorpusStats, episodes, kept, dropped, samples, target_samples,
-                                   fallbacks, images, candidates, max_candidates, agree_01,
-                                   agree_02, agree_12, samples_per_goal)
+// Fields missing from an older stats.json read as their defaults.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(CorpusStats, episodes, kept, dropped, samples,
+                                                target_samples, fallbacks, images, candidates,
+                                                max_candidates, agree_01, agree_02, agree_12,
+                                                intent_steps, intent_agree_0, intent_agree_1,
+                                                intent_agree_2, samples_per_goal)
 
 const std::vector<std::string>& CorpusCategories() {
   static const std::vector<std::string> kCategories = {
@@ -146,6 +149,10 @@ Status CorpusWriter::Add(const LabeledEpisode& e) {
     j["candidates"] = std::move(cands);
     j["labels"] = {{"0", s.labels[0]}, {"1", s.labels[1]}, {"2", s.labels[2]}};
     j["target_step"] = s.target_step;
+    if (s.intent_label >= 0)
+      j["intent_label"] = s.intent_label;
+    else
+      j["intent_label"] = nullptr;
     j["fallback"] = s.fallback;
     samples_ << j.dump() << '\n';
     if (options_.chat) {
@@ -169,6 +176,12 @@ Status CorpusWriter::Add(const LabeledEpisode& e) {
       stats_.agree_01 += s.labels[0] == s.labels[1] ? 1 : 0;
       stats_.agree_02 += s.labels[0] == s.labels[2] ? 1 : 0;
       stats_.agree_12 += s.labels[1] == s.labels[2] ? 1 : 0;
+      if (s.intent_label >= 0) {
+        ++stats_.intent_steps;
+        stats_.intent_agree_0 += s.labels[0] == s.intent_label ? 1 : 0;
+        stats_.intent_agree_1 += s.labels[1] == s.intent_label ? 1 : 0;
+        stats_.intent_agree_2 += s.labels[2] == s.intent_label ? 1 : 0;
+      }
     }
   }
   if (!samples_ || !bev_ || !ego_) return Status(StatusCode::kIo, "write failed in " + dir_);
@@ -222,6 +235,10 @@ Status MergeCorpusStats(const std::vector<std::string>& dirs, CorpusStats* out) 
       m.agree_01 += one.agree_01;
       m.agree_02 += one.agree_02;
       m.agree_12 += one.agree_12;
+      m.intent_steps += one.intent_steps;
+      m.intent_agree_0 += one.intent_agree_0;
+      m.intent_agree_1 += one.intent_agree_1;
+      m.intent_agree_2 += one.intent_agree_2;
       for (const auto& [k, v] : one.samples_per_goal) m.samples_per_goal[k] += v;
     } catch (const std::exception& ex) {
       return Status(StatusCode::kConfigParse, d + "/stats.json: " + ex.what());

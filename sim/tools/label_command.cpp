@@ -54,6 +54,15 @@ void PrintStats(const CorpusStats& s) {
               100.0 * static_cast<double>(s.agree_01) / frontier_steps,
               100.0 * static_cast<double>(s.agree_02) / frontier_steps,
               100.0 * static_cast<double>(s.agree_12) / frontier_steps);
+  if (s.intent_steps > 0) {
+    const double n = static_cast<double>(s.intent_steps);
+    std::printf(
+        "  recorded intent recovered by strategy 0 / 1 / 2  %.1f / %.1f / %.1f %% of %lld "
+        "frontier steps\n",
+        100.0 * static_cast<double>(s.intent_agree_0) / n,
+        100.0 * static_cast<double>(s.intent_agree_1) / n,
+        100.0 * static_cast<double>(s.intent_agree_2) / n, static_cast<long long>(s.intent_steps));
+  }
   std::printf("  goal categories                %zu\n", s.samples_per_goal.size());
 }
 

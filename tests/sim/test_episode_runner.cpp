@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 
 #include "intentnav/sim/episode_runner.h"
 #include "intentnav/sim/house.h"
@@ -80,7 +81,8 @@ TEST(EpisodeRunner, ContinuousModeAndReferenceReplayRoundTrip) {
                   },
                   &rec)
                   .ok());
-  ASSERT_EQ(rec.steps.size(), 27u);  // start + 25 periods + STOP
+  ASSERT_EQ(rec.steps.size(), 27u);                   // start + 25 periods + STOP
+  rec.steps[3].intent = Eigen::Vector2d(1.25, -2.5);  // an intent on one step only
   EXPECT_EQ(rec.steps[1].action, Action::kOther);
   EXPECT_GT((rec.steps.back().state.position - rec.steps.front().state.position).norm(), 0.2);
   const std::string path = "/tmp/intentnav_replay_test.json";
@@ -93,6 +95,17 @@ TEST(EpisodeRunner, ContinuousModeAndReferenceReplayRoundTrip) {
     EXPECT_EQ(loaded[0].steps[i].action, rec.steps[i].action);
     EXPECT_NEAR(loaded[0].steps[i].state.position.x(), rec.steps[i].state.position.x(), 1e-12);
     EXPECT_NEAR(loaded[0].steps[i].state.yaw, rec.steps[i].state.yaw, 1e-9);
+    EXPECT_EQ(loaded[0].steps[i].intent.has_value(), i == 3) << i;
+  }
+  EXPECT_EQ(*loaded[0].steps[3].intent, Eigen::Vector2d(1.25, -2.5));
+  // A malformed intent is an invalid file, and the output is left as it was.
+  for (const char* bad : {R"("intent": [1.0])", R"("intent": "here")", R"("intent": [1, "y"])"}) {
+    std::ofstream(path) << R"({"frame": "intentnav_z_up", "episodes": [{"episode_id": "e", )"
+                        << R"("scene_id": "s", "object_category": "chair", "reference_replay": [)"
+                        << R"({"action": "STOP", "agent_state": {"position": [0, 0, 0], )"
+                        << R"("rotation": [1, 0, 0, 0]}, )" << bad << "}]}]}";
+    EXPECT_EQ(LoadReferenceReplay(path, &loaded).code(), StatusCode::kInvalidArgument) << bad;
+    EXPECT_EQ(loaded.size(), 1u);
   }
   std::remove(path.c_str());
   EXPECT_EQ(LoadReferenceReplay("/nonexistent.json", &loaded).code(), StatusCode::kIo);

@@ -164,11 +164,11 @@ struct DemoRun {
   BenchmarkResult result;
 };
 
-DemoRun RunDemonstrator(uint32_t seed) {
+DemoRun RunDemonstrator(uint32_t seed, std::size_t episode = 1) {
   DemoRun run;
   std::vector<Episode> eps;
-  EXPECT_TRUE(GenerateEpisodes(GenerateHouse(100003), 2, 0, EpisodeOptions{}, &eps).ok());
-  run.episode = eps.at(1);
+  EXPECT_TRUE(GenerateEpisodes(GenerateHouse(100003), 4, 0, EpisodeOptions{}, &eps).ok());
+  run.episode = eps.at(episode);
   BenchmarkOptions o;
   o.navigator = DemonstratorNavigatorOptions(SimOptions());
   o.keep_recordings = true;
@@ -268,8 +268,24 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
   ASSERT_TRUE(labeled.dropped.empty()) << labeled.dropped;
   ASSERT_FALSE(labeled.samples.empty());
   EXPECT_LE(labeled.samples.size(), static_cast<std::size_t>(labeled.replay_steps - 12));
-  int target_steps = 0;
+  // The demonstrator's followed waypoint survives the file (the intent labels themselves are
+  // checked in TheRecordedIntentLabelsTheFrontierBeingFollowed: this episode has target steps
+  // only, which never get one).
+  int recorded = 0;
+  for (std::size_t i = 0; i < demo.steps.size(); ++i) {
+    ASSERT_EQ(loaded[0].steps[i].intent.has_value(), demo.steps[i].intent.has_value()) << i;
+    if (demo.steps[i].intent) {
+      ++recorded;
+      EXPECT_NEAR((*loaded[0].steps[i].intent - *demo.steps[i].intent).norm(), 0.0, 1e-9);
+    }
+  }
+  EXPECT_GT(recorded, static_cast<int>(demo.steps.size()) / 2);
+  int target_steps = 0, intent_steps = 0;
   for (const LabeledSample& s : labeled.samples) {
+    intent_steps += s.intent_label >= 0 ? 1 : 0;
+    if (s.target_step) {
+      EXPECT_EQ(s.intent_label, -1);
+    }
     EXPECT_GE(s.step, lo.sweep_steps);
     ASSERT_EQ(s.image_ids.size(), s.candidates.size());
     EXPECT_EQ(s.bev.rows, 448);
@@ -298,6 +314,8 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
   EXPECT_EQ(w.stats().kept, 1);
   EXPECT_EQ(w.stats().dropped.at("unsuccessful"), 1);
   EXPECT_EQ(w.stats().images, static_cast<int64_t>(labeled.images.size()));
+  EXPECT_EQ(w.stats().intent_steps, intent_steps);  // this short episode: target steps only
+  EXPECT_LE(w.stats().intent_agree_2, w.stats().intent_steps);
   // Frame ids restart with every episode's navigator: a second episode gets its own rows.
   CorpusWriter twice;
   ASSERT_TRUE(twice.Open((dir / "twice").string(), CorpusWriterOptions{}).ok());
@@ -330,6 +348,11 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
         EXPECT_TRUE(std::filesystem::exists(dir / "shard" / jc["image_file"].get<std::string>()));
     }
     EXPECT_EQ(j["labels"]["2"], labeled.samples[k].labels[2]);
+    if (labeled.samples[k].intent_label >= 0) {
+      EXPECT_EQ(j["intent_label"], labeled.samples[k].intent_label);
+    } else {
+      EXPECT_TRUE(j["intent_label"].is_null());
+    }
     ASSERT_TRUE(std::getline(chat, chat_line));
     const nlohmann::json cj = nlohmann::json::parse(chat_line);
     EXPECT_EQ(cj["conversations"][1]["value"],
@@ -342,7 +365,7 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
   // An unsuccessful demonstration (cut before it reached the goal) is filtered, not labelled.
   RecordedEpisode cut = loaded[0];
   cut.steps.resize(cut.steps.size() / 3);
-  cut.steps.push_back({Action::kStop, cut.steps.back().state});
+  cut.steps.push_back({Action::kStop, cut.steps.back().state, std::nullopt});
   LabeledEpisode none;
   ASSERT_TRUE(LabelDemonstration(cut, run.episode, world.get(), SimOptions(), ClosedLoopOptions{},
                                  lo, &none)
@@ -355,6 +378,69 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
                                  lo, &none)
                   .ok());
   EXPECT_EQ(none.dropped.rfind("replay state mismatch", 0), 0u) << none.dropped;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(IntentLabeling, TheRecordedIntentLabelsTheFrontierBeingFollowed) {
+  // An episode with frontier steps: the demonstrator's recorded waypoint names the frontier
+  // it was heading for, and the corpus statistics count how often each strategy agrees.
+  const DemoRun run = RunDemonstrator(7, 2);
+  ASSERT_TRUE(run.result.episodes.at(0).metrics.success);
+  std::unique_ptr<HouseWorld> world;
+  ASSERT_TRUE(HouseWorld::Create(100003, AgentBody{}, &world).ok());
+  IntentLabelingOptions lo;
+  lo.every = 2;
+  LabeledEpisode labeled;
+  ASSERT_TRUE(LabelDemonstration(run.result.episodes[0].recorded, run.episode, world.get(),
+                                 SimOptions(), ClosedLoopOptions{}, lo, &labeled)
+                  .ok());
+  ASSERT_TRUE(labeled.dropped.empty()) << labeled.dropped;
+  int64_t frontier_steps = 0, intent_steps = 0, agree[3] = {0, 0, 0};
+  for (const LabeledSample& s : labeled.samples) {
+    if (s.target_step) {
+      EXPECT_EQ(s.intent_label, -1);
+      continue;
+    }
+    ++frontier_steps;
+    if (s.intent_label < 0) continue;
+    ++intent_steps;
+    ASSERT_TRUE(s.intent.has_value());
+    ASSERT_LT(s.intent_label, static_cast<int32_t>(s.candidates.size()));
+    EXPECT_EQ(s.candidates[s.intent_label].type, policy::CandidateType::kFrontier);
+    const double d = (s.candidates[s.intent_label].world - *s.intent).norm();
+    EXPECT_LT(d, policy::kFollowedRadius);
+    for (const candidates::Candidate& c : s.candidates) {
+      if (c.type == policy::CandidateType::kFrontier) {
+        EXPECT_GE((c.world - *s.intent).norm(), d);
+      }
+    }
+    for (int k = 0; k < 3; ++k) agree[k] += s.labels[k] == s.intent_label ? 1 : 0;
+  }
+  EXPECT_GT(frontier_steps, 0);
+  EXPECT_GT(intent_steps, frontier_steps / 2);
+  CorpusWriter w;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "intentnav_test_intent_corpus";
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(w.Open(dir.string(), CorpusWriterOptions{}).ok());
+  ASSERT_TRUE(w.Add(labeled).ok());
+  ASSERT_TRUE(w.Close().ok());
+  EXPECT_EQ(w.stats().intent_steps, intent_steps);
+  EXPECT_EQ(w.stats().intent_agree_0, agree[0]);
+  EXPECT_EQ(w.stats().intent_agree_1, agree[1]);
+  EXPECT_EQ(w.stats().intent_agree_2, agree[2]);
+  // stats.json carries them, and an older one without the fields still merges.
+  CorpusStats merged;
+  ASSERT_TRUE(MergeCorpusStats({dir.string()}, &merged).ok());
+  EXPECT_EQ(merged.intent_steps, intent_steps);
+  nlohmann::json old;
+  std::ifstream(dir / "stats.json") >> old;
+  old.erase("intent_steps");
+  old.erase("intent_agree_2");
+  std::ofstream(dir / "stats.json") << old.dump();
+  ASSERT_TRUE(MergeCorpusStats({dir.string()}, &merged).ok());
+  EXPECT_EQ(merged.intent_steps, 0);
+  EXPECT_EQ(merged.intent_agree_0, agree[0]);
   std::filesystem::remove_all(dir);
 }
 

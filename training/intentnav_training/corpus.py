@@ -114,6 +114,9 @@ class Corpus:
     # (corpora written before the field, or a target the map cannot reach).
     geodesic: np.ndarray = field(default_factory=lambda: np.zeros(0, np.float32))
     agent: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))  # [S, 2] m
+    # [S] the frontier nearest the demonstrator's recorded waypoint ("intent_label"); -1 where
+    # none (human demonstrations, target steps, older corpora). Label strategy 3 uses it.
+    intent_label: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     step: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [S] replay step
     episode: List[str] = field(default_factory=list)
     shards: List[str] = field(default_factory=list)
@@ -198,12 +201,18 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     step = obj.get("step", 0)
     _check(isinstance(step, int) and step >= 0, where,
            "field 'step' must be a non-negative integer")
+    il = obj.get("intent_label")
+    _check(il is None or (isinstance(il, int) and not isinstance(il, bool)
+                          and 0 <= il < n and ctype[il] == 0), where,
+           f"field 'intent_label' = {il!r} must be a frontier index in [0, {n}) "
+           f"or null")
     agent = obj.get("agent", [0.0, 0.0])
     _check(isinstance(agent, list) and len(agent) == 2 and
            all(isinstance(x, (int, float)) and math.isfinite(x) for x in agent),
            where, "field 'agent' must be [x, y] in metres")
     return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal], step=step,
                 world=world, geodesic=geodesic, agent=np.array(agent, np.float32),
+                intent_label=-1 if il is None else il,
                 yaw=float(obj["yaw"]), bev=bev, labels=lab, target_step=ts,
                 fallback=bool(obj.get("fallback", False)), feature=feat,
                 bearing=bearing, image=image, ctype=ctype)
@@ -278,8 +287,25 @@ def load_corpus(paths: Sequence[str] | str) -> Corpus:
         geodesic=cat("geodesic", (0,), np.float32),
         agent=np.stack([p["agent"] for p in parsed]) if parsed else
         np.zeros((0, 2), np.float32),
+        intent_label=np.array([p["intent_label"] for p in parsed], np.int64),
         step=np.array([p["step"] for p in parsed], np.int64),
         episode=episodes, shards=shards)
+
+
+def strategy_labels(corpus: Corpus, label_strategy: int) -> np.ndarray:
+    """int64 [S]: each sample's label under strategy 0, 1 or 2, or 3 = the
+    demonstrator's recorded intent where the corpus has it (synthetic
+    demonstrations only), strategy 2 elsewhere. Strategy 3 is an upper bound
+    for the labeling, not something a human demonstration can give."""
+    if label_strategy in (0, 1, 2):
+        return corpus.labels[:, label_strategy]
+    if label_strategy != 3:
+        raise ValueError(f"label_strategy must be 0, 1, 2 or 3, got "
+                         f"{label_strategy!r}")
+    il = corpus.intent_label
+    if il.shape[0] != len(corpus):
+        il = np.full(len(corpus), -1, np.int64)
+    return np.where(il >= 0, il, corpus.labels[:, 2])
 
 
 def path_feature(corpus: Corpus) -> np.ndarray:
@@ -309,12 +335,13 @@ def followed_flags(corpus: Corpus, label_strategy: int,
     the SDK marks at run time from the waypoint it is following, so the policy
     can learn the demonstrator's commitment to a direction."""
     flags = np.zeros(corpus.ctype.shape[0], bool)
+    labels = strategy_labels(corpus, label_strategy)
     for i in range(1, len(corpus)):
         if corpus.episode[i] != corpus.episode[i - 1] or \
                 corpus.step[i] <= corpus.step[i - 1]:
             continue
         pa = int(corpus.offsets[i - 1])
-        prev = pa + int(corpus.labels[i - 1, label_strategy])
+        prev = pa + int(labels[i - 1])
         if corpus.ctype[prev] != CTYPE["frontier"]:
             continue
         a, b = int(corpus.offsets[i]), int(corpus.offsets[i + 1])
@@ -363,9 +390,7 @@ class CandidateDataset(Dataset):
                  no_visual_memory: bool = False, seed: int = 0,
                  augment: bool = False, followed: bool = False,
                  path: bool = False) -> None:
-        if label_strategy not in (0, 1, 2):
-            raise ValueError(f"label_strategy must be 0, 1 or 2, got "
-                             f"{label_strategy!r}")
+        self.label = strategy_labels(corpus, label_strategy)  # checks it
         self.c = corpus
         self.indices = np.arange(len(corpus)) if indices is None else \
             np.asarray(list(indices), np.int64)
@@ -396,7 +421,7 @@ class CandidateDataset(Dataset):
         rng = np.random.default_rng([self.seed, self.epoch, i])
         if self.permute:
             order = rng.permutation(n)
-        label = int(np.nonzero(order == c.labels[i, self.strategy])[0][0])
+        label = int(np.nonzero(order == self.label[i])[0][0])
         rows = c.image[a:b][order]
         if self.no_visual_memory:
             rows = np.full(n, -1, np.int64)
@@ -453,7 +478,7 @@ class CandidateDataset(Dataset):
         if self.followed is None:
             return True
         return not bool(self.followed[int(self.c.offsets[i]) +
-                                      int(self.c.labels[i, self.strategy])])
+                                      int(self.label[i])])
 
 
 def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:

@@ -46,7 +46,11 @@ def build_parser() -> argparse.ArgumentParser:
                     help="corpus dir (dir of shards) or a shard dir; "
                          "repeatable")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--label-strategy", type=int, choices=(0, 1, 2), default=2)
+    ap.add_argument("--label-strategy", type=int, choices=(0, 1, 2, 3), default=2,
+                    help="0 pose heading, 1 future trajectory, 2 frontier "
+                         "collapse (the paper's), 3 the demonstrator's "
+                         "recorded intent where the corpus has it, else 2 "
+                         "(an upper bound: human demonstrations lack it)")
     ap.add_argument("--objective", choices=OBJECTIVES, default="target_safe")
     ap.add_argument("--no-visual-memory", action="store_true",
                     help="zero every has_image: the model never sees ego "

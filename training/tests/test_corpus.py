@@ -13,7 +13,8 @@ from intentnav_training import CATEGORIES
 from intentnav_training.corpus import (FOLLOWED_CTYPE, CandidateDataset,
                                        Corpus, collate, find_shards,
                                        followed_flags, load_corpus,
-                                       path_feature, split_by_episode)
+                                       path_feature, split_by_episode,
+                                       strategy_labels)
 from intentnav_training.synthetic import write_synthetic_corpus
 
 torch.set_num_threads(1)
@@ -222,6 +223,26 @@ class CorpusTest(unittest.TestCase):
         dst = self._edit_first_sample(lambda r: r.__setitem__("agent", [1.0]))
         with self.assertRaisesRegex(ValueError, "samples\\.jsonl:1.*agent"):
             load_corpus(dst)
+
+    def test_intent_labels(self):
+        # The recorded intent is label strategy 3 where present, else 2.
+        def mark(r):
+            r["intent_label"] = 0 if r["candidates"][0]["type"] == "frontier" \
+                else None
+        c = load_corpus(self._edit_first_sample(mark))
+        first = 0 if c.ctype[c.offsets[0]] == 0 else -1
+        self.assertEqual(int(c.intent_label[0]), first)
+        self.assertTrue((c.intent_label[1:] == -1).all())
+        s3 = strategy_labels(c, 3)
+        self.assertEqual(int(s3[0]), 0 if first == 0 else int(c.labels[0, 2]))
+        np.testing.assert_array_equal(s3[1:], c.labels[1:, 2])
+        with self.assertRaisesRegex(ValueError, "label_strategy"):
+            strategy_labels(c, 4)
+        for bad in (-1, 99, "0", True):
+            dst = self._edit_first_sample(
+                lambda r: r.__setitem__("intent_label", bad))
+            with self.assertRaisesRegex(ValueError, "intent_label"):
+                load_corpus(dst)
 
     def test_corpora_without_path_lengths_still_load(self):
         def drop(r):

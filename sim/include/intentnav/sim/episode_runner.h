@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ namespace intentnav::sim {
 struct RecordedStep {
   Action action = Action::kStop;
   AgentState state;  // after the action
+  // The waypoint the navigator was following when the action was chosen (world, m): the
+  // demonstrator's intent, which a human demonstration does not record. Written to and read
+  // from our reference_replay files as "intent"; absent when there was none.
+  std::optional<Eigen::Vector2d> intent;
 };
 
 struct RecordedEpisode {
@@ -61,9 +66,9 @@ Status ScoreEpisode(const WorldGrid& grid, const Episode& episode, const Recorde
 
 // reference_replay JSON: {"frame": "intentnav_z_up", "episodes": [{episode_id, scene_id,
 // object_category, reference_replay: [{action, agent_state: {position [x, y, z],
-// rotation [w, x, y, z]}}]}]}, in the SDK's z-up world. The loader also reads Habitat-Web's
-// own files (no "frame" key; gunzip the .json.gz first): y-up positions, [x, y, z, w]
-// quaternions, actions in any case (LOOK_UP / LOOK_DOWN kept; the labeler drops them),
+// rotation [w, x, y, z]}, intent [x, y] (optional)}]}]}, in the SDK's z-up world. The loader also
+// reads Habitat-Web's own files (no "frame" key; gunzip the .json.gz first): y-up positions, [x, y,
+// z, w] quaternions, actions in any case (LOOK_UP / LOOK_DOWN kept; the labeler drops them),
 // sensor_data ignored.
 inline constexpr const char* kIntentNavReplayFrame = "intentnav_z_up";
 Status SaveReferenceReplay(const std::string& path, const std::vector<RecordedEpisode>& episodes);

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,12 @@ struct LabeledSample {
   std::array<int32_t, kNumLabelStrategies> labels{{-1, -1, -1}};
   bool target_step = false;
   bool fallback = false;  // strategy 2 fell back to strategy 1
+  // Only for demonstrations that record their intent (RecordedStep::intent, our demonstrator):
+  // the waypoint followed at this step, and the frontier nearest it within
+  // policy::kFollowedRadius (-1: none recorded, none that near, or a target step). Not a
+  // training label: it measures how often each strategy recovers the demonstrator's intent.
+  std::optional<Eigen::Vector2d> intent;
+  int32_t intent_label = -1;
 };
 
 struct LabeledEpisode {

@@ -40,6 +40,9 @@ struct CorpusStats {
   int64_t candidates = 0;  // summed over samples
   int32_t max_candidates = 0;
   int64_t agree_01 = 0, agree_02 = 0, agree_12 = 0;  // frontier steps where labels agree
+  // Demonstrations that record their intent: frontier steps with an intent label, and how
+  // many of them each strategy's label equals (LabeledSample::intent_label).
+  int64_t intent_steps = 0, intent_agree_0 = 0, intent_agree_1 = 0, intent_agree_2 = 0;
   std::map<std::string, int64_t> samples_per_goal;
 };
 
