@@ -395,6 +395,14 @@ TEST_F(ModelDirTest, MalformedModelJsonIsInvalidConfig) {
   EXPECT_TRUE(Load().ok());
 }
 
+// A model.json for the reference modules with only the required fields (so the optional ones
+// take their defaults: two candidate types, three geometry features), plus `extra` fields.
+std::string ReferenceModelJson(const std::string& extra = "") {
+  return std::string(
+             R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )") +
+         (extra.empty() ? "" : extra + ", ") + R"("categories": ["chair", "bed"]})";
+}
+
 TEST_F(ModelDirTest, TheFollowedFrontierIsTypeTwoOnlyForModelsWithThreeTypes) {
   // The reference model adds C per type unit: a followed frontier (type 2) outweighs a nearer
   // one. A model.json without candidate_types (older models) never sees type 2.
@@ -408,20 +416,12 @@ TEST_F(ModelDirTest, TheFollowedFrontierIsTypeTwoOnlyForModelsWithThreeTypes) {
   ASSERT_TRUE(s->Select(in, &p).ok());
   EXPECT_EQ(Argmax(p), 2u);
   EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
-  const std::string cats = R"("categories": ["chair", "bed"])";
-  Write(
-      "model.json",
-      R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )" +
-          cats + "}");
+  Write("model.json", ReferenceModelJson());
   ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
   ASSERT_TRUE(s->Select(in, &p).ok());
   EXPECT_EQ(Argmax(p), 0u);
   for (const char* bad : {"1", "4", "\"3\""}) {
-    Write(
-        "model.json",
-        std::string(
-            R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, "candidate_types": )") +
-            bad + ", " + cats + "}");
+    Write("model.json", ReferenceModelJson(std::string(R"("candidate_types": )") + bad));
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
   }
 }
@@ -443,16 +443,13 @@ TEST_F(ModelDirTest, ThePathLengthIsTheFourthFeatureOnlyForModelsWithFour) {
   ASSERT_TRUE(s->Select(in, &p).ok());
   EXPECT_EQ(Argmax(p), 1u);
   EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
-  const std::string cats = R"("categories": ["chair", "bed"])";
-  const std::string head =
-      R"({"format": "intentnav-selector/1", "bev_size": 64, "ego_size": 32, "embed_dim": 3, "max_candidates": 32, )";
-  Write("model.json", head + cats + "}");
+  Write("model.json", ReferenceModelJson());
   ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
   ASSERT_TRUE(s->Select(in, &p).ok());
   EXPECT_EQ(Argmax(p), 0u);
   EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in, 3)));
   for (const char* bad : {"2", "5", "\"4\"", "4.0"}) {
-    Write("model.json", head + R"("geometry_features": )" + bad + ", " + cats + "}");
+    Write("model.json", ReferenceModelJson(std::string(R"("geometry_features": )") + bad));
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
   }
 }

@@ -150,9 +150,9 @@ def evaluate(model: torch.nn.Module, loader: Optional[DataLoader]
             tgt_hit += int((hit & ts).sum())
             tgt_n += int(ts.sum())
     model.train(was)
-    rest = (correct - dec_hit) / (n - dec_n) if n > dec_n else float("nan")
-    parts = [v for v in (dec_hit / dec_n if dec_n else None,
-                         rest if n > dec_n else None) if v is not None]
+    # Mean of top1 on decision steps and on the rest, over the groups present.
+    parts = [hit / m for hit, m in ((dec_hit, dec_n),
+                                    (correct - dec_hit, n - dec_n)) if m]
     balanced = sum(parts) / len(parts) if parts else float("nan")
     return {"val_top1": correct / max(n, 1),
             "val_target_commit": tgt_hit / tgt_n if tgt_n else float("nan"),
