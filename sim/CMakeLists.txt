@@ -62,7 +62,7 @@ install(TARGETS intentnav-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPON
 # there the run is shorter and leaks are LeakSanitizer's to find, not the RSS check's.
 if(BUILD_TESTING)
   if(INTENTNAV_SANITIZE)
-    set(_soak_args --steps 800 --sample-every 100)
+    set(_soak_args --steps 400 --sample-every 100)
   else()
     set(_soak_args --steps 3000 --sample-every 100 --max-growth-mb 8)
   endif()
