@@ -2,7 +2,7 @@
 # The whole learning pipeline of the README, end to end, with the sizes used for the shipped
 # model and the tables: demonstrations -> intent labels -> training -> export -> closed-loop
 # evaluation on held-out test houses, then the ablations and the plot. Run from the
-# repository root after the README's build command. About 2 h on 2 cores; every stage prints
+# repository root after the README's build command. About 2.5 h on 2 cores; every stage prints
 # progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 EPOCHS=1.
 set -euo pipefail
 SIM=${SIM:-./build/sim/intentnav-sim}
@@ -45,7 +45,8 @@ evaluate learned --selector learned --model "$WORK/runs/main/model"
 
 # Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, no
 # "followed frontier" candidate type, and two additions that did not help at this scale:
-# the path-length geometry feature and decision-weighted training.
+# the path-length geometry feature and decision-weighted training; then the upper bound of
+# labels that name the demonstrator's own waypoint (its recorded intent).
 train label0 --label-strategy 0
 train label1 --label-strategy 1
 train hard_ce --objective hard
@@ -54,8 +55,9 @@ train no_visual_memory --no-visual-memory
 train no_followed --no-followed
 train path_distance --path-distance
 train decision_weight --decision-weight 10 --select-by balanced
+train recorded_intent --label-strategy 3
 for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed path_distance \
-  decision_weight; do
+  decision_weight recorded_intent; do
   evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
 done
 
@@ -64,5 +66,18 @@ done
   random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
   no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed" \
-  path_distance="$WORK/eval/path_distance" decision_weight="$WORK/eval/decision_weight"
+  path_distance="$WORK/eval/path_distance" decision_weight="$WORK/eval/decision_weight" \
+  recorded_intent="$WORK/eval/recorded_intent"
+# What the demonstrator's edge over the baselines is made of: its terms removed one at a time,
+# cumulatively, on the same test episodes.
+teacher() {  # name, demonstrator flags...
+  local name=$1; shift
+  echo "== demonstrator on the test houses: $name"
+  "$SIM" demos --split test --houses "$EVAL_HOUSES" --per-house 5 --jobs "$JOBS" \
+    --video-episodes 0 --out "$WORK/teacher/$name" "$@"
+}
+teacher full
+teacher no_prior --prior-weight 0
+teacher no_prior_unvisited --prior-weight 0 --unvisited-bonus 0
+teacher no_room_knowledge --prior-weight 0 --unvisited-bonus 0 --scan-probability 0
 echo "to ship the main model: cp $WORK/runs/main/model/* models/intentnav_selector/"
