@@ -264,6 +264,7 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
       be.decisions = r.decisions;
       be.collisions = r.collisions;
       be.forced_decisions = r.forced_decisions;
+      be.decision_timeouts = r.decision_timeouts;
       be.final_state = r.final_state;
       be.target_accepted = r.target_accepted;
       be.wall_seconds = r.wall_seconds;
@@ -305,6 +306,7 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
     actions += be.actions;
     blocked += be.collisions;
     res.errored_episodes += be.error.empty() ? 0 : 1;
+    res.decision_timeouts += be.decision_timeouts;
   }
   INTENTNAV_RETURN_IF_ERROR(eval::Aggregate(metrics, &res.aggregate));
   res.mean_actions = actions / static_cast<double>(results.size());

@@ -89,6 +89,16 @@ std::string FormatResultsTable(const BenchmarkResult& r) {
         s += Printf("  %s (action %d): %s\n", e.episode_id.c_str(), e.actions, e.error.c_str());
     }
   }
+  if (r.decision_timeouts > 0) {
+    int32_t affected = 0;
+    for (const BenchmarkEpisode& e : r.episodes) affected += e.decision_timeouts > 0 ? 1 : 0;
+    s += Printf(
+        "warning: %d wait%s for a decision ran past the decision timeout (wall time) in %d "
+        "episode%s; those went on with the previous waypoint, so they depend on machine load "
+        "(an overloaded machine or a slow selector)\n",
+        r.decision_timeouts, r.decision_timeouts == 1 ? "" : "s", affected,
+        affected == 1 ? "" : "s");
+  }
   return s;
 }
 
@@ -139,6 +149,7 @@ Status WriteBenchmarkJson(const BenchmarkResult& r, const BenchmarkRequest* req,
   root["wall_seconds"] = r.wall_seconds;
   root["jobs"] = r.jobs;
   root["errored_episodes"] = r.errored_episodes;
+  root["decision_timeouts"] = r.decision_timeouts;
   root["units"] =
       "aggregate success_rate/spl/soft_spl in percent, per-episode spl/soft_spl and all ratios "
       "as fractions, distances in m, latency in ms";
@@ -189,6 +200,7 @@ Status WriteBenchmarkJson(const BenchmarkResult& r, const BenchmarkRequest* req,
                {"decisions", e.decisions},
                {"collisions", e.collisions},
                {"forced_decisions", e.forced_decisions},
+               {"decision_timeouts", e.decision_timeouts},
                {"final_state", runtime::NavStateName(e.final_state)},
                {"target_accepted", e.target_accepted},
                {"wall_seconds", e.wall_seconds},

@@ -4,15 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "intentnav/config/yaml_config.h"
+#include "intentnav/policy/selector.h"
 #include "intentnav/runtime/navigator.h"
 #include "intentnav/sim/benchmark.h"
 #include "intentnav/sim/benchmark_report.h"
@@ -213,6 +219,67 @@ TEST(Benchmark, AggregateIsTheMeanOfItsEpisodes) {
   EXPECT_GT(std::filesystem::file_size(json), 500u);
   EXPECT_NE(FormatResultsTable(r).find("| nearest | 2 |"), std::string::npos);
   std::filesystem::remove_all(req.out_dir);
+}
+
+// A selector far slower than the closed loop's wait: picks the first candidate after `delay`.
+class SlowSelector final : public policy::Selector {
+ public:
+  explicit SlowSelector(double delay) : delay_(delay) {}
+  const char* name() const override { return "slow"; }
+  Status Select(const policy::SelectorInput& in, std::vector<double>* p) override {
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
+    p->assign(in.candidates.size(), 0.0);
+    if (!p->empty()) (*p)[0] = 1.0;
+    return Status::Ok();
+  }
+
+ private:
+  double delay_;
+};
+
+TEST(Benchmark, WaitsPastTheDecisionTimeoutAreCountedAndReported) {
+  std::vector<Episode> eps = HouseEpisodes(kHouse, kEpisode + 1);
+  ASSERT_GT(eps.size(), static_cast<std::size_t>(kEpisode));
+  std::vector<Episode> one = {eps[kEpisode]};
+  one[0].max_actions = 40;
+  BenchmarkOptions o;
+  o.navigator = NearestOptions();
+  // Past selection.timeout (2 s of sim time) the navigator's watchdog hands the decision to
+  // the fallback, so the episode goes on.
+  o.navigator.selection.fallback = "nearest";
+  o.hooks = [](const Episode&, HouseWorld*, EpisodeHooks* h) {
+    h->selector = std::make_unique<SlowSelector>(0.2);
+    return Status::Ok();
+  };
+  // 1 ms of wall time is far less than the selector's 200 ms: every wait for one runs out.
+  o.closed_loop.decision_timeout = 0.001;
+  BenchmarkResult slow;
+  ASSERT_TRUE(RunBenchmark(one, o, &slow).ok());
+  ASSERT_EQ(slow.episodes.size(), 1u);
+  EXPECT_EQ(slow.episodes[0].error, "");
+  EXPECT_GT(slow.episodes[0].decisions, 0);
+  EXPECT_GT(slow.episodes[0].decision_timeouts, 0);
+  EXPECT_EQ(slow.decision_timeouts, slow.episodes[0].decision_timeouts);
+  EXPECT_NE(FormatResultsTable(slow).find("warning: "), std::string::npos);
+  const std::filesystem::path json =
+      std::filesystem::path(::testing::TempDir()) / "intentnav_bench_timeouts.json";
+  ASSERT_TRUE(WriteBenchmarkJson(slow, nullptr, json.string()).ok());
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("decision_timeouts").get<int>(), slow.decision_timeouts);
+  EXPECT_EQ(j.at("episodes").at(0).at("decision_timeouts").get<int>(),
+            slow.episodes[0].decision_timeouts);
+  std::filesystem::remove(json);
+
+  // Waiting long enough, the same selector never runs out and nothing is reported.
+  o.closed_loop.decision_timeout = 30.0;
+  BenchmarkResult patient;
+  ASSERT_TRUE(RunBenchmark(one, o, &patient).ok());
+  EXPECT_EQ(patient.episodes[0].error, "");
+  EXPECT_GT(patient.episodes[0].decisions, 0);
+  EXPECT_EQ(patient.decision_timeouts, 0);
+  EXPECT_EQ(patient.episodes[0].decision_timeouts, 0);
+  EXPECT_EQ(FormatResultsTable(patient).find("warning: "), std::string::npos);
 }
 
 TEST(Benchmark, PoolingLatencyMatchesTheSamples) {

@@ -72,6 +72,9 @@ struct BenchmarkEpisode {
   int32_t decisions = 0;
   int32_t collisions = 0;
   int32_t forced_decisions = 0;
+  // Waits for a decision that ran past ClosedLoopOptions::decision_timeout of wall time. The
+  // run then went on with the previous waypoint, so its result depends on machine load.
+  int32_t decision_timeouts = 0;
   runtime::NavState final_state = runtime::NavState::kIdle;
   bool target_accepted = false;
   double wall_seconds = 0.0;
@@ -94,7 +97,8 @@ struct BenchmarkResult {
   runtime::LatencySummary sim_render;  // per frame, exact
   double wall_seconds = 0.0;
   int32_t jobs = 1;
-  int32_t errored_episodes = 0;  // ended early by a navigator error (counted as failures)
+  int32_t errored_episodes = 0;   // ended early by a navigator error (counted as failures)
+  int32_t decision_timeouts = 0;  // sum over the episodes (0: the run did not depend on load)
 };
 
 struct BenchmarkProgress {

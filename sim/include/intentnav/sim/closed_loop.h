@@ -46,8 +46,12 @@ using ClosedLoopActionFilter =
 struct ClosedLoopOptions {
   SimCamera camera;
   DiscreteActionSpace actions;
-  double step_seconds = 0.25;     // sim time per action (s)
-  double decision_timeout = 1.0;  // s of wall time WaitForDecision may block per action
+  double step_seconds = 0.25;  // sim time per action (s)
+  // s of wall time WaitForDecision may block per action. Generous so that a loaded machine
+  // does not change a run (past it the loop goes on with the previous waypoint, and the
+  // result then depends on load; counted in decision_timeouts); a hung selector is still
+  // abandoned by the navigator's own watchdog, in sim time.
+  double decision_timeout = 10.0;
   DetectorOptions detector;
   DepthNoiseOptions depth_noise;  // off by default
   // Off by default: the navigator gets the true body pose and, as DepthFrame::camera_pose,
