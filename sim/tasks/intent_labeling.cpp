@@ -9,6 +9,7 @@
 #include <random>
 #include <utility>
 
+#include "intentnav/candidates/candidate_set.h"
 #include "intentnav/map/depth_image.h"
 #include "intentnav/policy/selector.h"
 #include "intentnav/sim/sensor_feed.h"
@@ -115,18 +116,7 @@ bool IsTargetStep(const std::vector<candidates::Candidate>& c) {
 // frontier it was born from has moved on).
 int32_t IntentLabel(const std::vector<candidates::Candidate>& c,
                     const std::optional<Eigen::Vector2d>& intent) {
-  if (!intent) return -1;
-  int32_t best = -1;
-  double best_d = policy::kFollowedRadius;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (c[i].type != policy::CandidateType::kFrontier) continue;
-    const double d = (c[i].world - *intent).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int32_t>(i);
-    }
-  }
-  return best;
+  return intent ? candidates::NearestFrontierWithin(c, *intent, policy::kFollowedRadius) : -1;
 }
 
 int32_t FrontierCount(const std::vector<candidates::Candidate>& c) {

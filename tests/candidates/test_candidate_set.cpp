@@ -125,5 +125,17 @@ TEST(CandidateSet, BadInput) {
   EXPECT_EQ(BuildCandidateSet(in, &set).code(), StatusCode::kNonFinite);
 }
 
+TEST(CandidateSet, NearestFrontierWithinIgnoresTargetsAndFarFrontiers) {
+  std::vector<Candidate> set(3);
+  set[0].world = {2.0, 0.0};
+  set[1].world = {0.5, 0.0};
+  set[2].world = {0.1, 0.0};
+  set[2].type = policy::CandidateType::kTarget;  // nearest, but not a frontier
+  EXPECT_EQ(NearestFrontierWithin(set, {0.0, 0.0}, 1.5), 1);
+  EXPECT_EQ(NearestFrontierWithin(set, {1.9, 0.0}, 1.5), 0);
+  EXPECT_EQ(NearestFrontierWithin(set, {0.0, 0.0}, 0.5), -1);  // strictly within the radius
+  EXPECT_EQ(NearestFrontierWithin({}, {0.0, 0.0}, 1.5), -1);
+}
+
 }  // namespace
 }  // namespace intentnav::candidates

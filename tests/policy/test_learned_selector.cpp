@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -345,6 +346,18 @@ class ModelDirTest : public ::testing::Test {
     EXPECT_EQ(st.ok(), s != nullptr);
     return st;
   }
+  // Loads the model folder as it is now and returns the candidate it picks for `in`
+  // (SIZE_MAX when loading or selecting fails, which is also a test failure).
+  std::size_t Pick(const SelectorInput& in) {
+    std::unique_ptr<LearnedSelector> s;
+    std::vector<double> p;
+    const Status loaded = LearnedSelector::Load(dir_, {}, &s);
+    EXPECT_TRUE(loaded.ok()) << loaded.message();
+    if (!loaded.ok()) return SIZE_MAX;
+    const Status selected = s->Select(in, &p);
+    EXPECT_TRUE(selected.ok()) << selected.message();
+    return selected.ok() ? Argmax(p) : SIZE_MAX;
+  }
   std::string dir_;
 };
 
@@ -410,16 +423,11 @@ TEST_F(ModelDirTest, TheFollowedFrontierIsTypeTwoOnlyForModelsWithThreeTypes) {
   in.candidates[0] = Frontier(0.05, 0.0);  // the nearest
   in.candidates[2] = Frontier(0.6, 1.0);
   in.candidates[2].followed = true;
-  std::unique_ptr<LearnedSelector> s;
-  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
-  std::vector<double> p;
-  ASSERT_TRUE(s->Select(in, &p).ok());
-  EXPECT_EQ(Argmax(p), 2u);
-  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
+  const std::size_t with_types = Pick(in);
+  EXPECT_EQ(with_types, 2u);
+  EXPECT_EQ(with_types, Argmax(ExpectedLogits(in)));
   Write("model.json", ReferenceModelJson());
-  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
-  ASSERT_TRUE(s->Select(in, &p).ok());
-  EXPECT_EQ(Argmax(p), 0u);
+  EXPECT_EQ(Pick(in), 0u);
   for (const char* bad : {"1", "4", "\"3\""}) {
     Write("model.json", ReferenceModelJson(std::string(R"("candidate_types": )") + bad));
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
@@ -437,17 +445,13 @@ TEST_F(ModelDirTest, ThePathLengthIsTheFourthFeatureOnlyForModelsWithFour) {
   in.candidates[1].geodesic = 3.0;
   EXPECT_NEAR(PathFeature(in.candidates[0], in.agent), 1.6, 1e-12);
   EXPECT_NEAR(PathFeature(in.candidates[1], in.agent), 0.3, 1e-12);
-  std::unique_ptr<LearnedSelector> s;
-  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
-  std::vector<double> p;
-  ASSERT_TRUE(s->Select(in, &p).ok());
-  EXPECT_EQ(Argmax(p), 1u);
-  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in)));
+  const std::size_t with_path = Pick(in);
+  EXPECT_EQ(with_path, 1u);
+  EXPECT_EQ(with_path, Argmax(ExpectedLogits(in)));
   Write("model.json", ReferenceModelJson());
-  ASSERT_TRUE(LearnedSelector::Load(dir_, {}, &s).ok());
-  ASSERT_TRUE(s->Select(in, &p).ok());
-  EXPECT_EQ(Argmax(p), 0u);
-  EXPECT_EQ(Argmax(p), Argmax(ExpectedLogits(in, 3)));
+  const std::size_t without_path = Pick(in);
+  EXPECT_EQ(without_path, 0u);
+  EXPECT_EQ(without_path, Argmax(ExpectedLogits(in, 3)));
   for (const char* bad : {"2", "5", "\"4\"", "4.0"}) {
     Write("model.json", ReferenceModelJson(std::string(R"("geometry_features": )") + bad));
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;

@@ -109,4 +109,19 @@ Status BuildCandidateSet(const CandidateSetInput& in, std::vector<Candidate>* ou
   return Status::Ok();
 }
 
+int32_t NearestFrontierWithin(const std::vector<Candidate>& set, const Eigen::Vector2d& position,
+                              double radius) {
+  int32_t best = -1;
+  double best_d = radius;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set[i].type != policy::CandidateType::kFrontier) continue;
+    const double d = (set[i].world - position).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int32_t>(i);
+    }
+  }
+  return best;
+}
+
 }  // namespace intentnav::candidates

@@ -470,15 +470,10 @@ struct Navigator::Impl {
     pin.agent_yaw_deg = in.agent_yaw * 180.0 / M_PI;
     // The frontier nearest the followed waypoint carries the intent over (policy::kFollowedRadius).
     const std::optional<Waypoint>& followed_wp = scheduler.waypoint();
-    int32_t followed_index = -1;
-    double followed_d = policy::kFollowedRadius;
-    for (std::size_t i = 0; followed_wp && !followed_wp->is_target && i < cands.size(); ++i) {
-      const double d = (cands[i].world - followed_wp->position).norm();
-      if (cands[i].type == policy::CandidateType::kFrontier && d < followed_d) {
-        followed_d = d;
-        followed_index = static_cast<int32_t>(i);
-      }
-    }
+    const int32_t followed_index = followed_wp && !followed_wp->is_target
+                                       ? candidates::NearestFrontierWithin(
+                                             cands, followed_wp->position, policy::kFollowedRadius)
+                                       : -1;
     for (const candidates::Candidate& c : cands) {
       policy::SelectorCandidate sc;
       sc.type = c.type;

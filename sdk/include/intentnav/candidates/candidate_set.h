@@ -47,4 +47,10 @@ struct CandidateSetInput {
 
 Status BuildCandidateSet(const CandidateSetInput& input, std::vector<Candidate>* out);
 
+// The index of the frontier nearest `position` within `radius` (m), -1 when none is that
+// near. The navigator marks the followed frontier this way (policy::kFollowedRadius), and the
+// labelling tool the demonstrator's recorded waypoint, so both mean the same frontier.
+int32_t NearestFrontierWithin(const std::vector<Candidate>& set, const Eigen::Vector2d& position,
+                              double radius);
+
 }  // namespace intentnav::candidates
