@@ -210,6 +210,7 @@ intentnav_candidate ToCandidate(const intentnav::candidates::Candidate& c) {
   for (int k = 0; k < 3; ++k) v.feature[k] = c.feature[static_cast<std::size_t>(k)];
   v.geodesic = c.geodesic;
   v.frontier_size = c.frontier_size;
+  v.trajectory_distance = c.trajectory_distance;
   return v;
 }
 
@@ -301,6 +302,7 @@ class CSelector final : public intentnav::policy::Selector {
         cands[i] = v;
       }
       cands[i].followed = in.candidates[i].followed ? 1 : 0;
+      cands[i].trajectory_distance = in.candidates[i].trajectory_distance;
     }
     std::vector<intentnav_image_view> images;
     if (wants_images_) {

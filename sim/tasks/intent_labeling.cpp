@@ -478,6 +478,10 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
       ls.prompt = rec.prompt.text;
       ls.candidates = rec.candidates;
       ls.image_ids = seen.ids;
+      for (const candidates::Candidate& c : ls.candidates) {
+        const int32_t r = world->house().RoomAt(c.world);
+        ls.rooms.push_back(r < 0 ? -1 : static_cast<int32_t>(world->house().rooms[r].type));
+      }
       ls.intent = replay_intents[i];
       for (std::size_t c = 0; c < seen.ids.size(); ++c) {
         if (seen.ids[c] != 0 && !seen.images[c].empty() && res.images.count(seen.ids[c]) == 0)

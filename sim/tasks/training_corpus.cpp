@@ -8,6 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "intentnav/sim/house.h"
+
 namespace intentnav::sim {
 namespace {
 
@@ -133,6 +135,17 @@ Status CorpusWriter::Add(const LabeledEpisode& e) {
         jc["geodesic"] = cd.geodesic;
       else
         jc["geodesic"] = nullptr;
+      // Distance to the agent's own trajectory (candidates::Candidate::trajectory_distance).
+      if (std::isfinite(cd.trajectory_distance))
+        jc["trajectory_distance"] = cd.trajectory_distance;
+      else
+        jc["trajectory_distance"] = nullptr;
+      // The simulator's room type at the candidate (LabeledSample::rooms); null outside rooms.
+      const int32_t room = c < s.rooms.size() ? s.rooms[c] : -1;
+      if (room >= 0)
+        jc["room"] = RoomTypeName(static_cast<RoomType>(room));
+      else
+        jc["room"] = nullptr;
       const Eigen::Vector2d d = cd.world - s.agent;
       jc["bearing"] = std::atan2(d.y(), d.x());
       const uint64_t id = c < s.image_ids.size() ? s.image_ids[c] : 0;
@@ -202,6 +215,10 @@ Status CorpusWriter::Close() {
   shard["samples"] = stats_.samples;
   shard["images"] = stats_.images;
   shard["categories"] = CorpusCategories();
+  std::vector<std::string> room_types;
+  for (int32_t r = 0; r < kNumRoomTypes; ++r)
+    room_types.push_back(RoomTypeName(static_cast<RoomType>(r)));
+  shard["room_types"] = room_types;  // the vocabulary of the candidates' "room"
   std::ofstream f(fs::path(dir_) / "shard.json", std::ios::trunc);
   f << shard.dump(2) << '\n';
   if (!f) return Status(StatusCode::kIo, "cannot write shard.json in " + dir_);

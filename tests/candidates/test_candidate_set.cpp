@@ -137,5 +137,26 @@ TEST(CandidateSet, NearestFrontierWithinIgnoresTargetsAndFarFrontiers) {
   EXPECT_EQ(NearestFrontierWithin({}, {0.0, 0.0}, 1.5), -1);
 }
 
+TEST(CandidateSet, TrajectoryDistanceIsToTheNearestVisitedPoint) {
+  // An L-shaped walk along the x axis then up x = 4; distances are to the nearest stored point.
+  std::deque<Eigen::Vector2d> walk;
+  for (int i = 0; i <= 40; ++i) walk.emplace_back(0.1 * i, 0.0);
+  for (int i = 1; i <= 30; ++i) walk.emplace_back(4.0, 0.1 * i);
+  std::vector<Candidate> set(4);
+  set[0].world = {2.0, 1.5};                     // beside the first leg
+  set[1].world = {6.0, 2.0};                     // beside the second leg
+  set[2].world = {-3.0, -4.0};                   // beyond the start: 5 m from (0, 0)
+  set[3].world = {4.0, 3.0};                     // on the last point
+  set[3].type = policy::CandidateType::kTarget;  // targets get it too
+  SetTrajectoryDistances(walk, &set);
+  EXPECT_NEAR(set[0].trajectory_distance, 1.5, 1e-12);
+  EXPECT_NEAR(set[1].trajectory_distance, 2.0, 1e-12);
+  EXPECT_NEAR(set[2].trajectory_distance, 5.0, 1e-12);
+  EXPECT_NEAR(set[3].trajectory_distance, 0.0, 1e-12);
+  SetTrajectoryDistances({}, &set);  // nothing walked yet: unknown
+  for (const Candidate& c : set) EXPECT_TRUE(std::isnan(c.trajectory_distance));
+  SetTrajectoryDistances(walk, nullptr);  // tolerated
+}
+
 }  // namespace
 }  // namespace intentnav::candidates

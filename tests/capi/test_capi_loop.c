@@ -320,6 +320,14 @@ static intentnav_status plugin_select(const intentnav_selector_request* request,
       st->ids_ok = 0;
     if (c->followed != 0 && c->followed != 1) st->ids_ok = 0;
     followed += (size_t)c->followed;
+    /* Never farther from the trajectory than from the agent, which is on it (0.1 m spacing of
+       stored points); NaN (no trajectory) fails too. Squared, so no libm. */
+    {
+      const double dx = c->x - request->agent_x, dy = c->y - request->agent_y;
+      const double over = c->trajectory_distance - 0.15;
+      if (!(c->trajectory_distance >= 0.0) || (over > 0.0 && over * over > dx * dx + dy * dy))
+        st->ids_ok = 0;
+    }
     if (k + 1 == n) st->last_candidate = *c;
   }
   /* At most one frontier continues the followed waypoint's intent. */

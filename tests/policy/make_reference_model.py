@@ -9,6 +9,7 @@ selector_head logits, per candidate i (test_learned_selector.cpp computes the sa
   - B * geometry[i, 0]
   - P * geometry[i, 3]     (the path feature, when the selector passes 4 features:
                             geometry_features 4 in model.json; 3 leaves it out)
+  + V * geometry[i, 4]     (the visit feature, only with geometry_features 5)
   + C * ctype[i]           (0 frontier, 1 target, 2 the followed frontier: candidate_types 3)
   + D * (state[0] * geometry[i, 1] + state[1] * geometry[i, 2])
   + mean(bev) / 255        (the same for every candidate: no effect on the probabilities)
@@ -26,7 +27,7 @@ CATEGORIES = [
     "plant", "sink", "toilet", "stool", "towel", "tv_monitor", "shower", "bathtub", "counter",
     "fireplace", "gym_equipment", "seating", "clothes",
 ]
-A, B, C, D, P = 8.0, 4.0, 50.0, 0.5, 4.0
+A, B, C, D, P, V = 8.0, 4.0, 50.0, 0.5, 4.0, 4.0
 
 
 def goal_colours():
@@ -44,7 +45,7 @@ class SelectorHead(torch.nn.Module):
     def __init__(self):
         super().__init__()
         self.register_buffer("colours", goal_colours())
-        self.a, self.b, self.c, self.d, self.p = A, B, C, D, P
+        self.a, self.b, self.c, self.d, self.p, self.v = A, B, C, D, P, V
 
     def forward(self, bev: torch.Tensor, goal: torch.Tensor, state: torch.Tensor,
                 ego: torch.Tensor, has_image: torch.Tensor, geometry: torch.Tensor,
@@ -57,6 +58,8 @@ class SelectorHead(torch.nn.Module):
              + self.c * ctype.to(torch.float32) + self.d * turn + shift)
         if geometry.size(2) > 3:
             z = z - self.p * geometry[:, :, 3]
+        if geometry.size(2) > 4:
+            z = z + self.v * geometry[:, :, 4]
         return z
 
 
@@ -69,7 +72,7 @@ def main():
             "max_candidates": 32, "candidate_types": 3, "geometry_features": 4,
             "categories": CATEGORIES,
             "training": {"kind": "analytic reference (tests/policy/make_reference_model.py)",
-                         "A": A, "B": B, "C": C, "D": D, "P": P}}
+                         "A": A, "B": B, "C": C, "D": D, "P": P, "V": V}}
     with open(os.path.join(out, "model.json"), "w") as f:
         json.dump(meta, f, indent=2)
     print("reference model written to", out)

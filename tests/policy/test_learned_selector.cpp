@@ -22,7 +22,7 @@
 namespace intentnav::policy {
 namespace {
 
-constexpr double kA = 8.0, kB = 4.0, kC = 50.0, kD = 0.5, kP = 4.0;
+constexpr double kA = 8.0, kB = 4.0, kC = 50.0, kD = 0.5, kP = 4.0, kV = 4.0;
 const char* const kCategories[] = {"chair",   "table",      "picture",       "cabinet",
                                    "cushion", "sofa",       "bed",           "chest_of_drawers",
                                    "plant",   "sink",       "toilet",        "stool",
@@ -90,7 +90,8 @@ std::vector<double> ExpectedLogits(const SelectorInput& in, int geometry_feature
                 kC * (c.type == CandidateType::kTarget ? 1
                       : c.followed                     ? 2
                                                        : 0) +
-                kD * turn - (geometry_features > 3 ? kP * PathFeature(c, in.agent) : 0.0) + shift);
+                kD * turn - (geometry_features > 3 ? kP * PathFeature(c, in.agent) : 0.0) +
+                (geometry_features > 4 ? kV * VisitFeature(c) : 0.0) + shift);
   }
   return z;
 }
@@ -452,10 +453,39 @@ TEST_F(ModelDirTest, ThePathLengthIsTheFourthFeatureOnlyForModelsWithFour) {
   const std::size_t without_path = Pick(in);
   EXPECT_EQ(without_path, 0u);
   EXPECT_EQ(without_path, Argmax(ExpectedLogits(in, 3)));
-  for (const char* bad : {"2", "5", "\"4\"", "4.0"}) {
+  for (const char* bad : {"2", "6", "\"4\"", "4.0"}) {
     Write("model.json", ReferenceModelJson(std::string(R"("geometry_features": )") + bad));
     EXPECT_EQ(Load().code(), StatusCode::kConfigInvalidValue) << bad;
   }
+}
+
+TEST_F(ModelDirTest, TheTrajectoryDistanceIsTheFifthFeatureOnlyForModelsWithFive) {
+  // Candidate 0 is a little nearer but 0.5 m from where the agent has been; candidate 1 is
+  // 12 m from it. The reference model rewards the visit feature (V = 4) only with five
+  // features, so 1 wins with five and 0 with four (the shipped reference model.json).
+  SelectorInput in = Input(2);
+  in.candidates[0] = Frontier(0.2, 0.0);
+  in.candidates[0].trajectory_distance = 0.5;
+  in.candidates[1] = Frontier(0.3, 0.5);
+  in.candidates[1].trajectory_distance = 12.0;
+  const std::size_t with_four = Pick(in);
+  EXPECT_EQ(with_four, 0u);
+  EXPECT_EQ(with_four, Argmax(ExpectedLogits(in, 4)));
+  Write("model.json", ReferenceModelJson(R"("candidate_types": 3, "geometry_features": 5)"));
+  const std::size_t with_five = Pick(in);
+  EXPECT_EQ(with_five, 1u);
+  EXPECT_EQ(with_five, Argmax(ExpectedLogits(in, 5)));
+}
+
+TEST(LearnedSelector, VisitFeatureIsTheClippedTrajectoryDistance) {
+  SelectorCandidate c = Frontier(0.25, 0.0);
+  EXPECT_DOUBLE_EQ(VisitFeature(c), 1.0);  // no trajectory yet (NaN): as far as can be
+  c.trajectory_distance = 0.0;
+  EXPECT_DOUBLE_EQ(VisitFeature(c), 0.0);
+  c.trajectory_distance = 2.0;
+  EXPECT_DOUBLE_EQ(VisitFeature(c), 2.0 / kVisitScale);
+  c.trajectory_distance = 3.0 * kVisitScale;  // clipped
+  EXPECT_DOUBLE_EQ(VisitFeature(c), 1.0);
 }
 
 TEST(LearnedSelector, PathFeatureFallsBackToTheStraightLine) {

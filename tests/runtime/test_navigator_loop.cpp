@@ -243,6 +243,13 @@ TEST(NavigatorLoop, PluginSelectorIsHonouredAndSeesImagesAndPrompt) {
     EXPECT_EQ(m.cols, 224);
   }
   EXPECT_EQ(raw->seen.prompt, d.prompt.text);
+  // The agent has only turned on the spot at the origin: every candidate's distance from its
+  // trajectory is its distance from the origin, and the selector is told the same.
+  ASSERT_EQ(raw->seen.candidates.size(), d.candidates.size());
+  for (std::size_t i = 0; i < d.candidates.size(); ++i) {
+    EXPECT_NEAR(d.candidates[i].trajectory_distance, d.candidates[i].world.norm(), 1e-9);
+    EXPECT_EQ(raw->seen.candidates[i].trajectory_distance, d.candidates[i].trajectory_distance);
+  }
   cv::Mat img;
   ASSERT_TRUE(rig.nav().CandidateImage(0, &img).ok());
   const cv::Vec3b px = img.at<cv::Vec3b>(img.rows / 2, img.cols / 2);

@@ -17,6 +17,7 @@
 #include "intentnav/sim/benchmark.h"
 #include "intentnav/sim/demonstrator.h"
 #include "intentnav/sim/episode_runner.h"
+#include "intentnav/sim/house.h"
 #include "intentnav/sim/intent_labeling.h"
 #include "intentnav/sim/training_corpus.h"
 
@@ -296,6 +297,18 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
       EXPECT_EQ(s.candidates[s.labels[k]].type == policy::CandidateType::kTarget, s.target_step);
     }
     target_steps += s.target_step ? 1 : 0;
+    // Every candidate knows how far it is from where the agent has been: never farther than
+    // from where the agent stands now (its current position is on the trajectory, up to the
+    // 0.1 m spacing of stored points, plus pose noise). The room is the house's truth.
+    ASSERT_EQ(s.rooms.size(), s.candidates.size());
+    for (std::size_t c = 0; c < s.candidates.size(); ++c) {
+      const candidates::Candidate& cd = s.candidates[c];
+      ASSERT_TRUE(std::isfinite(cd.trajectory_distance));
+      EXPECT_GE(cd.trajectory_distance, 0.0);
+      EXPECT_LE(cd.trajectory_distance, (cd.world - s.agent).norm() + 0.15);
+      const int32_t r = world->house().RoomAt(cd.world);
+      EXPECT_EQ(s.rooms[c], r < 0 ? -1 : static_cast<int32_t>(world->house().rooms[r].type));
+    }
   }
   // The demonstration ends at the plant: the last samples see the verified target.
   EXPECT_GT(target_steps, 0);
@@ -327,6 +340,8 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
   nlohmann::json shard;
   std::ifstream(dir / "shard" / "shard.json") >> shard;
   EXPECT_EQ(shard["format"], "intentnav-corpus/1");
+  ASSERT_EQ(shard["room_types"].size(), static_cast<std::size_t>(kNumRoomTypes));
+  EXPECT_EQ(shard["room_types"][0], "kitchen");
   const int64_t n = shard["samples"], m = shard["images"];
   EXPECT_EQ(n, static_cast<int64_t>(labeled.samples.size()));
   EXPECT_EQ(std::filesystem::file_size(dir / "shard" / "bev.u8"),
@@ -342,7 +357,15 @@ TEST(IntentLabeling, DemonstrationBecomesAConsistentCorpusShard) {
     EXPECT_EQ(j["sample"], k);
     const auto& c = j["candidates"];
     ASSERT_EQ(c.size(), labeled.samples[k].candidates.size());
-    for (const auto& jc : c) {
+    for (std::size_t ci = 0; ci < c.size(); ++ci) {
+      const auto& jc = c[ci];
+      EXPECT_DOUBLE_EQ(jc["trajectory_distance"].get<double>(),
+                       labeled.samples[k].candidates[ci].trajectory_distance);
+      const int32_t room = labeled.samples[k].rooms[ci];
+      if (room >= 0)
+        EXPECT_EQ(jc["room"], RoomTypeName(static_cast<RoomType>(room)));
+      else
+        EXPECT_TRUE(jc["room"].is_null());
       EXPECT_LT(jc["image"].get<int64_t>(), m);
       if (jc["image"].get<int64_t>() >= 0)
         EXPECT_TRUE(std::filesystem::exists(dir / "shard" / jc["image_file"].get<std::string>()));

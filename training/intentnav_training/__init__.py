@@ -8,6 +8,10 @@ CATEGORIES = [
     "tv_monitor", "shower", "bathtub", "counter", "fireplace",
     "gym_equipment", "seating", "clothes",
 ]
+# The simulator's room types (sim::RoomType order), the vocabulary of a corpus
+# candidate's "room" (the auxiliary room-type target, train --room-aux).
+ROOM_TYPES = ["kitchen", "living_room", "bedroom", "bathroom", "dining_room",
+              "office", "hallway"]
 BEV_SIZE = 64
 EGO_SIZE = 32
 MAX_CANDIDATES = 32

@@ -18,7 +18,8 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset
 
-from . import BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES
+from . import (BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES,
+               ROOM_TYPES)
 
 BEV_BYTES = BEV_SIZE * BEV_SIZE * 3
 EGO_BYTES = EGO_SIZE * EGO_SIZE * 3
@@ -32,7 +33,10 @@ FOLLOWED_RADIUS = 1.5  # m, policy::kFollowedRadius
 # clipped.
 EUCLID_EPS_M = 1e-3
 MAX_DETOUR = 10.0
+# VisitFeature (learned_inputs.h): trajectory distance over this, clipped to 1.
+VISIT_SCALE_M = 5.0
 _CAT_INDEX = {c: i for i, c in enumerate(CATEGORIES)}
+_ROOM_INDEX = {r: i for i, r in enumerate(ROOM_TYPES)}
 
 
 def find_shards(paths: Sequence[str]) -> List[str]:
@@ -118,6 +122,12 @@ class Corpus:
     # none (human demonstrations, target steps, older corpora). Label strategy 3 uses it.
     intent_label: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     step: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # [S] replay step
+    # [T] m from the agent's own trajectory; NaN where unknown (older corpora).
+    trajectory_distance: np.ndarray = field(
+        default_factory=lambda: np.zeros(0, np.float32))
+    # [T] index into ROOM_TYPES of the room at the candidate (simulator truth),
+    # -1 outside every room or unknown (older corpora, human demonstrations).
+    room: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     episode: List[str] = field(default_factory=list)
     shards: List[str] = field(default_factory=list)
 
@@ -153,6 +163,8 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
     ctype = np.zeros(n, np.int64)
     world = np.zeros((n, 2), np.float32)
     geodesic = np.full(n, np.nan, np.float32)
+    traj = np.full(n, np.nan, np.float32)
+    room = np.full(n, -1, np.int64)
     for j, c in enumerate(cands):
         cw = f"{where} candidate {j}"
         t = c.get("type")
@@ -181,6 +193,19 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
                "field 'geodesic' must be a non-negative number of metres or null")
         if gd is not None:
             geodesic[j] = gd
+        td = c.get("trajectory_distance")
+        _check(td is None or (isinstance(td, (int, float)) and
+                              math.isfinite(td) and td >= 0), cw,
+               "field 'trajectory_distance' must be a non-negative number of "
+               "metres or null")
+        if td is not None:
+            traj[j] = td
+        rm = c.get("room")
+        _check(rm is None or rm in _ROOM_INDEX, cw,
+               f"field 'room' = {rm!r} is not a room type ({'|'.join(ROOM_TYPES)}) "
+               f"or null")
+        if rm is not None:
+            room[j] = _ROOM_INDEX[rm]
     # The C++ tool guarantees frontiers first and at most one target, last.
     n_target = int(ctype.sum())
     _check(n_target <= 1 and (n_target == 0 or ctype[-1] == 1), where,
@@ -211,7 +236,8 @@ def _parse_sample(obj: dict, where: str, n_img: int, n_bev: int) -> dict:
            all(isinstance(x, (int, float)) and math.isfinite(x) for x in agent),
            where, "field 'agent' must be [x, y] in metres")
     return dict(episode=str(obj["episode_id"]), goal=_CAT_INDEX[goal], step=step,
-                world=world, geodesic=geodesic, agent=np.array(agent, np.float32),
+                world=world, geodesic=geodesic, trajectory_distance=traj,
+                room=room, agent=np.array(agent, np.float32),
                 intent_label=-1 if il is None else il,
                 yaw=float(obj["yaw"]), bev=bev, labels=lab, target_step=ts,
                 fallback=bool(obj.get("fallback", False)), feature=feat,
@@ -285,6 +311,8 @@ def load_corpus(paths: Sequence[str] | str) -> Corpus:
         ctype=cat("ctype", (0,), np.int64),
         world=cat("world", (0, 2), np.float32),
         geodesic=cat("geodesic", (0,), np.float32),
+        trajectory_distance=cat("trajectory_distance", (0,), np.float32),
+        room=cat("room", (0,), np.int64),
         agent=np.stack([p["agent"] for p in parsed]) if parsed else
         np.zeros((0, 2), np.float32),
         intent_label=np.array([p["intent_label"] for p in parsed], np.int64),
@@ -325,6 +353,20 @@ def path_feature(corpus: Corpus) -> np.ndarray:
     ratio = np.ones_like(d_norm)
     ratio[ok] = np.clip(gd[ok] / euclid[ok], 0.0, MAX_DETOUR)
     return (d_norm * ratio).astype(np.float32)
+
+
+def visit_feature(corpus: Corpus) -> np.ndarray:
+    """float32 [T]: the fifth geometry feature, each candidate's distance from
+    the agent's own trajectory over VISIT_SCALE_M, clipped to [0, 1]; 1 where
+    unknown. Same formula as the SDK's VisitFeature: near 0 for a frontier in
+    a room already walked through, 1 for one only seen into."""
+    td = corpus.trajectory_distance.astype(np.float64)
+    if td.shape[0] != corpus.ctype.shape[0]:
+        return np.ones(corpus.ctype.shape[0], np.float32)
+    out = np.ones_like(td)
+    ok = np.isfinite(td)
+    out[ok] = np.clip(td[ok] / VISIT_SCALE_M, 0.0, 1.0)
+    return out.astype(np.float32)
 
 
 def followed_flags(corpus: Corpus, label_strategy: int,
@@ -389,7 +431,7 @@ class CandidateDataset(Dataset):
                  label_strategy: int = 2, permute: bool = False,
                  no_visual_memory: bool = False, seed: int = 0,
                  augment: bool = False, followed: bool = False,
-                 path: bool = False) -> None:
+                 path: bool = False, visit: bool = False) -> None:
         self.label = strategy_labels(corpus, label_strategy)  # checks it
         self.c = corpus
         self.indices = np.arange(len(corpus)) if indices is None else \
@@ -404,6 +446,14 @@ class CandidateDataset(Dataset):
             else None
         # A fourth geometry column, path_feature (models with 4 features).
         self.path = path_feature(corpus) if path else None
+        # A fifth, visit_feature (models with 5 features; needs the fourth).
+        if visit and not path:
+            raise ValueError("the visit feature is the fifth geometry column: "
+                             "it needs the path feature (path=True)")
+        self.visit = visit_feature(corpus) if visit else None
+        rooms = corpus.room if corpus.room.shape[0] == corpus.ctype.shape[0] \
+            else np.full(corpus.ctype.shape[0], -1, np.int64)
+        self.room = rooms
         self.epoch = 0
 
     def set_epoch(self, epoch: int) -> None:
@@ -434,7 +484,10 @@ class CandidateDataset(Dataset):
         geometry = c.feature[a:b]
         if self.path is not None:
             geometry = np.concatenate([geometry, self.path[a:b, None]], axis=1)
+        if self.visit is not None:
+            geometry = np.concatenate([geometry, self.visit[a:b, None]], axis=1)
         geometry = geometry[order]
+        room = self.room[a:b][order]
         bearing = c.bearing[a:b][order]
         ctype = c.ctype[a:b]
         if self.followed is not None:
@@ -448,7 +501,7 @@ class CandidateDataset(Dataset):
                 ego = ego[:, :, ::-1]
                 yaw = math.pi - yaw
                 bearing = math.pi - bearing
-                # Distances (columns 0 and 3) are unchanged, the sine flips.
+                # Distances (columns 0, 3 and 4) are unchanged, the sine flips.
                 geometry = geometry.copy()
                 geometry[:, 1] = -geometry[:, 1]
             if k:
@@ -465,7 +518,7 @@ class CandidateDataset(Dataset):
             state=np.array([math.sin(yaw), math.cos(yaw)], np.float32),
             ego=ego, has_image=has.astype(np.float32),
             geometry=geometry, ctype=ctype,
-            bearing=bearing, label=np.int64(label),
+            bearing=bearing, room=room, label=np.int64(label),
             target_step=np.bool_(c.target_step[i]),
             decision=np.bool_(self.is_decision(i)))
 
@@ -490,6 +543,7 @@ def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
     geo = np.zeros((B, N, items[0]["geometry"].shape[1]), np.float32)
     ctype = np.zeros((B, N), np.int64)
     bearing = np.zeros((B, N), np.float32)
+    room = np.full((B, N), -1, np.int64)
     mask = np.zeros((B, N), bool)
     for k, it in enumerate(items):
         n = len(it["ctype"])
@@ -498,6 +552,7 @@ def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
         geo[k, :n] = it["geometry"]
         ctype[k, :n] = it["ctype"]
         bearing[k, :n] = it["bearing"]
+        room[k, :n] = it["room"]
         mask[k, :n] = True
     return dict(
         bev=torch.from_numpy(np.stack([it["bev"] for it in items])),
@@ -505,7 +560,8 @@ def collate(items: List[Dict[str, np.ndarray]]) -> Dict[str, torch.Tensor]:
         state=torch.from_numpy(np.stack([it["state"] for it in items])),
         ego=torch.from_numpy(ego), has_image=torch.from_numpy(has),
         geometry=torch.from_numpy(geo), ctype=torch.from_numpy(ctype),
-        bearing=torch.from_numpy(bearing), mask=torch.from_numpy(mask),
+        bearing=torch.from_numpy(bearing), room=torch.from_numpy(room),
+        mask=torch.from_numpy(mask),
         label=torch.tensor([int(it["label"]) for it in items],
                            dtype=torch.int64),
         target_step=torch.tensor([bool(it["target_step"]) for it in items]),

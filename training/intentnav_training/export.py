@@ -6,7 +6,8 @@
                       has_image float32 [1,N], geometry float32 [1,N,G],
                       ctype int64 [1,N]) -> logits float32 [1,N]
     model.json        format, sizes, candidate types, geometry features G
-                      (3: eq. 4; 4: plus the path length), categories and
+                      (3: eq. 4; 4: plus the path length; 5: plus the
+                      distance from the trajectory), categories and
                       training provenance
 
 The split lets the SDK encode each ego memory once, when it is created, and
@@ -61,7 +62,7 @@ def export_checkpoint(checkpoint: str, out_dir: str) -> str:
     head.save(os.path.join(out_dir, "selector_head.pt"))
     tr = dict(ck.get("training", {}))
     for k in ("val_top1", "val_target_commit", "val_decision_top1",
-              "val_balanced_top1"):
+              "val_balanced_top1", "val_room_accuracy"):
         if k in tr:
             tr[k] = _finite_or_none(tr[k])
     meta = {"format": MODEL_FORMAT, "bev_size": BEV_SIZE,

@@ -11,7 +11,10 @@
 * goal and state tokens, then a TransformerEncoder over
   [goal, state, candidate_1..n] without positional encoding over candidates,
   so the policy is permutation equivariant;
-* one logit per candidate (the reserved candidate-ID token analogue).
+* one logit per candidate (the reserved candidate-ID token analogue);
+* optionally, for training only, a room-type classifier on each candidate's
+  final token (the simulator knows every room's type), so the policy is taught
+  to see what kind of room lies beyond a frontier.
 
 The ego encoder and the head are separate modules so the C++ SDK can encode
 each ego memory once when it is created and cache the embedding.
@@ -42,8 +45,13 @@ class ModelConfig:
     candidate_types: int = 3
     # 3: (d_norm, sin, cos) of eq. 4; 4: also the path length on the agent's
     # map in d_norm units (corpus.path_feature / policy::PathFeature,
-    # train --path-distance).
+    # train --path-distance); 5: also the distance from the agent's own
+    # trajectory (corpus.visit_feature / policy::VisitFeature, --visit-distance).
     geometry_features: int = 3
+    # > 0: an auxiliary head that reads each candidate's room type (of
+    # ROOM_TYPES) off its final token, trained with train --room-aux. Training
+    # only: the exported selector head has no such output.
+    room_types: int = 0
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -127,6 +135,14 @@ class PolicyHead(nn.Module):
     def forward(self, bev: Tensor, goal: Tensor, state: Tensor, ego: Tensor,
                 has_image: Tensor, geometry: Tensor, ctype: Tensor,
                 mask: Tensor) -> Tensor:
+        h = self.encode(bev, goal, state, ego, has_image, geometry, ctype, mask)
+        logits = self.out(h).squeeze(-1)
+        return logits.masked_fill(~mask, float("-inf"))
+
+    def encode(self, bev: Tensor, goal: Tensor, state: Tensor, ego: Tensor,
+               has_image: Tensor, geometry: Tensor, ctype: Tensor,
+               mask: Tensor) -> Tensor:
+        """The candidates' final tokens [B, N, d], layer-normed."""
         if not self.use_visual_memory:
             # Trained without visual memory: never look at ego, whatever the
             # caller passes.
@@ -143,8 +159,7 @@ class PolicyHead(nn.Module):
                           device=mask.device)
         pad = ~torch.cat([keep, mask], dim=1)
         x = self.encoder(tokens, src_key_padding_mask=pad)
-        logits = self.out(self.norm(x[:, 2:])).squeeze(-1)
-        return logits.masked_fill(~mask, float("-inf"))
+        return self.norm(x[:, 2:])
 
 
 class CandidatePolicy(nn.Module):
@@ -158,6 +173,8 @@ class CandidatePolicy(nn.Module):
         self.use_visual_memory = self.cfg.use_visual_memory
         self.ego_encoder = EgoEncoder(self.cfg.embed_dim)
         self.head = PolicyHead(self.cfg)
+        self.room_head = nn.Linear(self.cfg.d_model, self.cfg.room_types) \
+            if self.cfg.room_types > 0 else None
 
     def encode_ego(self, ego: Tensor, has_image: Tensor) -> Tensor:
         """uint8 [B, N, 32, 32, 3] -> [B, N, E]; only images that exist are
@@ -172,10 +189,19 @@ class CandidatePolicy(nn.Module):
 
     def forward(self, bev: Tensor, goal: Tensor, state: Tensor, ego: Tensor,
                 has_image: Tensor, geometry: Tensor, ctype: Tensor,
-                mask: Tensor) -> Tensor:
+                mask: Tensor, with_rooms: bool = False):
+        """Logits [B, N]; with_rooms (models with room_types > 0): also the
+        room-type logits [B, N, room_types] of the auxiliary head."""
         emb = self.encode_ego(ego, has_image)
-        return self.head(bev, goal, state, emb, has_image, geometry, ctype,
-                         mask)
+        if not with_rooms:
+            return self.head(bev, goal, state, emb, has_image, geometry, ctype,
+                             mask)
+        if self.room_head is None:
+            raise ValueError("this model has no room-type head (room_types 0)")
+        h = self.head.encode(bev, goal, state, emb, has_image, geometry, ctype,
+                             mask)
+        logits = self.head.out(h).squeeze(-1).masked_fill(~mask, float("-inf"))
+        return logits, self.room_head(h)
 
 
 class SelectorHead(nn.Module):

@@ -21,7 +21,8 @@ from typing import List
 
 import numpy as np
 
-from . import BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES
+from . import (BEV_SIZE, CATEGORIES, CORPUS_FORMAT, EGO_SIZE, MAX_CANDIDATES,
+               ROOM_TYPES)
 
 CROP_WIDTH_M = 22.4        # local BEV crop width W (paper App. A)
 M_PER_PX = CROP_WIDTH_M / BEV_SIZE
@@ -77,7 +78,8 @@ def write_shard(shard_dir: str, samples: int, rng: np.random.Generator,
             col = int(np.clip(BEV_SIZE // 2 + dist * math.cos(bearing)
                               / M_PER_PX, 0, BEV_SIZE - 1))
             canvas[row, col] = (220, 40, 40) if is_target else (40, 90, 230)
-            if is_target or (not target and j == labelled):
+            shows_goal = is_target or (not target and j == labelled)
+            if shows_goal:
                 colour, has = palette[goal], True
             else:
                 other = (goal + int(rng.integers(1, len(CATEGORIES)))) \
@@ -108,6 +110,15 @@ def write_shard(shard_dir: str, samples: int, rng: np.random.Generator,
                 # their streams); a target's path length is sometimes unknown.
                 "geodesic": None if is_target and k % 3 == 0 else
                 round(dist * (1.0 + 0.5 * abs(math.sin(3.0 * bearing))), 4),
+                # Deterministic too: a distance from the trajectory (unknown
+                # on every fifth step), and a room type that the goal and the
+                # memory frame give away: candidates showing the goal colour
+                # are in room goal % 6, the others in the hallway (none for
+                # some targets).
+                "trajectory_distance": None if k % 5 == 0 else
+                round(0.3 * dist + float(j % 3), 4),
+                "room": None if is_target and k % 2 == 0 else
+                ROOM_TYPES[goal % 6] if shows_goal else "hallway",
                 "image": image,
                 "image_file": f"ego/{image:06d}.jpg" if image >= 0 else None,
             })
@@ -134,7 +145,8 @@ def write_shard(shard_dir: str, samples: int, rng: np.random.Generator,
     with open(os.path.join(shard_dir, "shard.json"), "w") as fh:
         json.dump({"format": CORPUS_FORMAT, "bev_size": BEV_SIZE,
                    "ego_size": EGO_SIZE, "samples": samples,
-                   "images": int(ego.shape[0]), "categories": CATEGORIES}, fh)
+                   "images": int(ego.shape[0]), "categories": CATEGORIES,
+                   "room_types": ROOM_TYPES}, fh)
 
 
 def write_synthetic_corpus(out_dir: str, samples: int = 1000, shards: int = 2,

@@ -28,7 +28,7 @@ import torch.distributed as dist
 from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, DistributedSampler, RandomSampler
 
-from . import CATEGORIES
+from . import CATEGORIES, ROOM_TYPES
 from .corpus import CandidateDataset, collate, load_corpus, split_by_episode
 from .model import CandidatePolicy, ModelConfig, count_parameters
 from .objective import OBJECTIVES, intent_aligned_loss
@@ -75,6 +75,17 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a 4th geometry feature: each candidate's path "
                          "length on the agent's map (corpus.path_feature); "
                          "without it, eq. 4 only (d_norm, sin, cos)")
+    ap.add_argument("--visit-distance", action="store_true",
+                    help="a 5th geometry feature (needs --path-distance): "
+                         "each candidate's distance from the agent's own "
+                         "trajectory (corpus.visit_feature), so the policy "
+                         "can tell rooms it walked through from rooms it "
+                         "only saw into")
+    ap.add_argument("--room-aux", type=float, default=0.0,
+                    help="weight of an auxiliary loss: read each candidate's "
+                         "room type (the corpus's simulator truth) off its "
+                         "final token; 0 = no room-type head. Training only, "
+                         "the exported model is unchanged in shape")
     ap.add_argument("--epochs", type=int, default=6)
     ap.add_argument("--batch-size", type=int, default=64,
                     help="per process")
@@ -115,9 +126,20 @@ def lr_lambda(total_steps: int):
     return f
 
 
-def _forward(model: torch.nn.Module, b: Dict[str, torch.Tensor]) -> torch.Tensor:
-    return model(b["bev"], b["goal"], b["state"], b["ego"], b["has_image"],
-                 b["geometry"], b["ctype"], b["mask"])
+def _forward(model: torch.nn.Module, b: Dict[str, torch.Tensor],
+             with_rooms: bool = False):
+    args = (b["bev"], b["goal"], b["state"], b["ego"], b["has_image"],
+            b["geometry"], b["ctype"], b["mask"])
+    return model(*args, True) if with_rooms else model(*args)
+
+
+def room_loss(room_logits: torch.Tensor, room: torch.Tensor) -> torch.Tensor:
+    """Mean cross-entropy over the candidates with a known room type (room
+    >= 0); 0 when a batch has none."""
+    known = room >= 0
+    if not bool(known.any()):
+        return room_logits.sum() * 0.0
+    return torch.nn.functional.cross_entropy(room_logits[known], room[known])
 
 
 def _is_target_label(b: Dict[str, torch.Tensor]) -> torch.Tensor:
@@ -133,12 +155,21 @@ def evaluate(model: torch.nn.Module, loader: Optional[DataLoader]
     if loader is None:
         return {"val_top1": float("nan"), "val_target_commit": float("nan"),
                 "val_decision_top1": float("nan"),
-                "val_balanced_top1": float("nan"), "val_samples": 0}
+                "val_balanced_top1": float("nan"), "val_samples": 0,
+                "val_room_accuracy": float("nan")}
     was = model.training
     model.eval()
-    correct = n = tgt_hit = tgt_n = dec_hit = dec_n = 0
+    correct = n = tgt_hit = tgt_n = dec_hit = dec_n = room_hit = room_n = 0
+    rooms = getattr(model, "room_head", None) is not None
     for b in loader:
-        pred = _forward(model, b).argmax(dim=1)
+        if rooms:
+            logits, room_logits = _forward(model, b, True)
+            known = b["room"] >= 0
+            room_hit += int((room_logits.argmax(-1) == b["room"])[known].sum())
+            room_n += int(known.sum())
+        else:
+            logits = _forward(model, b)
+        pred = logits.argmax(dim=1)
         correct += int((pred == b["label"]).sum())
         n += int(pred.numel())
         dec = b["decision"]
@@ -157,7 +188,8 @@ def evaluate(model: torch.nn.Module, loader: Optional[DataLoader]
     return {"val_top1": correct / max(n, 1),
             "val_target_commit": tgt_hit / tgt_n if tgt_n else float("nan"),
             "val_decision_top1": dec_hit / dec_n if dec_n else float("nan"),
-            "val_balanced_top1": balanced, "val_samples": n}
+            "val_balanced_top1": balanced, "val_samples": n,
+            "val_room_accuracy": room_hit / room_n if room_n else float("nan")}
 
 
 def _param_checksum(model: torch.nn.Module) -> float:
@@ -192,6 +224,12 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
     log = (lambda *a: None) if (rank != 0 or args.quiet) else \
         (lambda *a: print(*a, flush=True))
 
+    if args.visit_distance and not args.path_distance:
+        raise ValueError("--visit-distance is the 5th geometry feature and "
+                         "needs --path-distance")
+    if not (math.isfinite(args.room_aux) and args.room_aux >= 0):
+        raise ValueError(f"--room-aux must be a non-negative number, got "
+                         f"{args.room_aux!r}")
     if not (math.isfinite(args.decision_weight) and args.decision_weight > 0):
         raise ValueError(f"--decision-weight must be a positive number, got "
                          f"{args.decision_weight!r}")
@@ -204,12 +242,14 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 no_visual_memory=args.no_visual_memory,
                                 seed=args.seed, augment=not args.no_augment,
                                 followed=not args.no_followed,
-                                path=args.path_distance)
+                                path=args.path_distance,
+                                visit=args.visit_distance)
     val_ds = CandidateDataset(corpus, va_idx, args.label_strategy,
                               permute=False,
                               no_visual_memory=args.no_visual_memory,
                               followed=not args.no_followed,
-                              path=args.path_distance)
+                              path=args.path_distance,
+                              visit=args.visit_distance)
     if distributed:
         sampler = DistributedSampler(train_ds, num_replicas=world, rank=rank,
                                      shuffle=True, seed=args.seed,
@@ -227,7 +267,9 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
     cfg = ModelConfig(embed_dim=args.embed_dim, dropout=args.dropout,
                       use_visual_memory=not args.no_visual_memory,
                       candidate_types=2 if args.no_followed else 3,
-                      geometry_features=4 if args.path_distance else 3)
+                      geometry_features=3 + int(args.path_distance) +
+                      int(args.visit_distance),
+                      room_types=len(ROOM_TYPES) if args.room_aux > 0 else 0)
     model = CandidatePolicy(cfg)
     # find_unused_parameters: the ego encoder gets no gradient on batches
     # without any ego image (always, under --no-visual-memory).
@@ -257,12 +299,17 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         loss_sum = 0.0
         seen = 0
         for b in train_loader:
-            logits = _forward(net, b)
+            if args.room_aux > 0:
+                logits, room_logits = _forward(net, b, True)
+            else:
+                logits = _forward(net, b)
             weight = None if args.decision_weight == 1.0 else torch.where(
                 b["decision"], args.decision_weight, 1.0)
             loss = intent_aligned_loss(logits, b["label"], b["mask"],
                                        b["bearing"], _is_target_label(b),
                                        args.objective, weight=weight)
+            if args.room_aux > 0:
+                loss = loss + args.room_aux * room_loss(room_logits, b["room"])
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), GRAD_CLIP)
@@ -294,6 +341,8 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
             f"val_target_commit {ev.get('val_target_commit', float('nan')):.3f} "
             f"val_decision_top1 {ev.get('val_decision_top1', float('nan')):.3f} "
             f"val_balanced_top1 {ev.get('val_balanced_top1', float('nan')):.3f}"
+            + (f" val_room_accuracy {ev['val_room_accuracy']:.3f}"
+               if args.room_aux > 0 and 'val_room_accuracy' in ev else "") +
             f" {rec['samples_per_s']:.0f} samples/s ({dt:.1f}s)")
         if rank == 0:
             score = ev[SELECT_KEYS[args.select_by]]
@@ -309,6 +358,9 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
                                 "augment": not args.no_augment,
                                 "followed": not args.no_followed,
                                 "path_distance": args.path_distance,
+                                "visit_distance": args.visit_distance,
+                                "room_aux": args.room_aux,
+                                "val_room_accuracy": ev["val_room_accuracy"],
                                 "decision_weight": args.decision_weight,
                                 "dropout": args.dropout,
                                 "epochs": epoch + 1,
@@ -346,7 +398,7 @@ def run(args: argparse.Namespace, rank: int = 0, world: int = 1) -> Dict:
         metrics["final"] = {k: last.get(k) for k in
                             ("train_loss", "val_top1", "val_target_commit",
                              "val_decision_top1", "val_balanced_top1",
-                             "samples_per_s")}
+                             "val_room_accuracy", "samples_per_s")}
         metrics["best_val_score"] = best if val_loader is not None else None
         metrics["select_by"] = args.select_by
         with open(os.path.join(args.out, "metrics.json"), "w") as fh:

@@ -9,12 +9,12 @@ import unittest
 import numpy as np
 import torch
 
-from intentnav_training import CATEGORIES
+from intentnav_training import CATEGORIES, ROOM_TYPES
 from intentnav_training.corpus import (FOLLOWED_CTYPE, CandidateDataset,
                                        Corpus, collate, find_shards,
                                        followed_flags, load_corpus,
                                        path_feature, split_by_episode,
-                                       strategy_labels)
+                                       strategy_labels, visit_feature)
 from intentnav_training.synthetic import write_synthetic_corpus
 
 torch.set_num_threads(1)
@@ -72,6 +72,15 @@ class CorpusTest(unittest.TestCase):
                                            cand["geodesic"], places=4)
                 self.assertEqual(int(c.ctype[a + j]),
                                  int(cand["type"] == "target"))
+                if cand["trajectory_distance"] is None:
+                    self.assertTrue(math.isnan(c.trajectory_distance[a + j]))
+                else:
+                    self.assertAlmostEqual(float(c.trajectory_distance[a + j]),
+                                           cand["trajectory_distance"],
+                                           places=4)
+                self.assertEqual(int(c.room[a + j]),
+                                 -1 if cand["room"] is None else
+                                 ROOM_TYPES.index(cand["room"]))
                 r = cand["image"]
                 if r < 0:
                     self.assertEqual(int(c.image[a + j]), -1)
@@ -224,6 +233,30 @@ class CorpusTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "samples\\.jsonl:1.*agent"):
             load_corpus(dst)
 
+    def test_bad_trajectory_distance_and_room(self):
+        for bad in (-0.5, "near", [1.0], float("inf")):
+            dst = self._edit_first_sample(
+                lambda r: r["candidates"][0].__setitem__("trajectory_distance",
+                                                         bad))
+            with self.assertRaisesRegex(ValueError,
+                                        "candidate 0.*trajectory_distance"):
+                load_corpus(dst)
+        for bad in ("garage", 3, ""):
+            dst = self._edit_first_sample(
+                lambda r: r["candidates"][0].__setitem__("room", bad))
+            with self.assertRaisesRegex(ValueError, "candidate 0.*room"):
+                load_corpus(dst)
+
+    def test_corpora_without_trajectory_or_room_still_load(self):
+        def drop(r):
+            for cand in r["candidates"]:
+                del cand["trajectory_distance"], cand["room"]
+        c = load_corpus(self._edit_first_sample(drop))
+        n = c.num_candidates(0)
+        self.assertTrue(np.isnan(c.trajectory_distance[:n]).all())
+        self.assertTrue((c.room[:n] == -1).all())
+        np.testing.assert_array_equal(visit_feature(c)[:n], np.ones(n))
+
     def test_intent_labels(self):
         # The recorded intent is label strategy 3 where present, else 2.
         def mark(r):
@@ -332,6 +365,53 @@ class FollowedFlagsTest(unittest.TestCase):
                          [True, True, True, False])
         self.assertEqual(collate([ds[i] for i in range(4)])["decision"].tolist(),
                          [True, True, True, False])
+
+
+class VisitFeatureTest(unittest.TestCase):
+    """The fifth geometry column: distance from the trajectory over 5 m."""
+
+    def corpus(self):
+        return Corpus(
+            bev=np.zeros((1, 64, 64, 3), np.uint8),
+            ego=np.zeros((0, 32, 32, 3), np.uint8),
+            goal=np.zeros(1, np.int64), yaw=np.zeros(1, np.float32),
+            labels=np.array([[1, 1, 1]], np.int64),
+            target_step=np.zeros(1, bool),
+            fallback=np.zeros(1, bool), offsets=np.array([0, 4], np.int64),
+            feature=np.array([[0.15, 0, 1], [0.2, 1, 0], [0.05, 0, -1],
+                              [0.1, -1, 0]], np.float32),
+            bearing=np.zeros(4, np.float32), image=np.full(4, -1, np.int64),
+            ctype=np.zeros(4, np.int64),
+            world=np.array([[4, 1], [1, 5], [1, 2], [1, 1]], np.float32),
+            geodesic=np.array([6.0, np.nan, 50.0, 0.4], np.float32),
+            agent=np.array([[1, 1]], np.float32),
+            trajectory_distance=np.array([0.0, 2.5, 12.0, np.nan],
+                                         np.float32),
+            room=np.array([0, 6, -1, 2], np.int64),
+            step=np.zeros(1, np.int64), episode=["a"])
+
+    def test_clipped_ratio_and_unknown_is_far(self):
+        c = self.corpus()
+        np.testing.assert_allclose(visit_feature(c), [0.0, 0.5, 1.0, 1.0])
+        g = CandidateDataset(c, path=True, visit=True)[0]["geometry"]
+        self.assertEqual(g.shape, (4, 5))
+        np.testing.assert_allclose(g[:, 3], path_feature(c), rtol=1e-6)
+        np.testing.assert_allclose(g[:, 4], [0.0, 0.5, 1.0, 1.0])
+        with self.assertRaisesRegex(ValueError, "path"):
+            CandidateDataset(c, visit=True)
+        # Augmentation leaves it alone; a permutation moves it, and the room
+        # types, with their candidates.
+        for seed in range(8):
+            it = CandidateDataset(c, path=True, visit=True, augment=True,
+                                  permute=True, seed=seed)[0]
+            rows = [int(np.nonzero(np.isclose(g[:, 0], x))[0][0])
+                    for x in it["geometry"][:, 0]]
+            np.testing.assert_array_equal(it["geometry"][:, 4], g[rows, 4])
+            np.testing.assert_array_equal(it["room"], c.room[rows])
+            self.assertEqual(rows[int(it["label"])], 1)
+        b = collate([CandidateDataset(c)[0],
+                     CandidateDataset(c, indices=[0])[0]])
+        np.testing.assert_array_equal(b["room"][0].numpy(), c.room)
 
 
 class PathFeatureTest(unittest.TestCase):

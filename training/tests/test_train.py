@@ -11,7 +11,7 @@ import unittest
 import numpy as np
 import torch
 
-from intentnav_training import CATEGORIES, MODEL_FORMAT
+from intentnav_training import CATEGORIES, MODEL_FORMAT, ROOM_TYPES
 from intentnav_training.corpus import load_corpus, split_by_episode
 from intentnav_training.synthetic import write_synthetic_corpus
 from intentnav_training.train import evaluate
@@ -70,15 +70,21 @@ class TrainTest(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp)
 
-    def test_learns_synthetic_rule_and_exports(self):
-        corpus = os.path.join(self.tmp, "c1")
-        write_synthetic_corpus(corpus, 1200, shards=2, seed=11,
+    def train_synthetic(self, tag, shards, seed, epochs, *extra):
+        """Trains on a fresh 1200-sample synthetic corpus (3..6 candidates,
+        a 20 % validation split); returns (corpus dir, out dir, metrics)."""
+        corpus = os.path.join(self.tmp, "c" + tag)
+        write_synthetic_corpus(corpus, 1200, shards=shards, seed=seed,
                                min_candidates=3, max_candidates=6)
-        out = os.path.join(self.tmp, "run1")
-        train_main(["--corpus", corpus, "--out", out, "--epochs", "2",
+        out = os.path.join(self.tmp, "run" + tag)
+        train_main(["--corpus", corpus, "--out", out, "--epochs", str(epochs),
                     "--batch-size", "32", "--threads", "1",
-                    "--val-fraction", "0.2", "--quiet"])
-        m = json.load(open(os.path.join(out, "metrics.json")))
+                    "--val-fraction", "0.2", "--quiet", *extra])
+        with open(os.path.join(out, "metrics.json")) as fh:
+            return corpus, out, json.load(fh)
+
+    def test_learns_synthetic_rule_and_exports(self):
+        corpus, out, m = self.train_synthetic("1", 2, 11, 2)
         c = load_corpus(corpus)
         _, va = split_by_episode(c, 0.2, 42)
         chance = float(np.mean([1.0 / c.num_candidates(i) for i in va]))
@@ -108,6 +114,37 @@ class TrainTest(unittest.TestCase):
         for f in ("ego_encoder.pt", "selector_head.pt", "model.json"):
             self.assertTrue(os.path.isfile(os.path.join(out2, f)))
             self.assertLess(os.path.getsize(os.path.join(out2, f)), 2 << 20)
+
+    def test_visit_feature_and_room_aux_run(self):
+        # Five geometry features and the room-type head: the synthetic room
+        # type follows from the goal and the memory frame (synthetic.py), so
+        # the head must beat always answering the majority ("hallway").
+        corpus, out, m = self.train_synthetic(
+            "4", 1, 17, 4, "--path-distance", "--visit-distance",
+            "--room-aux", "1.0")
+        c = load_corpus(corpus)
+        _, va = split_by_episode(c, 0.2, 42)
+        rooms = np.concatenate([c.room[c.offsets[i]:c.offsets[i + 1]]
+                                for i in va])
+        rooms = rooms[rooms >= 0]
+        majority = float(np.mean(rooms == ROOM_TYPES.index("hallway")))
+        self.assertGreater(m["final"]["val_room_accuracy"], majority + 0.05,
+                           f"majority {majority:.2f}")
+        meta = json.load(open(os.path.join(out, "model", "model.json")))
+        self.assertEqual(meta["geometry_features"], 5)
+        self.assertEqual(meta["training"]["room_aux"], 1.0)
+        # The exported head takes five features and has no room output.
+        head = torch.jit.load(os.path.join(out, "model", "selector_head.pt"))
+        with torch.no_grad():
+            z = head(torch.zeros(1, 64, 64, 3, dtype=torch.uint8),
+                     torch.tensor([3]), torch.tensor([[0.0, 1.0]]),
+                     torch.randn(1, 3, 64), torch.ones(1, 3),
+                     torch.randn(1, 3, 5), torch.tensor([[0, 0, 1]]))
+        self.assertEqual(tuple(z.shape), (1, 3))
+        for bad in (["--visit-distance"], ["--room-aux", "-1"],
+                    ["--room-aux", "nan"]):
+            with self.assertRaisesRegex(ValueError, "visit-distance|room-aux"):
+                train_main(["--corpus", corpus, "--out", out, "--quiet"] + bad)
 
     def test_no_visual_memory_run(self):
         corpus = os.path.join(self.tmp, "c3")

@@ -176,6 +176,7 @@ class Candidate(Structure):
         ("chosen", c_int32),
         ("probability", c_double),
         ("followed", c_int32),
+        ("trajectory_distance", c_double),
     ]
 
 

@@ -174,6 +174,8 @@ class Candidate:
     chosen: bool
     probability: float
     followed: bool = False  # the frontier nearest the waypoint being followed
+    # m from the nearest point of the agent's own trajectory (NaN before it has one)
+    trajectory_distance: float = float("nan")
 
 
 @dataclass(frozen=True)
@@ -227,7 +229,8 @@ class SelectorRequest:
 def _candidate(c: Any) -> "Candidate":
     return Candidate(c.id, CandidateType(c.type), bool(c.inside_crop), c.x, c.y, c.row,
                      c.col, c.pixel_row, c.pixel_col, tuple(c.feature), c.geodesic,
-                     int(c.frontier_size), bool(c.chosen), c.probability, bool(c.followed))
+                     int(c.frontier_size), bool(c.chosen), c.probability, bool(c.followed),
+                     c.trajectory_distance)
 
 
 @dataclass(frozen=True)

@@ -118,6 +118,7 @@ int main(void) {
   FIELD(intentnav_candidate, chosen);
   FIELD(intentnav_candidate, probability);
   FIELD(intentnav_candidate, followed);
+  FIELD(intentnav_candidate, trajectory_distance);
   END();
   BEGIN("DecisionInfo", intentnav_decision_info);
   FIELD(intentnav_decision_info, struct_size);

@@ -67,6 +67,10 @@ class DecisionLoopTest(unittest.TestCase):
             self.assertEqual([c.id for c in cands], list(range(len(cands))))
             chosen = [c for c in cands if c.chosen]
             self.assertEqual(len(chosen), 1)
+            # The robot has only turned on the spot at the origin: each candidate's distance
+            # from its trajectory is its distance from the origin.
+            for c in cands:
+                self.assertAlmostEqual(c.trajectory_distance, math.hypot(c.x, c.y), places=9)
             self.assertAlmostEqual(chosen[0].x, wx)
             self.assertIn("<id_0>", nav.get_prompt())
             img = nav.candidate_image(0)

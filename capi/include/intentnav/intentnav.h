@@ -415,6 +415,9 @@ typedef struct intentnav_candidate {
    *  decision's intent, which a policy may keep. Appended last: a caller built against an
    *  older header passes a smaller struct_size and does not receive it. */
   int32_t followed;
+  /** m from the nearest point of the agent's own trajectory (NaN before it has one): small
+   *  for a frontier in a room already walked through. Appended last, like `followed`. */
+  double trajectory_distance;
 } intentnav_candidate;
 
 /** Summary of the latest decision. */

@@ -124,4 +124,15 @@ int32_t NearestFrontierWithin(const std::vector<Candidate>& set, const Eigen::Ve
   return best;
 }
 
+void SetTrajectoryDistances(const std::deque<Eigen::Vector2d>& trajectory,
+                            std::vector<Candidate>* set) {
+  if (set == nullptr) return;
+  for (Candidate& c : *set) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& p : trajectory) best = std::min(best, (p - c.world).squaredNorm());
+    c.trajectory_distance =
+        trajectory.empty() ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(best);
+  }
+}
+
 }  // namespace intentnav::candidates

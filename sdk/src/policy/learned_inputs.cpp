@@ -37,4 +37,9 @@ double PathFeature(const SelectorCandidate& c, const Eigen::Vector2d& agent) {
   return c.feature[0] * std::clamp(c.geodesic / euclid, 0.0, kMaxDetour);
 }
 
+double VisitFeature(const SelectorCandidate& c) {
+  if (!std::isfinite(c.trajectory_distance)) return 1.0;
+  return std::clamp(c.trajectory_distance / kVisitScale, 0.0, 1.0);
+}
+
 }  // namespace intentnav::policy

@@ -60,7 +60,7 @@ struct ModelInfo {
   int max_candidates = kMaxCandidateIds;
   // 2: frontier / target; 3: a followed frontier is type 2 (SelectorCandidate::followed).
   int candidate_types = 2;
-  // 3: eq. 4 (d_norm, sin, cos); 4: plus PathFeature (learned_inputs.h).
+  // 3: eq. 4 (d_norm, sin, cos); 4: plus PathFeature; 5: plus VisitFeature (learned_inputs.h).
   int geometry_features = 3;
   std::vector<std::string> categories;
 };
@@ -105,7 +105,7 @@ Status ReadModelJson(const std::string& path, ModelInfo* info) {
   }
   if (j.contains("geometry_features")) {  // optional: models before it have three
     INTENTNAV_RETURN_IF_ERROR(
-        ReadIntField(j, path, "geometry_features", 3, 4, &info->geometry_features));
+        ReadIntField(j, path, "geometry_features", 3, 5, &info->geometry_features));
   }
   if (!j.contains("categories") || !j.at("categories").is_array() || j.at("categories").empty()) {
     return Invalid(path, "\"categories\" must be a non-empty list of names");
@@ -412,6 +412,7 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     const SelectorCandidate& c = in.candidates[i];
     for (int k = 0; k < 3; ++k) g[i * gf + k] = static_cast<float>(c.feature[k]);
     if (gf > 3) g[i * gf + 3] = static_cast<float>(PathFeature(c, in.agent));
+    if (gf > 4) g[i * gf + 4] = static_cast<float>(VisitFeature(c));
     t[i] = c.type == CandidateType::kTarget ? 1 : c.followed && info.candidate_types > 2 ? 2 : 0;
   }
   torch::Tensor bev = torch::empty({1, info.bev_size, info.bev_size, 3}, torch::kUInt8);

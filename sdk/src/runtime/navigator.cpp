@@ -445,6 +445,7 @@ struct Navigator::Impl {
     in.reach_radius = options.planner.snap_radius;  // what PlanPath will snap to
     std::vector<candidates::Candidate> cands;
     INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, &cands));
+    candidates::SetTrajectoryDistances(trajectory, &cands);
     if (cands.empty()) {
       if (LogEnabled(LogLevel::kInfo)) {
         Log(LogLevel::kInfo,
@@ -480,6 +481,7 @@ struct Navigator::Impl {
       sc.world = c.world;
       sc.feature = c.feature;
       sc.geodesic = c.geodesic;
+      sc.trajectory_distance = c.trajectory_distance;
       sc.followed = static_cast<int32_t>(si.candidates.size()) == followed_index;
       si.candidates.push_back(sc);
       policy::PromptCandidate pc;

@@ -5,6 +5,7 @@
 // geodesic distance (unreachable frontiers are dropped).
 #pragma once
 
+#include <deque>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -29,6 +30,10 @@ struct Candidate {
   double geodesic =
       std::numeric_limits<double>::quiet_NaN();  // m from the agent (NaN: not computed)
   uint32_t frontier_size = 0;                    // cells (frontiers only)
+  // m from the nearest point of the agent's own trajectory (NaN: no trajectory yet). Small
+  // for a frontier in a room the agent has already walked through, large for one it has only
+  // seen into: the SDK's stand-in for "has this room been entered".
+  double trajectory_distance = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct CandidateSetInput {
@@ -52,5 +57,10 @@ Status BuildCandidateSet(const CandidateSetInput& input, std::vector<Candidate>*
 // labelling tool the demonstrator's recorded waypoint, so both mean the same frontier.
 int32_t NearestFrontierWithin(const std::vector<Candidate>& set, const Eigen::Vector2d& position,
                               double radius);
+
+// Sets every candidate's trajectory_distance to its distance from the nearest of `trajectory`
+// (the agent's past positions, m); NaN for all when the trajectory is empty.
+void SetTrajectoryDistances(const std::deque<Eigen::Vector2d>& trajectory,
+                            std::vector<Candidate>* set);
 
 }  // namespace intentnav::candidates

@@ -30,4 +30,12 @@ inline constexpr double kMaxDetour = 10.0;
 inline constexpr double kPathEpsilon = 1e-3;  // m
 double PathFeature(const SelectorCandidate& c, const Eigen::Vector2d& agent);
 
+// The fifth geometry feature of models with "geometry_features": 5: how far the candidate is
+// from where the agent has been, trajectory_distance / kVisitScale clipped to [0, 1]; 1 when
+// unknown (NaN). Near 0: a frontier in a room already walked through; 1: one only seen into.
+// A person searching remembers which rooms they entered; the BEV's trajectory channel is one
+// global picture, this ties it to each candidate. corpus.py visit_feature is the same.
+inline constexpr double kVisitScale = 5.0;  // m
+double VisitFeature(const SelectorCandidate& c);
+
 }  // namespace intentnav::policy

@@ -12,12 +12,12 @@
 //   model.json        {"format": "intentnav-selector/1", "bev_size": B, "ego_size": S,
 //                      "embed_dim": E, "max_candidates": <= 32, "categories": [...],
 //                      "candidate_types": 2 | 3 (optional, 2), "geometry_features": 3 | 4
-//                      (optional, 3), ...}
+//                      | 5 (optional, 3), ...}
 // state = [sin(agent_yaw), cos(agent_yaw)]; geometry = (d_norm, sin, cos) of eq. 4, then
-// PathFeature when G = 4; ctype 0 frontier, 1 target, 2 the followed frontier (3 types only);
-// has_image 1 where the candidate has a memory frame (its ego row is then the frame's
-// embedding, else zeros). The images are preprocessed with PrepareBevInput / PrepareEgoInput
-// (learned_inputs.h), as the labeling tool does.
+// PathFeature when G >= 4, VisitFeature when G = 5; ctype 0 frontier, 1 target, 2 the followed
+// frontier (3 types only); has_image 1 where the candidate has a memory frame (its ego row is then
+// the frame's embedding, else zeros). The images are preprocessed with PrepareBevInput /
+// PrepareEgoInput (learned_inputs.h), as the labeling tool does.
 //
 // Embeddings are cached per memory frame (SelectorInput::image_ids, LRU-bounded), so in steady
 // state a frame is decoded and encoded once, when it is born; all cache misses of a decision

@@ -29,6 +29,8 @@ struct SelectorCandidate {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();             // m
   candidates::GeometryFeature feature{0.0, 0.0, 1.0};          // eq. 4
   double geodesic = std::numeric_limits<double>::quiet_NaN();  // m from the agent; NaN unknown
+  // m from the agent's own trajectory (candidates::Candidate::trajectory_distance); NaN unknown.
+  double trajectory_distance = std::numeric_limits<double>::quiet_NaN();
   // The frontier the agent is heading for: the one nearest the followed waypoint, within
   // kFollowedRadius (the Navigator marks at most one). Lets a policy keep its intent between
   // decisions, the way a person commits to a direction.

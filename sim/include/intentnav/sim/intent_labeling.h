@@ -61,6 +61,10 @@ struct LabeledSample {
   std::string prompt;  // appendix G, exactly as the navigator builds it
   std::vector<candidates::Candidate> candidates;
   std::vector<uint64_t> image_ids;  // per candidate; 0: no memory frame
+  // Per candidate, the simulator's truth: the RoomType (as int) of the room the candidate lies
+  // in, -1 outside every room. Not something the SDK knows; the corpus carries it so a policy
+  // can be taught to read a room's type from what it sees (an auxiliary target).
+  std::vector<int32_t> rooms;
   std::array<int32_t, kNumLabelStrategies> labels{{-1, -1, -1}};
   bool target_step = false;
   bool fallback = false;  // strategy 2 fell back to strategy 1

@@ -1,8 +1,10 @@
 // The training corpus written by the labeling tool (format "intentnav-corpus/1", read by
 // training/intentnav_training/corpus.py). One shard is a folder:
-//   shard.json     format, input sizes, sample and image counts, category vocabulary
+//   shard.json     format, input sizes, sample and image counts, category and room-type
+//                  vocabularies
 //   samples.jsonl  one sample per line: goal, agent pose, candidates (type, world, BEV pixel,
-//                  eq. 4 feature, world bearing, ego image row), labels of strategies 0/1/2
+//                  eq. 4 feature, path length, distance to the trajectory, world bearing, ego
+//                  image row, the simulator's room type), labels of strategies 0/1/2
 //   bev.u8         samples x bev x bev x 3 bytes: the policy's BEV render, area-resized
 //   ego.u8         images x ego x ego x 3 bytes: candidate memory frames, one row per frame
 // Both .u8 files use the selector's own preprocessing (policy/learned_inputs.h). Optionally,
