@@ -1209,6 +1209,31 @@ intentnav_status intentnav_navigator_plan_path(const intentnav_navigator* naviga
   INTENTNAV_CAPI_END(navigator)
 }
 
+intentnav_status intentnav_navigator_get_selector_stats(const intentnav_navigator* navigator,
+                                                        intentnav_selector_stats* stats) {
+  INTENTNAV_REQUIRE_HANDLE(navigator);
+  INTENTNAV_CAPI_BEGIN
+  if (stats == nullptr) return Fail(navigator, StatusCode::kNullArgument, "stats is NULL");
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator,
+      CheckStructSize(stats, offsetof(intentnav_selector_stats, hung_workers) + sizeof(uint64_t),
+                      "intentnav_selector_stats"));
+  const intentnav::runtime::SelectorStats st = navigator->nav->selector_stats();
+  intentnav_selector_stats v{};
+  v.requests = st.requests;
+  v.answered = st.answered;
+  v.errors = st.errors;
+  v.invalid = st.invalid;
+  v.timeouts = st.timeouts;
+  v.fallbacks = st.fallbacks;
+  v.stale = st.stale;
+  v.late_answers = st.late_answers;
+  v.hung_workers = st.hung_workers;
+  CopyOut(stats, v);
+  return INTENTNAV_OK;
+  INTENTNAV_CAPI_END(navigator)
+}
+
 intentnav_status intentnav_navigator_get_latency(const intentnav_navigator* navigator,
                                                  int32_t module, intentnav_latency* latency) {
   INTENTNAV_REQUIRE_HANDLE(navigator);

@@ -318,10 +318,10 @@ static void test_version(void) {
   intentnav_navigator* nav = NOT_NULL_SENTINEL;
   printf("version and handshake\n");
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
-  CHECK(intentnav_version() == 300u);
+  CHECK(intentnav_version() == 400u);
   CHECK(INTENTNAV_API_VERSION == INTENTNAV_VERSION_NUMBER);
   CHECK(intentnav_version_string() != NULL);
-  CHECK(strcmp(intentnav_version_string(), "0.3.0") == 0);
+  CHECK(strcmp(intentnav_version_string(), "0.4.0") == 0);
   snprintf(expected, sizeof expected, "%d.%d.%d", INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR,
            INTENTNAV_VERSION_PATCH);
   CHECK(strcmp(intentnav_version_string(), expected) == 0);

@@ -489,6 +489,13 @@ static void test_null_navigator(void) {
   EXPECT_THREAD_ERROR(intentnav_navigator_get_latency(NULL, INTENTNAV_LATENCY_CYCLE, &lat),
                       INTENTNAV_ERROR_NULL_ARGUMENT);
   EXPECT_THREAD_ERROR(intentnav_navigator_reset_latency(NULL), INTENTNAV_ERROR_NULL_ARGUMENT);
+  {
+    intentnav_selector_stats sel;
+    memset(&sel, 0, sizeof sel);
+    sel.struct_size = (uint32_t)sizeof sel;
+    EXPECT_THREAD_ERROR(intentnav_navigator_get_selector_stats(NULL, &sel),
+                        INTENTNAV_ERROR_NULL_ARGUMENT);
+  }
   EXPECT_THREAD_ERROR(intentnav_follower_create(NULL, NULL, &follower),
                       INTENTNAV_ERROR_NULL_ARGUMENT);
   CHECK(follower == (intentnav_follower*)(void*)&st); /* untouched: no handle to fail on */
@@ -766,6 +773,7 @@ static void test_loop(void) {
   intentnav_update_result r, before, first;
   intentnav_candidate c, cands[32];
   intentnav_decision_info info;
+  intentnav_selector_stats sel_before, sel_after;
   intentnav_window_info local;
   intentnav_latency lat;
   intentnav_selector_plugin plugin;
@@ -1033,7 +1041,15 @@ static void test_loop(void) {
   CHECK(info.trigger == INTENTNAV_TRIGGER_REQUESTED && info.chosen == (int32_t)last);
   before = r;
 
-  /* Garbage from a plug-in fails the decision: SELECTOR_FAILED, no new waypoint, no event. */
+  /* Garbage from a plug-in fails the decision: SELECTOR_FAILED, no new waypoint, no event.
+     The selector health counters see four failed selections (the plug-in adapter checks the
+     answer itself, so garbage arrives as an error status, with the reason in the message) and
+     nothing applied. */
+  memset(&sel_before, 0, sizeof sel_before);
+  sel_before.struct_size = (uint32_t)sizeof sel_before;
+  CHECK_OK(nav, intentnav_navigator_get_selector_stats(nav, &sel_before));
+  CHECK(sel_before.requests >= 2 && sel_before.answered == sel_before.requests);
+  CHECK(sel_before.errors == 0 && sel_before.invalid == 0 && sel_before.timeouts == 0);
   {
     static const struct {
       plugin_mode mode;
@@ -1077,6 +1093,18 @@ static void test_loop(void) {
             r.decision == before.decision);
     }
   }
+
+  sel_after = sel_before;
+  CHECK_OK(nav, intentnav_navigator_get_selector_stats(nav, &sel_after));
+  CHECK(sel_after.requests == sel_before.requests + 4);
+  CHECK(sel_after.errors == 4 && sel_after.invalid == 0);
+  CHECK(sel_after.answered == sel_before.answered && sel_after.timeouts == 0);
+  CHECK(sel_after.struct_size == sizeof sel_after);
+  EXPECT_ERROR(nav, intentnav_navigator_get_selector_stats(nav, NULL),
+               INTENTNAV_ERROR_NULL_ARGUMENT);
+  sel_after.struct_size = 8; /* older than the first version of the struct */
+  EXPECT_ERROR(nav, intentnav_navigator_get_selector_stats(nav, &sel_after),
+               INTENTNAV_ERROR_STRUCT_SIZE);
 
   /* A slow plug-in: a zero-timeout wait times out, a long one succeeds. */
   st.mode = SLOW_LAST;

@@ -33,7 +33,7 @@ from typing import Any, Optional
 #: The C API version (MAJOR*10000 + MINOR*100 + PATCH) this package was written against:
 #: INTENTNAV_API_VERSION of the header, passed to every create call.
 EXPECTED_MAJOR = 0
-EXPECTED_MINOR = 3
+EXPECTED_MINOR = 4
 EXPECTED_PATCH = 0
 API_VERSION = EXPECTED_MAJOR * 10000 + EXPECTED_MINOR * 100 + EXPECTED_PATCH
 
@@ -111,6 +111,12 @@ class MapStats(Structure):
         ("tiles", c_uint64),
         ("memory_bytes", c_uint64),
     ]
+
+
+class SelectorStats(Structure):
+    _fields_ = [("struct_size", c_uint32)] + [(name, c_uint64) for name in (
+        "requests", "answered", "errors", "invalid", "timeouts", "fallbacks", "stale",
+        "late_answers", "hung_workers")]
 
 
 class RgbFrame(Structure):
@@ -450,6 +456,7 @@ _decl("intentnav_navigator_set_selector", _status, _nav, P(SelectorPlugin))
 _decl("intentnav_navigator_set_waypoint_callback", _status, _nav, WAYPOINT_FN, c_void_p)
 _decl("intentnav_navigator_plan_path", _status, _nav, c_double, c_double, c_void_p, c_size_t, P(c_size_t))
 _decl("intentnav_navigator_get_latency", _status, _nav, c_int32, P(Latency))
+_decl("intentnav_navigator_get_selector_stats", _status, _nav, P(SelectorStats))
 _decl("intentnav_navigator_reset_latency", _status, _nav)
 _fol = c_void_p
 _decl("intentnav_follower_options_default", _status, P(FollowerOptions))

@@ -625,6 +625,15 @@ class Navigator(OwnedHandle):
         return {"count": int(lat.count), "mean_ms": lat.mean_ms, "std_ms": lat.std_ms,
                 "median_ms": lat.median_ms, "max_ms": lat.max_ms}
 
+    def get_selector_stats(self) -> Dict[str, int]:
+        """Selector health since creation (kept across reset): requests, answered,
+        errors, invalid, timeouts, fallbacks, stale, late_answers, hung_workers."""
+        h = self._handle()
+        s = _native.new(_native.SelectorStats)
+        self._check(lib.intentnav_navigator_get_selector_stats(h, byref(s)),
+                    "get_selector_stats")
+        return {name: int(getattr(s, name)) for name, _ in _native.SelectorStats._fields_[1:]}
+
     def reset_latency(self) -> None:
         self._check(lib.intentnav_navigator_reset_latency(self._handle()), "reset_latency")
 

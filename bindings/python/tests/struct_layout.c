@@ -60,6 +60,18 @@ int main(void) {
   FIELD(intentnav_frontier, col);
   FIELD(intentnav_frontier, size_cells);
   END();
+  BEGIN("SelectorStats", intentnav_selector_stats);
+  FIELD(intentnav_selector_stats, struct_size);
+  FIELD(intentnav_selector_stats, requests);
+  FIELD(intentnav_selector_stats, answered);
+  FIELD(intentnav_selector_stats, errors);
+  FIELD(intentnav_selector_stats, invalid);
+  FIELD(intentnav_selector_stats, timeouts);
+  FIELD(intentnav_selector_stats, fallbacks);
+  FIELD(intentnav_selector_stats, stale);
+  FIELD(intentnav_selector_stats, late_answers);
+  FIELD(intentnav_selector_stats, hung_workers);
+  END();
   BEGIN("MapStats", intentnav_map_stats);
   FIELD(intentnav_map_stats, struct_size);
   FIELD(intentnav_map_stats, tiles);

@@ -72,6 +72,10 @@ class DecisionLoopTest(unittest.TestCase):
             for c in cands:
                 self.assertAlmostEqual(c.trajectory_distance, math.hypot(c.x, c.y), places=9)
             self.assertAlmostEqual(chosen[0].x, wx)
+            # One selection, answered by the built-in baseline; nothing went wrong.
+            self.assertEqual(nav.get_selector_stats(),
+                             dict(requests=1, answered=1, errors=0, invalid=0, timeouts=0,
+                                  fallbacks=0, stale=0, late_answers=0, hung_workers=0))
             self.assertIn("<id_0>", nav.get_prompt())
             img = nav.candidate_image(0)
             self.assertEqual(img.ndim, 3)

@@ -32,7 +32,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- versioning ---------- */
 #define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 3
+#define INTENTNAV_VERSION_MINOR 4
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -616,6 +616,26 @@ INTENTNAV_API intentnav_status intentnav_navigator_get_latency(const intentnav_n
 
 /** Clears the latency statistics of every module. */
 INTENTNAV_API intentnav_status intentnav_navigator_reset_latency(intentnav_navigator* navigator);
+
+/* ---------------------------------------------------------------- selector health ----- */
+/** Selector health since creation (a reset of the episode keeps it, like the latency): how
+ *  many selections went to the worker and how each ended. A plug-in that errs, answers
+ *  garbage or hangs shows here long before it shows in the robot's behaviour. (0.4) */
+typedef struct intentnav_selector_stats {
+  uint32_t struct_size;  /**< sizeof(intentnav_selector_stats) */
+  uint64_t requests;     /**< selections handed to the worker */
+  uint64_t answered;     /**< valid answers applied */
+  uint64_t errors;       /**< the selector returned an error status or threw */
+  uint64_t invalid;      /**< wrong size, non-finite, negative or not summing to 1 */
+  uint64_t timeouts;     /**< abandoned after selection.timeout */
+  uint64_t fallbacks;    /**< decisions made by selection.fallback instead */
+  uint64_t stale;        /**< answers for an older decision or episode (discarded) */
+  uint64_t late_answers; /**< answers of abandoned selectors that arrived later (discarded) */
+  uint64_t hung_workers; /**< abandoned worker threads still blocked in a selector */
+} intentnav_selector_stats;
+
+INTENTNAV_API intentnav_status intentnav_navigator_get_selector_stats(
+    const intentnav_navigator* navigator, intentnav_selector_stats* stats);
 
 /* ---------------------------------------------------------------- waypoint follower --- */
 /** Turns the navigator's decisions into motion: plans a path to the followed waypoint
