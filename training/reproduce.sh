@@ -2,7 +2,7 @@
 # The whole learning pipeline of the README, end to end, with the sizes used for the shipped
 # model and the tables: demonstrations -> intent labels -> training -> export -> closed-loop
 # evaluation on held-out test houses, then the ablations and the plot. Run from the
-# repository root after the README's build command. About 2.5 h on 2 cores; every stage prints
+# repository root after the README's build command. About 3 h on 2 cores; every stage prints
 # progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 EPOCHS=1.
 set -euo pipefail
 SIM=${SIM:-./build/sim/intentnav-sim}
@@ -39,25 +39,30 @@ evaluate() {  # name, bench flags...
     --video-episodes 1 --out "$WORK/eval/$name" "$@"
 }
 
-train main
+# The shipped model: the paper's strategy 2 labels, the path length and the distance from the
+# trajectory as 4th and 5th geometry features, the room-type auxiliary loss.
+MAIN=(--path-distance --visit-distance --room-aux 0.5)
+train main "${MAIN[@]}"
 for s in random nearest heading; do evaluate "$s" --selector "$s"; done
 evaluate learned --selector learned --model "$WORK/runs/main/model"
 
-# Ablations: label strategy (0 / 1; 2 is the main model), objective, no visual memory, no
-# "followed frontier" candidate type, and two additions that did not help at this scale:
-# the path-length geometry feature and decision-weighted training; then the upper bound of
-# labels that name the demonstrator's own waypoint (its recorded intent).
-train label0 --label-strategy 0
-train label1 --label-strategy 1
-train hard_ce --objective hard
-train soft_everywhere --objective soft_everywhere
-train no_visual_memory --no-visual-memory
-train no_followed --no-followed
-train path_distance --path-distance
-train decision_weight --decision-weight 10 --select-by balanced
-train recorded_intent --label-strategy 3
-for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed path_distance \
-  decision_weight recorded_intent; do
+# Ablations of the shipped model: label strategy (0 / 1), objective, no visual memory, no
+# "followed frontier" type, without the room-type loss, without the trajectory distance, eq. 4
+# alone (the previous model), decision-weighted training, and labels that name the
+# demonstrator's own waypoint (its recorded intent, an upper bound for the labeling).
+train label0 "${MAIN[@]}" --label-strategy 0
+train label1 "${MAIN[@]}" --label-strategy 1
+train hard_ce "${MAIN[@]}" --objective hard
+train soft_everywhere "${MAIN[@]}" --objective soft_everywhere
+train no_visual_memory "${MAIN[@]}" --no-visual-memory
+train no_followed "${MAIN[@]}" --no-followed
+train no_room_aux --path-distance --visit-distance
+train no_visit --path-distance --room-aux 0.5
+train eq4_only
+train decision_weight "${MAIN[@]}" --decision-weight 10 --select-by balanced
+train recorded_intent "${MAIN[@]}" --label-strategy 3
+for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed no_room_aux \
+  no_visit eq4_only decision_weight recorded_intent; do
   evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
 done
 
@@ -66,7 +71,8 @@ done
   random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
   no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed" \
-  path_distance="$WORK/eval/path_distance" decision_weight="$WORK/eval/decision_weight" \
+  no_room_aux="$WORK/eval/no_room_aux" no_visit="$WORK/eval/no_visit" \
+  eq4_only="$WORK/eval/eq4_only" decision_weight="$WORK/eval/decision_weight" \
   recorded_intent="$WORK/eval/recorded_intent"
 # What the demonstrator's edge over the baselines is made of: its terms removed one at a time,
 # cumulatively, on the same test episodes.

@@ -49,21 +49,28 @@ set(ENV{PYTHONPATH} "${TRAINING_DIR}")
 set(ENV{PYTHONDONTWRITEBYTECODE} 1)
 stage(train "${PYTHON3}" -m intentnav_training.train --corpus "${WORK_DIR}/corpus"
       --out "${WORK_DIR}/run" --epochs 1 --batch-size 16 --threads 2 --val-fraction 0.34
-      --path-distance --decision-weight 4 --select-by balanced)
+      --path-distance --visit-distance --room-aux 0.5 --decision-weight 4 --select-by balanced)
 foreach(f ego_encoder.pt selector_head.pt model.json)
   require("${WORK_DIR}/run/model/${f}")
 endforeach()
 require("${WORK_DIR}/run/metrics.json")
-# The labeller wrote each candidate's path length and the model takes it as a 4th feature.
+# The labeller wrote each candidate's path length, distance from the trajectory and room type
+# (the shipped model's configuration: 5 geometry features, the room-type loss).
 file(STRINGS "${shard}/samples.jsonl" first_sample LIMIT_COUNT 1)
-string(JSON geodesic ERROR_VARIABLE no_geodesic GET "${first_sample}" candidates 0 geodesic)
-if(no_geodesic)
-  message(FATAL_ERROR "the corpus has no candidate path length: ${no_geodesic}")
-endif()
+foreach(field geodesic trajectory_distance room)
+  string(JSON value ERROR_VARIABLE missing GET "${first_sample}" candidates 0 ${field})
+  if(missing)
+    message(FATAL_ERROR "the corpus has no candidate ${field}: ${missing}")
+  endif()
+endforeach()
 file(READ "${WORK_DIR}/run/model/model.json" model_json)
 string(JSON geometry_features GET "${model_json}" geometry_features)
-if(NOT geometry_features EQUAL 4)
-  message(FATAL_ERROR "model.json geometry_features = ${geometry_features}, expected 4")
+if(NOT geometry_features EQUAL 5)
+  message(FATAL_ERROR "model.json geometry_features = ${geometry_features}, expected 5")
+endif()
+string(JSON room_aux GET "${model_json}" training room_aux)
+if(NOT room_aux STREQUAL "0.5")
+  message(FATAL_ERROR "model.json training.room_aux = ${room_aux}, expected 0.5")
 endif()
 
 stage(bench "${SIM}" bench --split val --houses 1 --episodes-per-house 2 --selector learned

@@ -32,7 +32,7 @@ endforeach()
 foreach(check
     "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
     "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
-    "contents_libintentnav0;./usr/lib/libintentnav.so.0.3" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
+    "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim")
   list(GET check 0 var)
