@@ -135,9 +135,12 @@ class PolicyHead(nn.Module):
     def forward(self, bev: Tensor, goal: Tensor, state: Tensor, ego: Tensor,
                 has_image: Tensor, geometry: Tensor, ctype: Tensor,
                 mask: Tensor) -> Tensor:
-        h = self.encode(bev, goal, state, ego, has_image, geometry, ctype, mask)
-        logits = self.out(h).squeeze(-1)
-        return logits.masked_fill(~mask, float("-inf"))
+        return self.logits(
+            self.encode(bev, goal, state, ego, has_image, geometry, ctype, mask), mask)
+
+    def logits(self, h: Tensor, mask: Tensor) -> Tensor:
+        """One logit per candidate token, padded candidates at -inf."""
+        return self.out(h).squeeze(-1).masked_fill(~mask, float("-inf"))
 
     def encode(self, bev: Tensor, goal: Tensor, state: Tensor, ego: Tensor,
                has_image: Tensor, geometry: Tensor, ctype: Tensor,
@@ -200,8 +203,7 @@ class CandidatePolicy(nn.Module):
             raise ValueError("this model has no room-type head (room_types 0)")
         h = self.head.encode(bev, goal, state, emb, has_image, geometry, ctype,
                              mask)
-        logits = self.head.out(h).squeeze(-1).masked_fill(~mask, float("-inf"))
-        return logits, self.room_head(h)
+        return self.head.logits(h, mask), self.room_head(h)
 
 
 class SelectorHead(nn.Module):
