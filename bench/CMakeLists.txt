@@ -19,3 +19,6 @@ if(INTENTNAV_WITH_TORCH)
   target_compile_definitions(intentnav_bench_selector PRIVATE
     INTENTNAV_REFERENCE_MODEL_DIR="${INTENTNAV_REFERENCE_MODEL_DIR}")
 endif()
+
+add_executable(intentnav_bench_candidates bench_candidates.cpp)
+target_link_libraries(intentnav_bench_candidates PRIVATE intentnav_static benchmark::benchmark)

@@ -3,14 +3,15 @@
 # model and the tables: demonstrations -> intent labels -> training -> export -> closed-loop
 # evaluation on held-out test houses, then the ablations and the plot. Run from the
 # repository root after the README's build command. About 3 h on 2 cores; every stage prints
-# progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 EPOCHS=1.
+# progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 ABLATION_HOUSES=10 EPOCHS=1.
 set -euo pipefail
 SIM=${SIM:-./build/sim/intentnav-sim}
 WORK=${WORK:-pipeline}
 HOUSES=${HOUSES:-160}          # train houses for demonstrations (5 episodes each)
 EVERY=${EVERY:-2}              # label every N replay steps
 EPOCHS=${EPOCHS:-3}
-EVAL_HOUSES=${EVAL_HOUSES:-60} # test houses (5 episodes each: 300 episodes)
+EVAL_HOUSES=${EVAL_HOUSES:-120}        # test houses of the main comparison (x 5: 600 episodes)
+ABLATION_HOUSES=${ABLATION_HOUSES:-60}  # test houses of the ablations (x 5: 300 episodes)
 JOBS=${JOBS:-$(nproc)}
 export PYTHONPATH=training PYTHONDONTWRITEBYTECODE=1
 PY=/usr/bin/python3
@@ -32,10 +33,10 @@ train() {  # name, extra training flags...
   "$PY" -m intentnav_training.train --corpus "$WORK/corpus" --out "$WORK/runs/$name" \
     --epochs "$EPOCHS" --threads "$JOBS" "$@"
 }
-evaluate() {  # name, bench flags...
-  local name=$1; shift
-  echo "== closed-loop evaluation: $name"
-  "$SIM" bench --split test --houses "$EVAL_HOUSES" --episodes-per-house 5 --jobs "$JOBS" \
+evaluate() {  # name, houses, bench flags...
+  local name=$1 houses=$2; shift 2
+  echo "== closed-loop evaluation: $name ($houses test houses x 5)"
+  "$SIM" bench --split test --houses "$houses" --episodes-per-house 5 --jobs "$JOBS" \
     --video-episodes 1 --out "$WORK/eval/$name" "$@"
 }
 
@@ -43,8 +44,8 @@ evaluate() {  # name, bench flags...
 # trajectory as 4th and 5th geometry features, the room-type auxiliary loss.
 MAIN=(--path-distance --visit-distance --room-aux 0.5)
 train main "${MAIN[@]}"
-for s in random nearest heading; do evaluate "$s" --selector "$s"; done
-evaluate learned --selector learned --model "$WORK/runs/main/model"
+for s in random nearest heading; do evaluate "$s" "$EVAL_HOUSES" --selector "$s"; done
+evaluate learned "$EVAL_HOUSES" --selector learned --model "$WORK/runs/main/model"
 
 # Ablations of the shipped model: label strategy (0 / 1), objective, no visual memory, no
 # "followed frontier" type, without the room-type loss, without the trajectory distance, eq. 4
@@ -63,7 +64,7 @@ train decision_weight "${MAIN[@]}" --decision-weight 10 --select-by balanced
 train recorded_intent "${MAIN[@]}" --label-strategy 3
 for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed no_room_aux \
   no_visit eq4_only decision_weight recorded_intent; do
-  evaluate "$name" --selector learned --model "$WORK/runs/$name/model"
+  evaluate "$name" "$ABLATION_HOUSES" --selector learned --model "$WORK/runs/$name/model"
 done
 
 "$PY" -m intentnav_training.plot_results --out "$WORK/results.png" \
@@ -79,7 +80,7 @@ done
 teacher() {  # name, demonstrator flags...
   local name=$1; shift
   echo "== demonstrator on the test houses: $name"
-  "$SIM" demos --split test --houses "$EVAL_HOUSES" --per-house 5 --jobs "$JOBS" \
+  "$SIM" demos --split test --houses "$ABLATION_HOUSES" --per-house 5 --jobs "$JOBS" \
     --video-episodes 0 --out "$WORK/teacher/$name" "$@"
 }
 teacher full

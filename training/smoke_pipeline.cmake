@@ -1,7 +1,8 @@
 # CI smoke run of the whole learning pipeline, every stage on a tiny slice, each checked:
 #   demos (human-like demonstrator, reference_replay) -> label (Frontier-based Human-Intent
 #   Labeling, corpus shard + chat JSONL) -> train (Intent-Aligned Objective, 1 epoch) ->
-#   export (TorchScript pair) -> closed-loop bench with the learned selector on that model.
+#   export (TorchScript pair) -> closed-loop bench with the learned selector on that model ->
+#   an ensemble of that model with itself, which the SDK must load and follow identically.
 # cmake -DSIM=<intentnav-sim> -DPYTHON3=<python3> -DTRAINING_DIR=<training/> -DWORK_DIR=<dir>
 #       -DCONFIG=<configs/habitat_sim.yaml> -P smoke_pipeline.cmake
 foreach(v SIM PYTHON3 TRAINING_DIR WORK_DIR CONFIG)
@@ -82,4 +83,31 @@ string(JSON episodes LENGTH "${results}" episodes)
 if(NOT selector STREQUAL "learned" OR NOT episodes EQUAL 2)
   message(FATAL_ERROR "bench ran '${selector}' on ${episodes} episodes, expected learned on 2")
 endif()
-message(STATUS "smoke pipeline: ${samples} samples, learned selector ran 2 episodes")
+
+# Two copies of one member average to that member's log-softmax: the same choices, so the
+# same actions in every episode, through the SDK's own loading and embedding cache.
+stage(ensemble "${PYTHON3}" -m intentnav_training.ensemble --out "${WORK_DIR}/ensemble"
+      "${WORK_DIR}/run/model" "${WORK_DIR}/run/model")
+file(READ "${WORK_DIR}/ensemble/model.json" ensemble_json)
+string(JSON ensemble_dim GET "${ensemble_json}" embed_dim)
+string(JSON member_dim GET "${model_json}" embed_dim)
+math(EXPR want_dim "2 * ${member_dim}")
+if(NOT ensemble_dim EQUAL want_dim)
+  message(FATAL_ERROR "ensemble embed_dim = ${ensemble_dim}, expected ${want_dim}")
+endif()
+stage(bench_ensemble "${SIM}" bench --split val --houses 1 --episodes-per-house 2
+      --selector learned --model "${WORK_DIR}/ensemble" --jobs 1 --video-episodes 0
+      --config "${CONFIG}" --out "${WORK_DIR}/bench_ensemble")
+file(READ "${WORK_DIR}/bench_ensemble/results.json" ensemble_results)
+foreach(i 0 1)
+  foreach(field actions decisions success)
+    string(JSON single GET "${results}" episodes ${i} ${field})
+    string(JSON joined GET "${ensemble_results}" episodes ${i} ${field})
+    if(NOT single STREQUAL joined)
+      message(FATAL_ERROR "episode ${i}: ${field} ${joined} with the ensemble of the model with "
+                          "itself, ${single} with the model alone")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "smoke pipeline: ${samples} samples, learned selector and its ensemble ran 2 "
+               "episodes alike")

@@ -1,12 +1,14 @@
 #include "intentnav/sim/intent_labeling.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <list>
 #include <memory>
 #include <mutex>
 #include <random>
+#include <thread>
 #include <utility>
 
 #include "intentnav/candidates/candidate_set.h"
@@ -267,7 +269,9 @@ class RecordingSelector final : public policy::Selector {
   };
   const char* name() const override { return "recorder"; }
   bool wants_images() const override { return true; }
+  explicit RecordingSelector(double delay) : delay_(delay) {}
   Status Select(const policy::SelectorInput& in, std::vector<double>* p) override {
+    if (delay_ > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
     {
       std::lock_guard<std::mutex> lock(mu_);
       seen_.ids = in.image_ids;
@@ -291,6 +295,7 @@ class RecordingSelector final : public policy::Selector {
   }
 
  private:
+  const double delay_;  // s
   std::mutex mu_;
   Seen seen_;
 };
@@ -312,6 +317,8 @@ Status ValidateIntentLabelingOptions(const IntentLabelingOptions& o) {
   if (!(o.snap_radius >= 0.0 && o.snap_radius <= 2.0))
     return Status(StatusCode::kInvalidArgument, "snap_radius must be in [0, 2] m");
   if (o.field_cache < 1) return Status(StatusCode::kInvalidArgument, "field_cache must be >= 1");
+  if (!(o.recorder_delay >= 0.0 && o.recorder_delay <= 1.0))
+    return Status(StatusCode::kInvalidArgument, "recorder_delay must be in [0, 1] s");
   return Status::Ok();
 }
 
@@ -424,7 +431,7 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
 
   std::unique_ptr<runtime::Navigator> nav;
   INTENTNAV_RETURN_IF_ERROR(runtime::Navigator::Create(nav_options, &nav));
-  auto recorder_owned = std::make_unique<RecordingSelector>();
+  auto recorder_owned = std::make_unique<RecordingSelector>(o.recorder_delay);
   RecordingSelector* recorder = recorder_owned.get();
   INTENTNAV_RETURN_IF_ERROR(nav->SetSelector(std::move(recorder_owned)));
   INTENTNAV_RETURN_IF_ERROR(nav->Reset());
@@ -454,9 +461,15 @@ Status LabelDemonstration(const RecordedEpisode& demo, const Episode& episode, H
       (void)nav->RequestDecision(false);
       INTENTNAV_RETURN_IF_ERROR(nav->Update(t, &u));
     }
-    const Status w = nav->WaitForDecision(loop.decision_timeout);
-    if (!w.ok() && w.code() != StatusCode::kTimeout) return w;
-    INTENTNAV_RETURN_IF_ERROR(nav->Update(t, &u));
+    // Twice: when the scheduler's own decision was still in flight at the forced request, the
+    // first Update() after the wait applies it and only then starts the forced one. Whether
+    // that happened depends on thread timing; waiting a second time makes the recorded
+    // decision (and the images the recorder saw) the forced one in either case.
+    for (int pass = 0; pass < 2; ++pass) {
+      const Status w = nav->WaitForDecision(loop.decision_timeout);
+      if (!w.ok() && w.code() != StatusCode::kTimeout) return w;
+      INTENTNAV_RETURN_IF_ERROR(nav->Update(t, &u));
+    }
     std::vector<frontier::Frontier> fr;
     INTENTNAV_RETURN_IF_ERROR(nav->ExtractFrontiers(&fr));
     std::vector<Eigen::Vector2d> pts;

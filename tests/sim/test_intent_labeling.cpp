@@ -467,5 +467,43 @@ TEST(IntentLabeling, TheRecordedIntentLabelsTheFrontierBeingFollowed) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(IntentLabeling, SamplesDoNotDependOnHowFastTheSelectorAnswers) {
+  // The labeller forces a decision at every sampled step. A slow worker (20 ms per selection)
+  // leaves the scheduler's own decisions in flight when the forced request comes, which the
+  // labeller must wait out: the samples, their labels and their memory frames are then the
+  // same as with an instant worker, every sampled step that offers a frontier gives one.
+  const DemoRun run = RunDemonstrator(7, 2);
+  ASSERT_TRUE(run.result.episodes.at(0).metrics.success);
+  LabeledEpisode fast, slow;
+  for (const double delay : {0.0, 0.02}) {
+    std::unique_ptr<HouseWorld> world;
+    ASSERT_TRUE(HouseWorld::Create(100003, AgentBody{}, &world).ok());
+    IntentLabelingOptions lo;
+    lo.every = 2;
+    lo.recorder_delay = delay;
+    ASSERT_TRUE(LabelDemonstration(run.result.episodes[0].recorded, run.episode, world.get(),
+                                   SimOptions(), ClosedLoopOptions{}, lo,
+                                   delay > 0.0 ? &slow : &fast)
+                    .ok());
+  }
+  ASSERT_FALSE(fast.samples.empty());
+  ASSERT_EQ(slow.samples.size(), fast.samples.size());
+  for (std::size_t i = 0; i < fast.samples.size(); ++i) {
+    const LabeledSample &a = fast.samples[i], &b = slow.samples[i];
+    EXPECT_EQ(a.step, b.step) << i;
+    EXPECT_EQ(a.labels, b.labels) << i;
+    EXPECT_EQ(a.image_ids, b.image_ids) << i;
+    EXPECT_EQ(a.prompt, b.prompt) << i;
+    ASSERT_EQ(a.candidates.size(), b.candidates.size()) << i;
+    for (std::size_t c = 0; c < a.candidates.size(); ++c)
+      EXPECT_NEAR((a.candidates[c].world - b.candidates[c].world).norm(), 0.0, 1e-12) << i;
+  }
+  // Consecutive sampled steps are `every` apart unless a step offered no frontier.
+  const int32_t sampled = (fast.replay_steps - 12 + 1) / 2;
+  EXPECT_GE(static_cast<int32_t>(fast.samples.size()), sampled - 2);
+  IntentLabelingOptions bad;
+  bad.recorder_delay = -1.0;
+  EXPECT_EQ(ValidateIntentLabelingOptions(bad).code(), StatusCode::kInvalidArgument);
+}
 }  // namespace
 }  // namespace intentnav::sim

@@ -45,6 +45,9 @@ struct IntentLabelingOptions {
   double snap_radius = 0.5;         // m: frontier points sit at unknown space; snapped to the
                                     // nearest navigable cell within this radius
   int32_t field_cache = 48;         // future-frontier distance fields kept per episode
+  // s the replay's recording selector sleeps per selection. 0 in use; the tests set it to
+  // show that the samples do not depend on how fast the navigator's worker thread answers.
+  double recorder_delay = 0.0;
 };
 
 Status ValidateIntentLabelingOptions(const IntentLabelingOptions& options);
