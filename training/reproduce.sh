@@ -2,7 +2,7 @@
 # The whole learning pipeline of the README, end to end, with the sizes used for the shipped
 # model and the tables: demonstrations -> intent labels -> training -> export -> closed-loop
 # evaluation on held-out test houses, then the ablations and the plot. Run from the
-# repository root after the README's build command. About 3 h on 2 cores; every stage prints
+# repository root after the README's build command. About 3.5 h on 2 cores; every stage prints
 # progress. Sizes can be reduced for a quick look, e.g. HOUSES=20 EVAL_HOUSES=10 ABLATION_HOUSES=10 EPOCHS=1.
 set -euo pipefail
 SIM=${SIM:-./build/sim/intentnav-sim}
@@ -46,6 +46,8 @@ MAIN=(--path-distance --visit-distance --room-aux 0.5)
 train main "${MAIN[@]}"
 for s in random nearest heading; do evaluate "$s" "$EVAL_HOUSES" --selector "$s"; done
 evaluate learned "$EVAL_HOUSES" --selector learned --model "$WORK/runs/main/model"
+"$PY" -m intentnav_training.compare --json "$WORK/eval/compare.json" learned="$WORK/eval/learned" \
+  nearest="$WORK/eval/nearest" heading="$WORK/eval/heading" random="$WORK/eval/random"
 
 # Ablations of the shipped model: label strategy (0 / 1), objective, no visual memory, no
 # "followed frontier" type, without the room-type loss, without the trajectory distance, eq. 4
