@@ -18,8 +18,9 @@ namespace {
 using namespace intentnav;
 
 void BM_TrajectoryDistances(benchmark::State& state) {
-  // A spiral walk at 5 cm spacing (one point per 0.05 m, as the navigator records it) and 32
-  // candidates on a ring around it, so no candidate's nearest point is the first one scanned.
+  // A walk of N points 5 cm apart, spiralling out from 0.5 m, and 32 candidates 8 m out.
+  // The cost is N x 32 distance evaluations whatever the shape; the shape only keeps the
+  // compiler from folding the scan.
   std::deque<Eigen::Vector2d> trajectory;
   for (int64_t i = 0; i < state.range(0); ++i) {
     const double s = 0.05 * static_cast<double>(i);
