@@ -25,6 +25,7 @@ import torch
 from torch import Tensor, nn
 
 from . import MODEL_FORMAT
+from .export import LEGACY_DEFAULTS
 
 # model.json fields that every member must share.
 SHARED_FIELDS = ("format", "bev_size", "ego_size", "max_candidates", "candidate_types",
@@ -70,10 +71,7 @@ def read_meta(model_dir: str) -> dict:
         raise ValueError(f"{path}: format is not {MODEL_FORMAT}")
     if not isinstance(meta.get("embed_dim"), int) or meta["embed_dim"] < 1:
         raise ValueError(f"{path}: no positive integer embed_dim")
-    # Fields older models leave out have the SDK's defaults.
-    meta.setdefault("candidate_types", 2)
-    meta.setdefault("geometry_features", 3)
-    return meta
+    return {**LEGACY_DEFAULTS, **meta}
 
 
 def build_ensemble(model_dirs: List[str], out_dir: str) -> str:

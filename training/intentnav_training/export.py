@@ -30,13 +30,15 @@ from . import BEV_SIZE, EGO_SIZE, MAX_CANDIDATES, MODEL_FORMAT
 from .model import CandidatePolicy, ModelConfig, SelectorHead
 
 
+# What checkpoints and model.json files that predate a field mean by its
+# absence: two candidate types (before the followed type) and three geometry
+# features (before the path length). The SDK reads model.json the same way.
+LEGACY_DEFAULTS = {"candidate_types": 2, "geometry_features": 3}
+
+
 def load_checkpoint(path: str) -> Tuple[CandidatePolicy, dict]:
     ck = torch.load(path, map_location="cpu")
-    # Checkpoints from before the followed type have two candidate types, and
-    # those from before the path feature three geometry features.
-    model = CandidatePolicy(ModelConfig(**{"candidate_types": 2,
-                                           "geometry_features": 3,
-                                           **ck["config"]}))
+    model = CandidatePolicy(ModelConfig(**{**LEGACY_DEFAULTS, **ck["config"]}))
     model.load_state_dict(ck["model"])
     model.eval()
     return model, ck

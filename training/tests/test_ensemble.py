@@ -12,19 +12,14 @@ import torch
 from intentnav_training.ensemble import build_ensemble
 from intentnav_training.export import export_checkpoint
 from intentnav_training.model import CandidatePolicy, ModelConfig
-from tests.test_model import random_inputs, run
+from tests.test_model import random_inputs, run, trained_like
 
 torch.set_num_threads(1)
 
 
 def exported(tmp, name, seed, cfg=None, categories=("chair",)):
-    torch.manual_seed(seed)
-    m = CandidatePolicy(cfg or ModelConfig())
-    g = torch.Generator().manual_seed(seed)
-    with torch.no_grad():
-        for p in m.parameters():
-            p.add_(0.05 * torch.randn(p.shape, generator=g))
-    m.eval()
+    torch.manual_seed(seed)  # members differ by their initialisation
+    m = trained_like(CandidatePolicy(cfg or ModelConfig()))
     ck = os.path.join(tmp, f"{name}.pt")
     torch.save({"model": m.state_dict(), "config": m.cfg.to_dict(),
                 "categories": list(categories), "training": {"seed": seed}}, ck)
