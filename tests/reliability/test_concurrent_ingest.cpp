@@ -195,8 +195,12 @@ void RunConcurrently(runtime::Navigator* nav, ErrorLog* log, int* decisions) {
   *decisions = static_cast<int>(applied.size());
 }
 
+// The robot clock here runs about 25x faster than wall time, so the default watchdog
+// (selection.timeout 2 s of robot time) would fire after ~80 ms of wall time whenever CI load
+// delays the worker. These two tests are about races, not latency: no watchdog (timeout 0).
 TEST(ConcurrentIngest, SensorThreadsUpdateAndQueriesWithAPluginSelectorRaceFree) {
   runtime::NavigatorOptions o = FastOptions();
+  o.selection.timeout = 0.0;
   std::unique_ptr<runtime::Navigator> nav;
   ASSERT_TRUE(runtime::Navigator::Create(o, &nav).ok());
   auto sel = std::make_unique<WorkingSelector>();
@@ -250,9 +254,9 @@ intentnav_status CSelect(const intentnav_selector_request* req, double* p, void*
 
 TEST(ConcurrentIngest, CApiSensorThreadsAndACSelectorPluginRaceFree) {
   intentnav_navigator* nav = nullptr;
-  ASSERT_EQ(
-      intentnav_navigator_create("selection:\n  sweep_angle: 0\n", INTENTNAV_API_VERSION, &nav),
-      INTENTNAV_OK);
+  ASSERT_EQ(intentnav_navigator_create("selection:\n  sweep_angle: 0\n  timeout: 0\n",
+                                       INTENTNAV_API_VERSION, &nav),
+            INTENTNAV_OK);
   static CPluginState state;  // outlives any worker
   intentnav_selector_plugin plugin{};
   plugin.struct_size = sizeof plugin;
