@@ -2,12 +2,17 @@
 # visibility plus a version script as a second fence).
 # The CAN adapters (platform_adapters/can) are part of the library: their objects are linked
 # in like the core's, and the base controller has its own C API section.
-set(_capi_sources src/intentnav_capi.cpp src/intentnav_base_capi.cpp)
 
-add_library(intentnav SHARED ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>
-  $<TARGET_OBJECTS:intentnav_can_objects>)
-add_library(intentnav_static STATIC ${_capi_sources} $<TARGET_OBJECTS:intentnav_core>
-  $<TARGET_OBJECTS:intentnav_can_objects>)
+# The C API sources, compiled once (position-independent, like the core) for both libraries.
+add_library(intentnav_capi_objects OBJECT src/intentnav_capi.cpp src/intentnav_base_capi.cpp)
+target_include_directories(intentnav_capi_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(intentnav_capi_objects PRIVATE INTENTNAV_BUILDING)
+target_link_libraries(intentnav_capi_objects PRIVATE intentnav_core intentnav_can_objects yaml-cpp)
+
+add_library(intentnav SHARED $<TARGET_OBJECTS:intentnav_capi_objects>
+  $<TARGET_OBJECTS:intentnav_core> $<TARGET_OBJECTS:intentnav_can_objects>)
+add_library(intentnav_static STATIC $<TARGET_OBJECTS:intentnav_capi_objects>
+  $<TARGET_OBJECTS:intentnav_core> $<TARGET_OBJECTS:intentnav_can_objects>)
 include(GNUInstallDirs)
 foreach(_t intentnav intentnav_static)
   target_include_directories(${_t} PUBLIC
@@ -15,7 +20,6 @@ foreach(_t intentnav intentnav_static)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/platform_adapters/can/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_definitions(${_t} PRIVATE INTENTNAV_BUILDING)
 endforeach()
 target_link_libraries(intentnav PRIVATE intentnav_core yaml-cpp)
 # In the build tree C++ code (tests, samples) links the static library and sees the core's

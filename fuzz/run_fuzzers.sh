@@ -49,47 +49,80 @@ trap cleanup EXIT
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
-failed=()
-printf '%-20s %12s %10s %8s %8s  %s\n' target executions exec/s cov ft result
-for t in "${targets[@]}"; do
-  bin=$fuzz_bin_dir/fuzz_$t
+# One target: fuzzes, then writes its table row to $work/$t.row and, on failure, the
+# details to $work/$t.report (printed after the table, in target order).
+fuzz_one() {
+  local t=$1 bin=$fuzz_bin_dir/fuzz_$1
+  local row=$work/$t.row report=$work/$t.report log=$work/$t.log
   if [[ ! -x $bin ]]; then
-    echo "$0: $bin is missing" >&2
-    failed+=("$t(missing)")
-    continue
+    echo "$0: $bin is missing" >"$report"
+    printf '%-20s %12s %10s %8s %8s  %s\n' "$t" - - - - "FAILED (missing)" >"$row"
+    return
   fi
-  new_corpus=$work/corpus_$t
+  local new_corpus=$work/corpus_$t
   mkdir -p "$new_corpus" "$artifacts/$t"
-  seeds=("$here/corpus/$t")
+  local seeds=("$here/corpus/$t")
   [[ -d $here/regressions/$t ]] && seeds+=("$here/regressions/$t")
-  dict=()
+  local dict=()
   [[ -f $here/dict/$t.dict ]] && dict=("-dict=$here/dict/$t.dict")
-  log=$work/$t.log
   # The first directory receives new inputs; the committed ones are only read.
   "$bin" "$new_corpus" "${seeds[@]}" "${dict[@]}" \
     -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$artifacts/$t/" >"$log" 2>&1
-  rc=$?
+  local rc=$?
+  local execs rate cov ft crash result=ok
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   cov=$(grep -Eo 'cov: [0-9]+' "$log" | tail -1 | awk '{print $2}')
   ft=$(grep -Eo 'ft: [0-9]+' "$log" | tail -1 | awk '{print $2}')
   crash=$(ls -1 "$artifacts/$t" 2>/dev/null | head -1)
-  result=ok
   if [[ $rc -ne 0 || -n $crash ]] || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|SUMMARY: ' "$log"; then
     result="FAILED (rc $rc)"
+    {
+      echo "---- $t: last lines of $log"
+      grep -E 'ERROR:|SUMMARY:|runtime error:|Test unit written to|==[0-9]+==' "$log" | head -20
+      tail -n 30 "$log"
+      for f in "$artifacts/$t"/*; do
+        [[ -e $f ]] && echo "crashing input: $f"
+      done
+    } >"$report"
+  fi
+  printf '%-20s %12s %10s %8s %8s  %s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "$result" >"$row"
+}
+
+# Each libFuzzer process is single-threaded, so targets run side by side, one per core
+# ($INTENTNAV_FUZZ_JOBS overrides): the same seconds of fuzzing per target in less wall time.
+jobs=${INTENTNAV_FUZZ_JOBS:-$(nproc)}
+if ! [[ $jobs =~ ^[0-9]+$ ]] || [[ $jobs -lt 1 ]]; then
+  echo "$0: INTENTNAV_FUZZ_JOBS must be a positive integer" >&2
+  exit 2
+fi
+running=0
+for t in "${targets[@]}"; do
+  if [[ $running -ge $jobs ]]; then
+    wait -n
+    running=$((running - 1))
+  fi
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+wait
+
+failed=()
+printf '%-20s %12s %10s %8s %8s  %s\n' target executions exec/s cov ft result
+for t in "${targets[@]}"; do
+  if [[ -f $work/$t.row ]]; then
+    cat "$work/$t.row"
+  else
+    printf '%-20s %12s %10s %8s %8s  %s\n' "$t" - - - - "FAILED (no result)"
+  fi
+  if [[ -f $work/$t.report || ! -f $work/$t.row ]]; then
     failed+=("$t")
-  fi
-  printf '%-20s %12s %10s %8s %8s  %s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "$result"
-  if [[ $result != ok ]]; then
     keep_work=1
-    echo "---- $t: last lines of $log" >&2
-    grep -E 'ERROR:|SUMMARY:|runtime error:|Test unit written to|==[0-9]+==' "$log" | head -20 >&2
-    tail -n 30 "$log" >&2
-    for f in "$artifacts/$t"/*; do
-      [[ -e $f ]] && echo "crashing input: $f" >&2
-    done
   fi
+done
+for t in "${targets[@]}"; do
+  [[ -f $work/$t.report ]] && cat "$work/$t.report" >&2
 done
 
 if [[ ${#failed[@]} -ne 0 ]]; then
