@@ -69,9 +69,13 @@ for name in label0 label1 hard_ce soft_everywhere no_visual_memory no_followed n
   evaluate "$name" "$ABLATION_HOUSES" --selector learned --model "$WORK/runs/$name/model"
 done
 
+# The charts (SR and SPL with 95 % bootstrap intervals): the main comparison, the ablations.
 "$PY" -m intentnav_training.plot_results --out "$WORK/results.png" \
   learned="$WORK/eval/learned" nearest="$WORK/eval/nearest" heading="$WORK/eval/heading" \
-  random="$WORK/eval/random" label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
+  random="$WORK/eval/random"
+"$PY" -m intentnav_training.plot_results --out "$WORK/ablations.png" \
+  --title "Ablations of the learned selector, synthetic test houses" \
+  label0="$WORK/eval/label0" label1="$WORK/eval/label1" \
   hard_ce="$WORK/eval/hard_ce" soft_everywhere="$WORK/eval/soft_everywhere" \
   no_visual_memory="$WORK/eval/no_visual_memory" no_followed="$WORK/eval/no_followed" \
   no_room_aux="$WORK/eval/no_room_aux" no_visit="$WORK/eval/no_visit" \

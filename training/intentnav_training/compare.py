@@ -49,12 +49,17 @@ def load_episodes(paths: list[str]) -> dict[tuple[str, str], dict]:
     return episodes
 
 
-def paired_interval(diff: np.ndarray, resamples: int, seed: int) -> tuple[float, float]:
-    """95 % percentile bootstrap interval of the mean of per-episode differences."""
+def mean_interval(values: np.ndarray, resamples: int, seed: int) -> tuple[float, float]:
+    """95 % percentile bootstrap interval of the mean of per-episode values."""
     rng = np.random.default_rng(seed)
-    idx = rng.integers(0, len(diff), size=(resamples, len(diff)))
-    means = diff[idx].mean(axis=1)
+    idx = rng.integers(0, len(values), size=(resamples, len(values)))
+    means = values[idx].mean(axis=1)
     return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
+
+
+def paired_interval(diff: np.ndarray, resamples: int, seed: int) -> tuple[float, float]:
+    """The interval of the mean of per-episode differences (paired by episode)."""
+    return mean_interval(diff, resamples, seed)
 
 
 def compare(a: dict, b: dict, resamples: int = 2000, seed: int = 0) -> dict:
