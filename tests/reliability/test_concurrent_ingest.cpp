@@ -21,7 +21,16 @@ namespace {
 
 constexpr double kTick = 0.05;       // s of robot time per pose
 constexpr int kYaws = 24;            // depth renders cached per heading
-constexpr double kRunSeconds = 2.0;  // wall time of each run
+constexpr double kRunSeconds = 2.0;  // wall time of each run, at least
+// A run goes on past kRunSeconds until it has seen two decisions, for at most this long:
+// under ThreadSanitizer and CI load one decision can take most of kRunSeconds.
+constexpr double kMaxRunSeconds = 30.0;
+
+// Whether a run that started at `start` and has seen `decisions` goes on.
+bool KeepRunning(std::chrono::steady_clock::time_point start, std::size_t decisions) {
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s < kRunSeconds || (decisions < 2 && s < kMaxRunSeconds);
+}
 
 double YawAt(int64_t tick) { return static_cast<double>(tick % kYaws) * (2.0 * M_PI / kYaws); }
 
@@ -79,7 +88,7 @@ const Renders& CachedRenders() {
   return r;
 }
 
-// Runs the sensor, update and query threads on `nav` for kRunSeconds.
+// Runs the sensor, update and query threads on `nav` for kRunSeconds (see KeepRunning).
 void RunConcurrently(runtime::Navigator* nav, ErrorLog* log, int* decisions) {
   const Renders& renders = CachedRenders();
   std::atomic<int64_t> published{-1};  // newest pose tick
@@ -171,11 +180,11 @@ void RunConcurrently(runtime::Navigator* nav, ErrorLog* log, int* decisions) {
     }
   });
   // This thread: Update on the robot clock, and now and then a forced decision.
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kRunSeconds);
+  const auto start = std::chrono::steady_clock::now();
   uint64_t last_decision = 0;
   std::set<uint64_t> applied;
   int updates = 0;
-  while (std::chrono::steady_clock::now() < end) {
+  while (KeepRunning(start, applied.size())) {
     const int64_t k = published.load();
     if (k >= 0) {
       runtime::UpdateResult r;
@@ -321,9 +330,9 @@ TEST(ConcurrentIngest, CApiSensorThreadsAndACSelectorPluginRaceFree) {
       check(intentnav_navigator_update_frontiers(nav, &n));
     }
   });
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kRunSeconds);
+  const auto start = std::chrono::steady_clock::now();
   std::set<uint64_t> decisions;
-  while (std::chrono::steady_clock::now() < end) {
+  while (KeepRunning(start, decisions.size())) {
     const int64_t t = published.load();
     if (t >= 0) {
       intentnav_update_result r{};
