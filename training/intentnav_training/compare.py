@@ -57,11 +57,6 @@ def mean_interval(values: np.ndarray, resamples: int, seed: int) -> tuple[float,
     return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
 
 
-def paired_interval(diff: np.ndarray, resamples: int, seed: int) -> tuple[float, float]:
-    """The interval of the mean of per-episode differences (paired by episode)."""
-    return mean_interval(diff, resamples, seed)
-
-
 def compare(a: dict, b: dict, resamples: int = 2000, seed: int = 0) -> dict:
     """Run `a` minus run `b` on their common episodes, which must be all of both."""
     if a.keys() != b.keys():
@@ -74,7 +69,7 @@ def compare(a: dict, b: dict, resamples: int = 2000, seed: int = 0) -> dict:
         va = np.array([a[k][metric] for k in keys])
         vb = np.array([b[k][metric] for k in keys])
         diff = va - vb
-        lo, hi = paired_interval(diff, resamples, seed)
+        lo, hi = mean_interval(diff, resamples, seed)  # paired: differences per episode
         out[metric] = {"a": 100.0 * va.mean(), "b": 100.0 * vb.mean(),
                        "diff": 100.0 * diff.mean(), "low": 100.0 * lo, "high": 100.0 * hi}
     out["only_a_succeeds"] = sum(1 for k in keys if a[k]["success"] > b[k]["success"])
