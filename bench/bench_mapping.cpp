@@ -1,4 +1,4 @@
-// Mapping and frontier benchmarks (one core). Budgets from DESIGN.md: depth frame 640x480
+// Mapping and frontier benchmarks (one core). Budgets (docs/performance.md): depth frame 640x480
 // <= 2 ms, LiDAR scan of 30k points <= 2 ms, frontiers on 448^2 <= 1 ms, on 1344^2 <= 5 ms.
 // Run: build/bench/intentnav_bench_mapping --benchmark_repetitions=9
 //        --benchmark_report_aggregates_only=true

@@ -1,4 +1,4 @@
-// Decision-cycle benchmarks of the Navigator (one core). Budget from DESIGN.md: a decision
+// Decision-cycle benchmarks of the Navigator (one core). Budget (docs/performance.md): a decision
 // cycle without the neural selector <= 5 ms. The apartment is mapped with a 12-step sweep
 // from two places; each iteration then forces a decision and waits for the worker:
 // candidate set + geodesic field + BEV render + prompt on the caller's thread, the baseline

@@ -1,4 +1,4 @@
-// Simulator rendering benchmark (one core). Budget from DESIGN.md: one RGB-D + semantic
+// Simulator rendering benchmark (one core). Budget (docs/performance.md): one RGB-D + semantic
 // 640x480 frame <= 3 ms.
 // Run: build/bench/intentnav_bench_sim_render --benchmark_repetitions=9
 //        --benchmark_report_aggregates_only=true

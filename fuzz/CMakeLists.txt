@@ -1,4 +1,4 @@
-# Fuzz targets (issue 8). Two build modes from one list of targets:
+# Fuzz targets. Two build modes from one list of targets:
 #  - clang with INTENTNAV_FUZZ_ENGINE=libfuzzer: real libFuzzer binaries (-fsanitize=fuzzer;
 #    the root adds -fsanitize=fuzzer-no-link to every library for coverage). Run them with
 #    fuzz/run_fuzzers.sh BUILD_DIR SECONDS.

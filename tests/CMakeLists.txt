@@ -58,7 +58,7 @@ target_compile_definitions(intentnav_unit_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
 
-# Reliability harness (issue 8): fault injection, determinism and concurrent ingest against
+# Reliability harness: fault injection, determinism and concurrent ingest against
 # the Navigator, as its own small executable so a ThreadSanitizer build can build just it.
 add_executable(intentnav_reliability_tests
   reliability/test_fault_injection.cpp

@@ -1,4 +1,4 @@
-# DDS adapters (issue 5): ROS 2 wire types and Unitree SDK2 requests over Cyclone DDS 0.10.
+# DDS adapters: ROS 2 wire types and Unitree SDK2 requests over Cyclone DDS 0.10.
 # CycloneDDSConfig.cmake (found by the root) brings idlc_generate() from idlc/Generate.cmake.
 if(NOT COMMAND idlc_generate)
   include(${CycloneDDS_DIR}/idlc/Generate.cmake)

@@ -1,6 +1,7 @@
 // Maps the built-in apartment scene through the public C API, the way a vendor integration
 // would: push poses and depth (or LiDAR) frames, read the map layers and frontiers back, and
-// write them as PNG images. This is the README's main job until the full simulator lands.
+// write them as PNG images. The smallest client that builds a whole map (the main job is now
+// the closed-loop benchmark, intentnav-sim bench).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,18 @@
-# Documentation checks: docs/ against the code (standard-library Python, no build needed).
+# Documentation checks: docs/ against the code, the README's length, links and C example
+# (standard-library Python).
 add_test(NAME docs_configuration_reference
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_config_doc.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_capi_guide
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_capi_doc.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links_self_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py --self-test)
+# The README's minimal C program compiles against the header and runs (needs the library; not
+# in sanitizer builds, whose library needs the sanitizer runtimes linked first).
+if(NOT INTENTNAV_SANITIZE)
+  add_test(NAME docs_readme_c_example
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_c_example.py
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER} $<TARGET_FILE:intentnav>
+                   ${CMAKE_CURRENT_BINARY_DIR}/readme_c_example)
+endif()

@@ -1,4 +1,4 @@
-// Concurrent ingest (issue 8; meant for ThreadSanitizer): sensor threads push poses, depth,
+// Concurrent ingest (meant for ThreadSanitizer): sensor threads push poses, depth,
 // RGB and detections while another thread updates and queries, with a plug-in selector on the
 // worker thread (and, in one variant, hanging now and then so the watchdog abandons workers
 // under load). Through the C++ API and through the C API with a C selector plug-in.

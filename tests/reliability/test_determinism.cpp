@@ -1,4 +1,4 @@
-// Determinism (issue 8): the same recorded input sequence with the same seed gives
+// Determinism: the same recorded input sequence with the same seed gives
 // bit-identical decisions and maps; a closed-loop benchmark run twice gives identical
 // episodes; and a different seed changes the random selector's draws (so the test can fail).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Fault injection against the Navigator (issue 8): every fault has one asserted outcome, named
+// Fault injection against the Navigator: every fault has one asserted outcome, named
 // in the test: an error status with the state unchanged, a safe stop (no waypoint), or a
 // decision by the fallback baseline. Never a crash, a hang or a silent wrong command.
 #include <gtest/gtest.h>

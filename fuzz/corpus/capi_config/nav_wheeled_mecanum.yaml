@@ -1,7 +1,7 @@
 # Wheeled mecanum base with a SLAM-registered LiDAR (paper appendix D). The body frame is
 # the odometry frame of the CMU autonomy stack (/state_estimation), about 0.5 m above the
 # floor, so the robot-relative obstacle band [-0.4, 1.2] m excludes the floor.
-# Platform adapter sections arrive with the CAN adapters (issue 5).
+# The base itself (protocol, transport, limits) has its own file: configs/platform/cia402_mecanum.yaml.
 map:
   robot_radius: 0.35
 lidar:

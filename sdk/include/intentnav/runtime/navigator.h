@@ -1,4 +1,4 @@
-// Navigator: the SDK's runtime object (DESIGN.md data flow). Validates and timestamps sensor
+// Navigator: the SDK's runtime object (docs/architecture.md). Validates and timestamps sensor
 // input, looks poses up in the pose history and feeds the map integrators; keeps frontier
 // birth frames in the visual memory; verifies target detections; and on each decision
 // trigger builds the candidate set, renders the BEV, serialises the prompt and hands the

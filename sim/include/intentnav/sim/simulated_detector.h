@@ -45,7 +45,7 @@ struct DetectorOptions {
   int32_t min_pixels = 50;  // instances with fewer visible pixels are never detected
   double max_depth = 5.0;   // m; instances whose median depth is farther are never detected
   double miss_rate = 0.1;   // per instance per frame
-  // Emitted only at or above this confidence (DESIGN.md detection threshold); applies to true
+  // Emitted only at or above this confidence (the paper's detection threshold); applies to true
   // and false detections alike, so small far objects are missed more often than miss_rate.
   double min_confidence = 0.3;
   // True detections: mean confidence = conf_base + conf_pixel_gain * min(1, pixels /
