@@ -39,6 +39,7 @@ add_library(intentnav_sim_bench STATIC
   tasks/sensor_feed.cpp
   tasks/velocity_loop.cpp
   tasks/benchmark.cpp
+  tasks/episode_outcome.cpp
   tasks/benchmark_report.cpp
   tasks/episode_media.cpp
   tasks/demonstrator.cpp

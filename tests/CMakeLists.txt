@@ -12,6 +12,7 @@ add_executable(intentnav_unit_tests
   runtime/test_pose_history.cpp
   runtime/test_navigator.cpp
   runtime/test_navigator_loop.cpp
+  runtime/test_search_diagnostics.cpp
   runtime/test_decision_scheduler.cpp
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
@@ -23,6 +24,7 @@ add_executable(intentnav_unit_tests
   sim/test_detector_noise.cpp
   sim/test_episode_runner.cpp
   sim/test_closed_loop.cpp
+  sim/test_episode_outcome.cpp
   sim/test_velocity_loop.cpp
   sim/test_intent_labeling.cpp
   sim/test_soak.cpp
@@ -117,3 +119,8 @@ if(INTENTNAV_WITH_TORCH)
   gtest_discover_tests(intentnav_learned_tests DISCOVERY_TIMEOUT 60
     PROPERTIES FIXTURES_REQUIRED learned_reference_model)
 endif()
+
+# The script that checks a refactor left the closed loop's behaviour unchanged
+# (sim/tools/compare_bench_runs.py), on hand-made results.
+add_test(NAME compare_bench_runs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim/test_compare_bench_runs.py)

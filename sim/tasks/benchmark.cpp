@@ -267,6 +267,7 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
       be.decision_timeouts = r.decision_timeouts;
       be.final_state = r.final_state;
       be.target_accepted = r.target_accepted;
+      be.outcome = r.outcome;
       be.wall_seconds = r.wall_seconds;
       if (options.keep_recordings) be.recorded = std::move(r.recorded);
       if (!r.navigator_error.ok())
@@ -307,6 +308,7 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
     blocked += be.collisions;
     res.errored_episodes += be.error.empty() ? 0 : 1;
     res.decision_timeouts += be.decision_timeouts;
+    AddToFailureTable(be.object_category, be.outcome, &res.ends);
   }
   INTENTNAV_RETURN_IF_ERROR(eval::Aggregate(metrics, &res.aggregate));
   res.mean_actions = actions / static_cast<double>(results.size());

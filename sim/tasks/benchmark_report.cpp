@@ -33,6 +33,39 @@ std::string FormatClock(double seconds) {
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json RatioJson(const eval::Ratio& r) { return r.defined() ? json(r.value) : json(nullptr); }
 
+json EndJson(const EpisodeOutcome& o) {
+  const runtime::SearchDiagnostics& d = o.search;
+  return {{"class", EpisodeEndName(o.end)},
+          {"detail", o.detail},
+          {"search",
+           {{"frontiers", d.frontiers},
+            {"given_up", d.given_up},
+            {"reachable", d.reachable},
+            {"unreachable", d.unreachable},
+            {"agent_on_planner_mask", d.agent_on_planner_mask},
+            {"bump_cells", d.bump_cells},
+            {"behind_bump_marks", d.behind_bump_marks},
+            {"recoveries", d.recoveries},
+            {"target", d.target}}}};
+}
+
+// {"episodes": N, "counts": {end: n}, "details": {"end/detail": n}, "goals": {goal: {...}}}
+json FailureTableJson(const FailureTable& t) {
+  const auto counts = [](const std::array<int32_t, kEpisodeEndCount>& ends) {
+    json c = json::object();
+    for (int i = 0; i < kEpisodeEndCount; ++i)
+      c[EpisodeEndName(static_cast<EpisodeEnd>(i))] = ends[i];
+    return c;
+  };
+  json goals = json::object();
+  for (const auto& [goal, g] : t.goals)
+    goals[goal] = {{"episodes", g.episodes}, {"counts", counts(g.ends)}};
+  return {{"episodes", t.episodes},
+          {"counts", counts(t.ends)},
+          {"details", t.details},
+          {"goals", goals}};
+}
+
 json LatencyJson(const runtime::LatencySummary& s) {
   return {{"count", s.count},
           {"mean_ms", s.mean_ms},
@@ -98,6 +131,30 @@ std::string FormatResultsTable(const BenchmarkResult& r) {
         "(an overloaded machine or a slow selector)\n",
         r.decision_timeouts, r.decision_timeouts == 1 ? "" : "s", affected,
         affected == 1 ? "" : "s");
+  }
+  return s;
+}
+
+std::string FormatFailureTable(const FailureTable& t) {
+  const auto Share = [](int32_t n, int32_t of) { return of > 0 ? 100.0 * n / of : 0.0; };
+  std::string s = Printf("how the %d episodes ended (share of all episodes)\n", t.episodes);
+  s += "| end | episodes | % |\n|---|---:|---:|\n";
+  for (int i = 0; i < kEpisodeEndCount; ++i) {
+    const std::string name = EpisodeEndName(static_cast<EpisodeEnd>(i));
+    s += Printf("| %s | %d | %.1f |\n", name.c_str(), t.ends[i], Share(t.ends[i], t.episodes));
+    for (const auto& [key, n] : t.details) {
+      if (key.compare(0, name.size() + 1, name + "/") != 0) continue;
+      s += Printf("| &nbsp;&nbsp;%s | %d | %.1f |\n", key.c_str() + name.size() + 1, n,
+                  Share(n, t.episodes));
+    }
+  }
+  s += "\nby goal category (SR and each failure as % of that goal's episodes)\n";
+  s += "| goal | episodes | SR % | stop near | false target | follower stop | exhausted | out of "
+       "actions | error |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [goal, g] : t.goals) {
+    s += Printf("| %s | %d |", goal.c_str(), g.episodes);
+    for (int i = 0; i < kEpisodeEndCount; ++i) s += Printf(" %.1f |", Share(g.ends[i], g.episodes));
+    s += "\n";
   }
   return s;
 }
@@ -204,13 +261,15 @@ Status WriteBenchmarkJson(const BenchmarkResult& r, const BenchmarkRequest* req,
                {"final_state", runtime::NavStateName(e.final_state)},
                {"target_accepted", e.target_accepted},
                {"wall_seconds", e.wall_seconds},
-               {"render_ms_mean", e.render_ms_mean}};
+               {"render_ms_mean", e.render_ms_mean},
+               {"end", EndJson(e.outcome)}};
     if (!e.map_png.empty()) je["map_png"] = e.map_png;
     if (!e.video.empty()) je["video"] = e.video;
     if (!e.error.empty()) je["error"] = e.error;
     eps.push_back(std::move(je));
   }
   root["episodes"] = std::move(eps);
+  root["ends"] = FailureTableJson(r.ends);
   std::ofstream out(path);
   if (!out) return Status(StatusCode::kIo, "cannot write '" + path + "'");
   out << root.dump(1) << "\n";

@@ -163,6 +163,7 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
 
   uint64_t last_decision = 0;
   bool target_available = false, target_chosen = false;
+  EpisodeEndFacts end;  // what the failure taxonomy needs, as of the last action
 
   SensorFeed feed{RenderedFrame{}, {}, std::mt19937(seed), std::mt19937(seed ^ 0x5bd1e995u)};
   // Renders the frame at `s` and feeds it to the navigator at sim time t.
@@ -194,7 +195,10 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     Eigen::Vector2d position;
     double yaw = 0.0;
     INTENTNAV_NAV_CALL(observe(state, t, &position, &yaw));
-    if (i >= episode.max_actions) break;  // the last observation only measures explored area
+    if (i >= episode.max_actions) {  // the last observation only measures explored area
+      end.budget_spent = true;
+      break;
+    }
 
     runtime::UpdateResult u;
     INTENTNAV_NAV_CALL(nav->Update(t, &u));
@@ -240,6 +244,8 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     }
     if (stopped) a = Action::kStop;
     res.final_state = u.state;
+    end.final_state = u.state;
+    end.following_target = u.has_waypoint && u.waypoint.is_target;
 
     const AgentState before = state;
     bool collided = false;
@@ -281,6 +287,12 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   INTENTNAV_RETURN_IF_ERROR(ExploredMask(*nav, &explored));
   INTENTNAV_RETURN_IF_ERROR(
       ScoreClosedLoopEpisode(grid, episode, res.trajectory, &explored, &res.metrics));
+  end.success = res.metrics.success;
+  end.navigator_error = !res.navigator_error.ok();
+  end.final_view_point_distance = res.metrics.final_view_point_distance;
+  // A diagnosis that fails (no pose yet) leaves the counts at zero; it never fails the run.
+  (void)nav->Diagnose(&end.search);
+  res.outcome = ClassifyEpisodeEnd(end);
   res.wall_seconds = MsSince(wall0) / 1000.0;
   *out = std::move(res);
   return Status::Ok();

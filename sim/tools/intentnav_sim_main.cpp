@@ -347,7 +347,8 @@ int BenchCommand(BenchmarkRequest req) {
     if (tty) std::fprintf(stderr, "\n");
     return Fail(s);
   }
-  std::printf("%s\n%s", FormatResultsTable(result).c_str(), FormatLatencyTable(result).c_str());
+  std::printf("%s\n%s\n%s", FormatResultsTable(result).c_str(),
+              FormatFailureTable(result.ends).c_str(), FormatLatencyTable(result).c_str());
   if (!options.out_dir.empty()) {
     const std::string json = (std::filesystem::path(options.out_dir) / "results.json").string();
     if (const Status s = WriteBenchmarkJson(result, &req, json); !s.ok()) return Fail(s);

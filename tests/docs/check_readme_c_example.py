@@ -3,7 +3,7 @@
 
 Usage: check_readme_c_example.py <repository root> <C compiler> <libintentnav.so> <work dir>
 
-The first ```c block of README.md is written to a file, compiled as C99 with -Wall -Werror
+The first ```c block of README.md is written to a file, compiled as C99 with -Wall -Wpedantic -Werror
 against capi/include, linked with the given shared library, and run from the repository root
 (it loads configs/habitat_sim.yaml). Fails when there is no such block, when it does not
 compile, or when it does not exit 0 or prints no waypoint line.
@@ -27,7 +27,7 @@ def main(argv):
         f.write(m.group(1))
     exe = os.path.join(work, "readme_example")
     libdir = os.path.dirname(os.path.abspath(library))
-    build = [cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", os.path.join(root, "capi", "include"),
+    build = [cc, "-std=c99", "-Wall", "-Wpedantic", "-Werror", "-I", os.path.join(root, "capi", "include"),
              source, "-o", exe, library, f"-Wl,-rpath,{libdir}", "-lm"]
     r = subprocess.run(build, capture_output=True, text=True)
     if r.returncode != 0:

@@ -200,6 +200,21 @@ TEST(Benchmark, AggregateIsTheMeanOfItsEpisodes) {
   EXPECT_NEAR(a.ecr, ecr / 2, 1e-9);
   EXPECT_NEAR(r.mean_actions, actions / 2, 1e-9);
 
+  // Every episode's end is classified, consistently with its metrics, and counted once.
+  EXPECT_EQ(r.ends.episodes, 2);
+  int32_t counted = 0;
+  for (int32_t n : r.ends.ends) counted += n;
+  EXPECT_EQ(counted, 2);
+  EXPECT_EQ(r.ends.ends[static_cast<int>(EpisodeEnd::kSuccess)], static_cast<int32_t>(sr));
+  for (const BenchmarkEpisode& e : r.episodes) {
+    EXPECT_EQ(e.outcome.end == EpisodeEnd::kSuccess, e.metrics.success) << e.episode_id;
+    EXPECT_EQ(r.ends.goals.at(e.object_category).episodes,
+              e.object_category == r.episodes[0].object_category &&
+                      e.object_category == r.episodes[1].object_category
+                  ? 2
+                  : 1);
+  }
+
   // Latency pooled over both workers' navigators: one map update per rendered frame.
   EXPECT_GT(r.sim_render.count, 0u);
   EXPECT_EQ(r.latency[runtime::LatencyModule::kMapUpdate].count, r.sim_render.count);
@@ -218,6 +233,12 @@ TEST(Benchmark, AggregateIsTheMeanOfItsEpisodes) {
   ASSERT_TRUE(WriteBenchmarkJson(r, &req, json).ok());
   EXPECT_GT(std::filesystem::file_size(json), 500u);
   EXPECT_NE(FormatResultsTable(r).find("| nearest | 2 |"), std::string::npos);
+  EXPECT_NE(FormatFailureTable(r.ends).find("how the 2 episodes ended"), std::string::npos);
+  std::ifstream in(json);
+  const nlohmann::json root = nlohmann::json::parse(in);
+  EXPECT_EQ(root["ends"]["episodes"], 2);
+  EXPECT_EQ(root["episodes"][0]["end"]["class"], EpisodeEndName(r.episodes[0].outcome.end));
+  EXPECT_EQ(root["ends"]["counts"]["success"], static_cast<int32_t>(sr));
   std::filesystem::remove_all(req.out_dir);
 }
 

@@ -419,33 +419,43 @@ struct Navigator::Impl {
     return BuildDecision(now, trigger, queued);
   }
 
+  // The candidate set of `frontiers` (and the target's navigable point) with geodesic
+  // distances from the agent on the planner's traversable mask: unreachable frontiers are
+  // dropped and "nearest" is geodesic. has_field: the agent's cell is on that mask.
+  Status ReachableCandidates(const std::vector<frontier::Frontier>& frontier_set,
+                             const std::optional<Eigen::Vector2d>& target_point,
+                             std::vector<candidates::Candidate>* cands, bool* has_field) {
+    std::vector<Eigen::Vector2d> points;
+    for (const frontier::Frontier& f : frontier_set) points.push_back(f.position);
+    if (target_point) points.push_back(*target_point);
+    std::vector<uint8_t> flags;
+    INTENTNAV_RETURN_IF_ERROR(LoadPlanner(FieldWindow(points), &flags));
+    eval::GeodesicField field(eval::NoCornerCutting());
+    *has_field = planner.DistanceField(map.agent_cell(), &field).ok();
+    candidates::CandidateSetInput in;
+    in.frontiers = &frontier_set;
+    in.target = target_point;
+    in.crop = map.LocalWindow();
+    in.resolution = options.map.resolution;
+    in.agent = Agent();
+    in.agent_yaw = AgentYaw();
+    in.agent_field = *has_field ? &field : nullptr;
+    in.reach_radius = options.planner.snap_radius;  // what PlanPath will snap to
+    INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, cands));
+    candidates::SetTrajectoryDistances(trajectory, cands);
+    return Status::Ok();
+  }
+
   Status BuildDecision(double now, Trigger trigger, bool* queued) {
     *queued = false;
     const auto t0 = Clock::now();
     // A held-back target is still offered when there is nothing else to choose.
     const std::optional<target::TargetHypothesis> tgt =
         now >= target_hold_until || current_frontiers.empty() ? verifier.target() : std::nullopt;
-    std::vector<Eigen::Vector2d> points;
-    for (const frontier::Frontier& f : current_frontiers) points.push_back(f.position);
-    if (tgt) points.push_back(tgt->waypoint);
-    // Geodesic distances from the agent on the planner's traversable mask: unreachable
-    // frontiers are dropped and "nearest" is geodesic.
-    std::vector<uint8_t> flags;
-    INTENTNAV_RETURN_IF_ERROR(LoadPlanner(FieldWindow(points), &flags));
-    eval::GeodesicField field(eval::NoCornerCutting());
-    const bool has_field = planner.DistanceField(map.agent_cell(), &field).ok();
-    candidates::CandidateSetInput in;
-    in.frontiers = &current_frontiers;
-    if (tgt) in.target = tgt->waypoint;
-    in.crop = map.LocalWindow();
-    in.resolution = options.map.resolution;
-    in.agent = Agent();
-    in.agent_yaw = AgentYaw();
-    in.agent_field = has_field ? &field : nullptr;
-    in.reach_radius = options.planner.snap_radius;  // what PlanPath will snap to
     std::vector<candidates::Candidate> cands;
-    INTENTNAV_RETURN_IF_ERROR(candidates::BuildCandidateSet(in, &cands));
-    candidates::SetTrajectoryDistances(trajectory, &cands);
+    bool has_field = false;
+    INTENTNAV_RETURN_IF_ERROR(ReachableCandidates(
+        current_frontiers, tgt ? std::optional(tgt->waypoint) : std::nullopt, &cands, &has_field));
     if (cands.empty()) {
       if (LogEnabled(LogLevel::kInfo)) {
         Log(LogLevel::kInfo,
@@ -461,14 +471,15 @@ struct Navigator::Impl {
     auto input = std::make_shared<policy::SelectorInput>();
     policy::SelectorInput& si = *input;
     si.goal = goal;
-    si.agent = in.agent;
-    si.agent_yaw = in.agent_yaw;
+    si.agent = Agent();
+    si.agent_yaw = AgentYaw();
     policy::PromptInput pin;
     pin.goal = goal;
     const map::CellIndex a = map.agent_cell();
-    pin.agent_row = a.row - in.crop.row0;
-    pin.agent_col = a.col - in.crop.col0;
-    pin.agent_yaw_deg = in.agent_yaw * 180.0 / M_PI;
+    const map::CellRect crop = map.LocalWindow();
+    pin.agent_row = a.row - crop.row0;
+    pin.agent_col = a.col - crop.col0;
+    pin.agent_yaw_deg = si.agent_yaw * 180.0 / M_PI;
     // The frontier nearest the followed waypoint carries the intent over (policy::kFollowedRadius).
     const std::optional<Waypoint>& followed_wp = scheduler.waypoint();
     const int32_t followed_index = followed_wp && !followed_wp->is_target
@@ -1259,6 +1270,47 @@ Status Navigator::ExtractFrontiers(std::vector<frontier::Frontier>* out) {
   s.map_dirty = true;  // an explicit query always re-extracts
   INTENTNAV_RETURN_IF_ERROR(s.RefreshFrontiers());
   *out = s.current_frontiers;
+  return Status::Ok();
+}
+
+Status Navigator::Diagnose(SearchDiagnostics* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "diagnostics output is NULL");
+  std::lock_guard<std::mutex> lock(mutex_);
+  Impl& s = *impl_;
+  if (!s.map.has_agent()) return Status(StatusCode::kNotReady, "no pose received yet");
+  // The raw frontiers, before the blacklist, so that given-up ones are counted too.
+  std::vector<frontier::Frontier> all, open;
+  INTENTNAV_RETURN_IF_ERROR(s.frontiers.Extract(s.map, s.FrontierWindow(), &all));
+  for (const frontier::Frontier& f : all)
+    if (!s.Blacklisted(f.position)) open.push_back(f);
+  std::vector<candidates::Candidate> cands;
+  bool has_field = false;
+  INTENTNAV_RETURN_IF_ERROR(s.ReachableCandidates(open, std::nullopt, &cands, &has_field));
+  SearchDiagnostics d;
+  if (!s.bump_cells.empty()) {
+    // Bump marks can cut frontiers off the agent's explored component, so that they are not
+    // extracted at all: count what the map would offer without them, then put them back.
+    std::vector<uint8_t> was(s.bump_cells.size());
+    for (std::size_t i = 0; i < s.bump_cells.size(); ++i) {
+      was[i] = s.map.grid().Get(s.bump_cells[i]) & map::kOccupied;
+      s.map.grid().Unset(s.bump_cells[i], map::kOccupied);
+    }
+    std::vector<frontier::Frontier> without;
+    const Status st = s.frontiers.Extract(s.map, s.FrontierWindow(), &without);
+    for (std::size_t i = 0; i < s.bump_cells.size(); ++i)
+      if (was[i]) s.map.grid().Set(s.bump_cells[i], map::kOccupied);
+    INTENTNAV_RETURN_IF_ERROR(st);
+    d.behind_bump_marks = std::max<int32_t>(0, static_cast<int32_t>(without.size() - all.size()));
+  }
+  d.frontiers = static_cast<int32_t>(all.size());
+  d.given_up = static_cast<int32_t>(all.size() - open.size());
+  d.reachable = static_cast<int32_t>(cands.size());
+  d.unreachable = static_cast<int32_t>(open.size() - cands.size());
+  d.agent_on_planner_mask = has_field;
+  d.bump_cells = static_cast<int32_t>(s.bump_cells.size());
+  d.recoveries = s.recoveries;
+  d.target = s.verifier.target().has_value();
+  *out = d;
   return Status::Ok();
 }
 

@@ -121,6 +121,22 @@ struct SelectorStats {
   uint64_t hung_workers = 0;
 };
 
+// Why the search has what it has to choose from (Navigator::Diagnose): what a robot engineer
+// asks when the navigator reports EXHAUSTED, and what the benchmark's failure table reports.
+struct SearchDiagnostics {
+  int32_t frontiers = 0;    // on the map, in the configured frontier window
+  int32_t given_up = 0;     // of them, suppressed because the follower gave them up
+  int32_t reachable = 0;    // of the others, reachable on the planner's mask from the agent
+  int32_t unreachable = 0;  // of the others, not reachable (inflation, bump marks, no path)
+  bool agent_on_planner_mask = true;  // false: the agent's own cell is not traversable
+  int32_t bump_cells = 0;             // cells marked occupied by MarkCollision this goal
+  // More frontiers the map would have without the bump marks: marks that cut frontiers off
+  // the agent's explored component (frontiers are extracted on that component only).
+  int32_t behind_bump_marks = 0;
+  int32_t recoveries = 0;  // selection.recoveries used for this goal
+  bool target = false;     // a verified target is held
+};
+
 enum class WaypointEventKind : int {
   kNewWaypoint = 0,
   kTargetAccepted = 1,
@@ -193,6 +209,9 @@ class Navigator {
   Status ReadLayer(MapWindow window, map::Layer layer, uint8_t* dst, std::size_t stride) const;
   // Frontiers of the configured window (also refreshes the visual memory's birth frames).
   Status ExtractFrontiers(std::vector<frontier::Frontier>* out);
+  // Counts frontiers by what keeps them from being chosen, on the current map (kNotReady
+  // before the first pose). Does not change the search.
+  Status Diagnose(SearchDiagnostics* out);
   // The latest decision (kNotReady before the first).
   Status LastDecision(DecisionRecord* out) const;
   // Decoded memory image of candidate `index` of the latest decision (RGB).

@@ -17,6 +17,7 @@
 #include "intentnav/runtime/navigator_options.h"
 #include "intentnav/sim/closed_loop.h"
 #include "intentnav/sim/episode.h"
+#include "intentnav/sim/episode_outcome.h"
 
 namespace intentnav::sim {
 
@@ -82,6 +83,7 @@ struct BenchmarkEpisode {
   std::string map_png;          // written files (empty when none)
   std::string video;
   std::string error;         // the navigator error that ended the episode early (empty: none)
+  EpisodeOutcome outcome;    // how it ended (the failure taxonomy)
   RecordedEpisode recorded;  // only with BenchmarkOptions::keep_recordings
 };
 
@@ -99,6 +101,7 @@ struct BenchmarkResult {
   int32_t jobs = 1;
   int32_t errored_episodes = 0;   // ended early by a navigator error (counted as failures)
   int32_t decision_timeouts = 0;  // sum over the episodes (0: the run did not depend on load)
+  FailureTable ends;              // how the episodes ended, overall and per goal category
 };
 
 struct BenchmarkProgress {

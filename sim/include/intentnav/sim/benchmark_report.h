@@ -13,6 +13,10 @@ namespace intentnav::sim {
 
 std::string FormatResultsTable(const BenchmarkResult& result);
 std::string FormatLatencyTable(const BenchmarkResult& result);
+// How the episodes ended (the failure taxonomy, sim/episode_outcome.h): every end with its
+// share of all episodes, the details indented under their end, then one row per goal
+// category with its SR and the share of each failure.
+std::string FormatFailureTable(const FailureTable& table);
 
 // "[#####.....] 12/20 episodes  SR 58.3%  elapsed 0:42  ETA 0:28" (no newline).
 std::string FormatProgressLine(const BenchmarkProgress& progress, int bar_width = 30);

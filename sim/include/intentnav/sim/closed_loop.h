@@ -18,6 +18,7 @@
 #include "intentnav/runtime/navigator.h"
 #include "intentnav/runtime/waypoint_follower.h"
 #include "intentnav/sim/episode.h"
+#include "intentnav/sim/episode_outcome.h"
 #include "intentnav/sim/episode_runner.h"
 #include "intentnav/sim/house_world.h"
 #include "intentnav/sim/scene_renderer.h"
@@ -104,6 +105,7 @@ struct ClosedLoopResult {
   // A navigator or follower call that failed mid-episode: the episode ended there (no STOP,
   // so a failure) and was scored as it stood.
   Status navigator_error;
+  EpisodeOutcome outcome;  // how it ended (the failure taxonomy)
 };
 
 // Runs one episode. The navigator is Reset() and given the goal first; `world` must be the
