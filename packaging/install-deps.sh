@@ -9,6 +9,7 @@ packages=(
   libfcl-dev libccd-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-numpy python3-torch python3-matplotlib
+  python3-can python3-serial   # the CAN peer tests (python-can slcan over a pty)
   libtorch-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -77,6 +77,7 @@ add_test(NAME capi_exports_match_header
           -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
 
+add_subdirectory(platform_adapters/can)
 if(INTENTNAV_WITH_DDS)
   add_subdirectory(platform_adapters/dds)
 endif()

@@ -15,3 +15,6 @@ base:
     lateral_sign: 1             # sign of 0x111 bytes 4-5: undocumented, check on the robot
     odometry_track_width: 0.5   # m, turns 0x311 wheel distances into a pose
     enable_retry_period: 0.1    # s between 0x421 while waiting for CAN mode
+    latch_faults: true          # fault / e-stop / RC override hold until clear_fault
+    # odometry_max_wheel_speed: m/s; a 0x311 step beyond it re-references odometry
+    # (default: twice max_vx + max_wz * odometry_track_width / 2 from the limits above)

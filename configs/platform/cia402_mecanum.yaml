@@ -29,5 +29,6 @@ base:
     velocity_path: rpdo         # rpdo | sdo
     configure_pdo_mapping: true
     tpdo_period_ms: 20
+    feedback_timeout: 0.1       # s a drive's TPDO1 may stay silent before both stop (0: 5 x tpdo period)
     feedback_rpm_per_unit: 0.1  # 0x606C in 0.1 rpm
     auto_reenable: true         # re-run the enable chain on a drive that rebooted

@@ -8,8 +8,15 @@ find_package(nlohmann_json 3 REQUIRED)
 # @final types (idlc's default, made explicit in the IDL) serialise as plain XCDR1,
 # which is what rmw_cyclonedds_cpp and the Unitree SDK put on the wire.
 idlc_generate(TARGET intentnav_dds_idl
-  FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/unitree_api.idl
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/unitree_api.idl
   DEFAULT_EXTENSIBILITY final)
+# ROS 2 types without XTypes type information: peers then match on the type name, as
+# rmw_cyclonedds does, whether their IDL declares fixed arrays inline or through rosidl's
+# typedefs (double__36). With type information the two forms get different type ids and
+# Cyclone 0.10 refuses the match (TYPE_CONSISTENCY) even with type coercion allowed.
+idlc_generate(TARGET intentnav_ros2_idl
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2_msgs.idl
+  DEFAULT_EXTENSIBILITY final NO_TYPE_INFO)
 
 add_library(intentnav_dds STATIC
   src/domain_options.cpp
@@ -36,4 +43,4 @@ target_include_directories(intentnav_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 set_target_properties(intentnav_dds PROPERTIES C_STANDARD 11)
 target_link_libraries(intentnav_dds
   PUBLIC intentnav_static CycloneDDS::ddsc
-  PRIVATE intentnav_dds_idl nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE intentnav_dds_idl intentnav_ros2_idl nlohmann_json::nlohmann_json Threads::Threads)

@@ -230,6 +230,9 @@ static void test_drive_watchdogs_and_faults(void) {
   run(base, &now, 0.1, 0.3, 0.0);
   CHECK(status_of(base).state == INTENTNAV_BASE_OVERRIDDEN);
   CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_RC_OVERRIDE, 0));
+  run(base, &now, 0.1, 0.3, 0.0);
+  CHECK(status_of(base).state == INTENTNAV_BASE_OVERRIDDEN); /* latched until clear_fault */
+  CHECK_OK(NULL, intentnav_base_clear_fault(base, now));
   CHECK_OK(NULL, intentnav_base_sim_set(base, INTENTNAV_BASE_SIM_POWER_CYCLE, 0));
   run(base, &now, 0.5, 0.3, 0.0);
   st = status_of(base);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "intentnav/core/log.h"
+
 namespace intentnav::can {
 
 using agilex::ControlMode;
@@ -22,6 +24,9 @@ Status AgilexBaseDriver::ValidateOptions(const AgilexDriverOptions& o) {
   }
   if (!(o.odometry_track_width >= 0.0) || !std::isfinite(o.odometry_track_width)) {
     return Status(StatusCode::kInvalidArgument, "agilex: odometry_track_width must be >= 0");
+  }
+  if (!(o.odometry_max_wheel_speed > 0.0) || !std::isfinite(o.odometry_max_wheel_speed)) {
+    return Status(StatusCode::kInvalidArgument, "agilex: odometry_max_wheel_speed must be > 0");
   }
   return Status::Ok();
 }
@@ -46,6 +51,7 @@ Status AgilexBaseDriver::Enable(double now) {
 Status AgilexBaseDriver::Disable(double now) {
   want_enabled_ = false;
   was_ready_ = false;
+  latched_ = false;
   Status s = SendStop(now);
   Status m = SendControlMode(false, now);
   status_.state = DriverState::kDisconnected;
@@ -84,10 +90,23 @@ Status AgilexBaseDriver::SendStop(double now) {
 Status AgilexBaseDriver::ClearFault(double now) {
   if (transport_ == nullptr) return Status(StatusCode::kNullArgument, "agilex: transport is null");
   INTENTNAV_RETURN_IF_ERROR(transport_->Send(agilex::EncodeFaultClear()));
+  latched_ = false;  // the next 0x211 reports what is still there
   // The next 0x211 decides; re-send the mode request so a base that dropped to standby
   // while faulted comes back without another Enable().
   if (want_enabled_) return SendControlMode(true, now);
   return Status::Ok();
+}
+
+namespace {
+constexpr const char* kClearedOnBase = "; cleared on the base, latched until clear_fault";
+}  // namespace
+
+void AgilexBaseDriver::Latch(DriverState state, const std::string& why) {
+  // While latched, a newer condition replaces the reason (the newest is what to act on).
+  status_.state = state;
+  status_.fault = why;
+  latched_ = opt_.latch_faults;
+  was_ready_ = false;
 }
 
 void AgilexBaseDriver::ApplyStatus(const agilex::SystemStatus& s, double now) {
@@ -100,14 +119,16 @@ void AgilexBaseDriver::ApplyStatus(const agilex::SystemStatus& s, double now) {
     return os.str();
   };
   if (s.vehicle_state == VehicleState::kEstop) {
-    status_.state = DriverState::kEstop;
-    status_.fault = "emergency stop engaged on the base";
+    Latch(DriverState::kEstop, "emergency stop engaged on the base");
   } else if (s.vehicle_state == VehicleState::kException || faults != 0) {
-    status_.state = DriverState::kFault;
-    status_.fault = "base exception: " + bit_names(s.error_bits ? s.error_bits : faults);
+    const std::string bits = bit_names(s.error_bits ? s.error_bits : faults);
+    Latch(DriverState::kFault, "base exception: " + (bits.empty() ? "no error bits" : bits));
   } else if (agilex::RcOverride(s)) {
-    status_.state = DriverState::kOverridden;
-    status_.fault = "RC transmitter has control (CAN commands are ignored)";
+    Latch(DriverState::kOverridden, "RC transmitter has control (CAN commands are ignored)");
+  } else if (latched_) {
+    // The base says all is well again, but a robot never starts moving by itself: the
+    // state stays until ClearFault().
+    if (status_.fault.find(kClearedOnBase) == std::string::npos) status_.fault += kClearedOnBase;
   } else if (s.control_mode == ControlMode::kCan) {
     if (want_enabled_) {
       status_.state = DriverState::kReady;
@@ -121,6 +142,11 @@ void AgilexBaseDriver::ApplyStatus(const agilex::SystemStatus& s, double now) {
       if (was_ready_) {
         ++reenables_;
         was_ready_ = false;
+        if (have_wheel_odometry_) {
+          // A power cycle restarts the 0x311 counters at zero.
+          have_wheel_odometry_ = false;
+          RereferenceOdometry("agilex: base power-cycled; odometry re-referenced");
+        }
       }
       status_.state = DriverState::kEnabling;
       status_.fault.clear();
@@ -137,15 +163,33 @@ void AgilexBaseDriver::ApplyStatus(const agilex::SystemStatus& s, double now) {
   }
 }
 
-void AgilexBaseDriver::ApplyOdometry(const agilex::Odometry& o) {
+void AgilexBaseDriver::ApplyOdometry(const agilex::Odometry& o, double now) {
   if (opt_.odometry_track_width <= 0.0) return;
   if (have_wheel_odometry_) {
-    (void)odometry_.IntegrateWheelDistances(o.left - last_wheel_odometry_.left,
-                                            o.right - last_wheel_odometry_.right,
-                                            opt_.odometry_track_width);
+    const double dl = o.left - last_wheel_odometry_.left;
+    const double dr = o.right - last_wheel_odometry_.right;
+    // Farther than a wheel can go at the configured top speed since the previous frame
+    // (plus two frame periods of slack for bus jitter): the counters restarted (power
+    // cycle) or jumped. Re-reference instead of integrating a jump.
+    const double reach = opt_.odometry_max_wheel_speed * (now - last_wheel_stamp_ + 0.04);
+    if (std::fabs(dl) > reach || std::fabs(dr) > reach) {
+      std::ostringstream os;
+      os << "agilex: odometry counters stepped by (" << dl << ", " << dr
+         << ") m, beyond what the wheels can travel; re-referenced";
+      RereferenceOdometry(os.str());
+    } else {
+      (void)odometry_.IntegrateWheelDistances(dl, dr, opt_.odometry_track_width);
+    }
   }
   have_wheel_odometry_ = true;
   last_wheel_odometry_ = o;
+  last_wheel_stamp_ = now;
+}
+
+void AgilexBaseDriver::RereferenceOdometry(const std::string& why) {
+  // The pose carries on from where it is; the next 0x311 frame is the new reference.
+  ++status_.feedback.odometry_rereferences;
+  Log(LogLevel::kWarn, why);
 }
 
 Status AgilexBaseDriver::Poll(double now) {
@@ -178,7 +222,7 @@ Status AgilexBaseDriver::Poll(double now) {
       status_.feedback.measured = measured;
       last_motion_stamp_ = now;
     }
-    if (f.id == agilex::kOdometryId) ApplyOdometry(fb.odometry);
+    if (f.id == agilex::kOdometryId) ApplyOdometry(fb.odometry, now);
     raw_ = fb;
   }
   status_.feedback.odometry = odometry_.pose();

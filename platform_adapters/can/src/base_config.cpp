@@ -1,5 +1,6 @@
 #include "intentnav/can/base_config.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -21,6 +22,8 @@ Status ParseAgilex(Section& parent, AgilexDriverOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(s.Get("lateral_sign", &o->lateral_sign));
   INTENTNAV_RETURN_IF_ERROR(s.Get("odometry_track_width", &o->odometry_track_width));
   INTENTNAV_RETURN_IF_ERROR(s.Get("fault_mask", &o->fault_mask));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("latch_faults", &o->latch_faults));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("odometry_max_wheel_speed", &o->odometry_max_wheel_speed));
   return s.Finish();
 }
 
@@ -103,6 +106,7 @@ Status ParseCia402(Section& parent, Cia402MecanumOptions* o) {
   o->velocity_path = path == "sdo" ? Cia402VelocityPath::kSdo : Cia402VelocityPath::kRpdo;
   INTENTNAV_RETURN_IF_ERROR(s.Get("configure_pdo_mapping", &o->configure_pdo_mapping));
   INTENTNAV_RETURN_IF_ERROR(s.Get("tpdo_period_ms", &o->tpdo_period_ms));
+  INTENTNAV_RETURN_IF_ERROR(s.Get("feedback_timeout", &o->feedback_timeout));
   INTENTNAV_RETURN_IF_ERROR(s.Get("feedback_rpm_per_unit", &o->feedback_rpm_per_unit));
   INTENTNAV_RETURN_IF_ERROR(s.Get("sdo_timeout", &o->sdo.timeout));
   INTENTNAV_RETURN_IF_ERROR(s.Get("sdo_retries", &o->sdo.retries));
@@ -140,7 +144,15 @@ Status Parse(const YAML::Node& root, BaseConfig* c) {
   INTENTNAV_RETURN_IF_ERROR(w.Get("pose_timeout", &c->controller.pose_timeout));
   INTENTNAV_RETURN_IF_ERROR(w.Get("feedback_timeout", &c->controller.feedback_timeout));
   INTENTNAV_RETURN_IF_ERROR(w.Finish());
+  // Unless given, the fastest plausible wheel speed is twice what the limits allow (a
+  // wheel on the outside of a turn at full speed), so a counter step beyond it is a reset.
+  c->agilex.odometry_max_wheel_speed = -1.0;
   INTENTNAV_RETURN_IF_ERROR(ParseAgilex(b, &c->agilex));
+  if (c->agilex.odometry_max_wheel_speed == -1.0) {
+    const double half_track = 0.5 * c->agilex.odometry_track_width;
+    c->agilex.odometry_max_wheel_speed =
+        std::max(0.5, 2.0 * (lim.max_vx + lim.max_wz * half_track));
+  }
   INTENTNAV_RETURN_IF_ERROR(ParseCia402(b, &c->cia402));
   INTENTNAV_RETURN_IF_ERROR(b.Finish());
   return top.Finish();

@@ -41,6 +41,8 @@ double Slew(double from, double to, double rate, double dt) {
   return from + std::clamp(to - from, -step, step);
 }
 
+bool IsZero(const BodyTwist& t) { return t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0; }
+
 bool IsStaleStop(SafetyStop s) {
   return s == SafetyStop::kCommandStale || s == SafetyStop::kPoseStale ||
          s == SafetyStop::kFeedbackStale;
@@ -117,6 +119,7 @@ Status BaseController::SetVelocity(const BodyTwist& twist, double now) {
   }
   status_.requested = twist;
   last_command_ = now;
+  if (!estop_ && status_.driver.state != DriverState::kEstop) awaiting_new_command_ = false;
   return Status::Ok();
 }
 
@@ -138,6 +141,7 @@ Status BaseController::SetUpdate(const runtime::UpdateResult& update, double now
   INTENTNAV_RETURN_IF_ERROR(CheckTime(now, "update"));
   update_ = update;
   last_command_ = now;
+  if (!estop_ && status_.driver.state != DriverState::kEstop) awaiting_new_command_ = false;
   return Status::Ok();
 }
 
@@ -158,6 +162,7 @@ Status BaseController::SetPose(const Eigen::Vector2d& position, double yaw, doub
 Status BaseController::Estop(bool engaged, double now) {
   INTENTNAV_RETURN_IF_ERROR(CheckTime(now, "e-stop"));
   estop_ = engaged;
+  if (!engaged) awaiting_new_command_ = true;  // resume only on a command after the release
   Log(engaged ? LogLevel::kWarn : LogLevel::kInfo,
       engaged ? "base controller: e-stop engaged" : "base controller: e-stop released");
   if (engaged) {
@@ -186,6 +191,13 @@ void BaseController::SetStop(SafetyStop stop, double now) {
   const bool warn = IsStaleStop(stop) || stop == SafetyStop::kEstop;
   Log(warn ? LogLevel::kWarn : LogLevel::kInfo, os.str());
   status_.stop = stop;
+}
+
+void BaseController::AdvanceTimeline(double now) {
+  // next = previous + period keeps the average rate exact however the ticks fall; a loop
+  // that stalled for more than a period skips the missed slots instead of bursting.
+  next_send_ = next_send_ < 0.0 ? now + period_ : next_send_ + period_;
+  if (next_send_ <= now + 1e-9) next_send_ = now + period_;
 }
 
 BodyTwist BaseController::Limit(const BodyTwist& r, double dt) const {
@@ -217,6 +229,8 @@ Status BaseController::Tick(double now) {
     Log(bad ? LogLevel::kError : LogLevel::kInfo, os.str());
     last_driver_state_ = status_.driver.state;
   }
+  // The base's own e-stop: once it is cleared, motion resumes only on a new command.
+  if (status_.driver.state == DriverState::kEstop) awaiting_new_command_ = true;
 
   // Waypoint mode: the follower turns the latest update and pose into a twist.
   Status follow;
@@ -234,7 +248,7 @@ Status BaseController::Tick(double now) {
     stop = SafetyStop::kEstop;
   } else if (status_.driver.state != DriverState::kReady) {
     stop = SafetyStop::kDriverNotReady;
-  } else if (last_command_ < 0.0) {
+  } else if (last_command_ < 0.0 || awaiting_new_command_) {
     stop = SafetyStop::kIdle;
   } else if (now - last_command_ > opt_.command_timeout) {
     stop = SafetyStop::kCommandStale;
@@ -247,8 +261,11 @@ Status BaseController::Tick(double now) {
   }
   SetStop(stop, now);
 
-  const bool due = last_send_ < 0.0 || now - last_send_ >= period_ - 1e-9;
-  if (!due) return poll;
+  // A stop that begins now goes out at once, not at the next slot of the timeline.
+  const bool stop_began = stop != SafetyStop::kNone && !IsZero(status_.commanded);
+  const bool slot = now >= next_send_ - 1e-9;
+  if (!slot && !stop_began) return poll;
+  if (slot) AdvanceTimeline(now);
   Status sent;
   if (stop == SafetyStop::kNone) {
     // Acceleration limits apply between consecutive commands, whatever the tick rate.

@@ -40,6 +40,17 @@ Cia402MecanumDriver::Cia402MecanumDriver(FrameTransport* transport,
   rx_.reserve(64);
 }
 
+double Cia402MecanumDriver::feedback_timeout() const {
+  return opt_.feedback_timeout > 0.0 ? opt_.feedback_timeout : 5.0 * opt_.tpdo_period_ms / 1000.0;
+}
+
+void Cia402MecanumDriver::ForgetFeedback() {
+  // The next twist starts a new integration: nothing is held across the silence.
+  last_feedback_stamp_ = -1.0;
+  status_.feedback.measured = BodyTwist{};
+  for (Node& n : nodes_) n.new_sample = false;
+}
+
 double Cia402MecanumDriver::heartbeat_timeout() const {
   return opt_.heartbeat_timeout > 0.0 ? opt_.heartbeat_timeout
                                       : 3.0 * opt_.heartbeat_period_ms / 1000.0;
@@ -70,6 +81,12 @@ Status Cia402MecanumDriver::ValidateOptions() const {
   if (opt_.max_rpm <= 0) return bad("max_rpm must be > 0");
   if (!std::isfinite(opt_.feedback_rpm_per_unit) || opt_.feedback_rpm_per_unit <= 0.0) {
     return bad("feedback_rpm_per_unit must be > 0");
+  }
+  if (!std::isfinite(opt_.feedback_timeout) || opt_.feedback_timeout < 0.0) {
+    return bad("feedback_timeout must be >= 0");
+  }
+  if (opt_.tpdo_period_ms == 0 && opt_.feedback_timeout == 0.0) {
+    return bad("feedback_timeout must be > 0 when tpdo_period_ms is 0");
   }
   if (opt_.heartbeat_period_ms == 0) {
     return bad("heartbeat_period_ms must be > 0 (loss of a drive is detected by heartbeat)");
@@ -245,6 +262,7 @@ void Cia402MecanumDriver::EnterFault(Node* n, const std::string& why, uint32_t c
   } else if (status_.fault_code == 0 && code != 0) {
     status_.fault_code = code;
   }
+  ForgetFeedback();
   if (read_code) (void)n->sdo.Read(canopen::kErrorCode, 0, kTagFaultCode);
   (void)SendStop(now);  // the other drive must not keep the last target
 }
@@ -314,6 +332,8 @@ Status Cia402MecanumDriver::Advance(Node* n, double now) {
       status_.state = DriverState::kReady;
       status_.fault.clear();
       ++enables_completed_;
+      // Each drive's TPDO freshness counts from here (older samples are from before).
+      for (Node& m : nodes_) m.feedback_since = now;
       (void)SendStop(now);  // start from a defined zero target
     }
   }
@@ -453,6 +473,8 @@ Status Cia402MecanumDriver::HandleFrame(const CanFrame& f, double now, Status* f
     INTENTNAV_RETURN_IF_ERROR(canopen::DecodeActualVelocity(f, &node, &raw));
     n.raw = raw;
     n.has_feedback = true;
+    n.new_sample = true;
+    n.feedback_since = now;
     ApplyFeedback(now);
     return Status::Ok();
   }
@@ -460,9 +482,12 @@ Status Cia402MecanumDriver::HandleFrame(const CanFrame& f, double now, Status* f
 }
 
 void Cia402MecanumDriver::ApplyFeedback(double now) {
-  const Node& front = nodes_[0];
-  const Node& rear = nodes_[1];
-  if (!front.has_feedback || !rear.has_feedback) return;
+  Node& front = nodes_[0];
+  Node& rear = nodes_[1];
+  // A twist needs a new sample from each drive, each used once: with one drive silent no
+  // twist is formed, so odometry never integrates its last wheel speeds.
+  if (!front.new_sample || !rear.new_sample) return;
+  front.new_sample = rear.new_sample = false;
   auto channel = [](const canopen::ChannelPair& p, uint8_t ch) { return ch == 1 ? p.ch1 : p.ch2; };
   const int32_t raw[4] = {
       channel(front.raw, opt_.front_left_channel), channel(front.raw, opt_.front_right_channel),
@@ -524,6 +549,12 @@ Status Cia402MecanumDriver::Poll(double now) {
         }
       }
       EnterFault(&n, buf, 0, false, now);  // after the cancel: its stop must go out
+    }
+    if (status_.state == DriverState::kReady && now - n.feedback_since > feedback_timeout()) {
+      char buf[112];
+      std::snprintf(buf, sizeof buf, "wheel feedback (TPDO1) silent for %.3f s (timeout %.3f s)",
+                    now - n.feedback_since, feedback_timeout());
+      EnterFault(&n, buf, 0, false, now);  // stops both drives
     }
     if (status_.state == DriverState::kReady && now >= n.next_status_poll) {
       n.next_status_poll = now + opt_.status_poll_period;

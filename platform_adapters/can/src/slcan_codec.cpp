@@ -55,18 +55,22 @@ std::string EncodeFrame(const CanFrame& f) {
 
 Status BitrateCommand(uint32_t bitrate, std::string* command) {
   if (command == nullptr) return Status(StatusCode::kNullArgument, "command is null");
-  // Lawicel S0..S8; 800k is the standard S7 (some CANable firmware uses S7 for 750k).
-  static constexpr uint32_t kRates[] = {10000,  20000,  50000,  100000, 125000,
-                                        250000, 500000, 800000, 1000000};
-  for (int i = 0; i < 9; ++i) {
-    if (kRates[i] == bitrate) {
-      *command = std::string("S") + static_cast<char>('0' + i) + "\r";
+  // Lawicel S0..S8. S7 is 800k in the Lawicel manual but 750k in python-can and the CANable
+  // firmware: both rates select S7, and the adapter runs at whichever its firmware means.
+  static constexpr struct {
+    uint32_t rate;
+    char code;
+  } kRates[] = {{10000, '0'},  {20000, '1'},  {50000, '2'},  {100000, '3'}, {125000, '4'},
+                {250000, '5'}, {500000, '6'}, {750000, '7'}, {800000, '7'}, {1000000, '8'}};
+  for (const auto& r : kRates) {
+    if (r.rate == bitrate) {
+      *command = std::string("S") + r.code + "\r";
       return Status::Ok();
     }
   }
   return Status(StatusCode::kInvalidArgument,
                 "slcan has no bitrate code for " + std::to_string(bitrate) +
-                    " bit/s (supported: 10k 20k 50k 100k 125k 250k 500k 800k 1M)");
+                    " bit/s (supported: 10k 20k 50k 100k 125k 250k 500k 750k/800k 1M)");
 }
 
 Status OpenSequence(uint32_t bitrate, std::vector<std::string>* commands) {

@@ -1,5 +1,7 @@
 #include "dds_util.h"
 
+#include "intentnav/core/log.h"
+
 namespace intentnav::dds::internal {
 namespace {
 
@@ -12,6 +14,12 @@ dds_qos_t* MakeQos(const EndpointQos& q) {
   // Pinned: ROS 2 (rmw_cyclonedds) and Unitree peers speak XCDR1 only.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);
+  // XTypes assignability instead of identical type ids: rosidl-style IDL declares fixed
+  // arrays through typedefs (double__36), idlc-generated peers an inline array; the two
+  // are the same wire type and must match. Bounds are not compared (ROS 2 peers differ in
+  // none on the wire, and older ones send no type information).
+  dds_qset_type_consistency(qos, DDS_TYPE_CONSISTENCY_ALLOW_TYPE_COERCION, true, true, false, false,
+                            false);
   return qos;
 }
 
@@ -62,6 +70,69 @@ Status CreateReader(dds_entity_t participant, const Entity& topic, const Endpoin
   if (r < 0) return DdsError(r, "dds_create_reader");
   reader->Reset(r);
   return Status::Ok();
+}
+
+namespace {
+
+const char* PolicyName(uint32_t id) {
+  switch (id) {
+    case DDS_RELIABILITY_QOS_POLICY_ID:
+      return "RELIABILITY";
+    case DDS_DURABILITY_QOS_POLICY_ID:
+      return "DURABILITY";
+    case DDS_HISTORY_QOS_POLICY_ID:
+      return "HISTORY";
+    case DDS_DEADLINE_QOS_POLICY_ID:
+      return "DEADLINE";
+    case DDS_LIVELINESS_QOS_POLICY_ID:
+      return "LIVELINESS";
+    case DDS_OWNERSHIP_QOS_POLICY_ID:
+      return "OWNERSHIP";
+    case DDS_PARTITION_QOS_POLICY_ID:
+      return "PARTITION";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID:
+      return "DATA_REPRESENTATION";
+    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID:
+      return "TYPE_CONSISTENCY";
+    default:
+      return "another policy";
+  }
+}
+
+}  // namespace
+
+uint64_t TakeUnmatched(dds_entity_t endpoint, bool is_reader, dds_entity_t topic,
+                       const std::string& dds_topic) {
+  uint64_t fresh = 0;
+  const char* seen = is_reader ? "a publication" : "a subscription";
+  int32_t change = 0;
+  uint32_t policy = 0;
+  if (is_reader) {
+    dds_requested_incompatible_qos_status_t st{};
+    if (dds_get_requested_incompatible_qos_status(endpoint, &st) >= 0) {
+      change = st.total_count_change;
+      policy = st.last_policy_id;
+    }
+  } else {
+    dds_offered_incompatible_qos_status_t st{};
+    if (dds_get_offered_incompatible_qos_status(endpoint, &st) >= 0) {
+      change = st.total_count_change;
+      policy = st.last_policy_id;
+    }
+  }
+  if (change > 0) {
+    fresh += static_cast<uint64_t>(change);
+    Log(LogLevel::kWarn, std::string("dds: ") + seen + " on " + dds_topic +
+                             " was seen but does not match: incompatible QoS (" +
+                             PolicyName(policy) + ")");
+  }
+  dds_inconsistent_topic_status_t it{};
+  if (dds_get_inconsistent_topic_status(topic, &it) >= 0 && it.total_count_change > 0) {
+    fresh += static_cast<uint64_t>(it.total_count_change);
+    Log(LogLevel::kWarn, std::string("dds: ") + seen + " on " + dds_topic +
+                             " was seen but does not match: inconsistent topic (another type)");
+  }
+  return fresh;
 }
 
 uint32_t MatchedReaders(dds_entity_t writer) {

@@ -44,6 +44,13 @@ Status TakeAll(dds_entity_t reader, const char* what, Visit&& visit) {
   }
 }
 
+// Publications (for a reader) or subscriptions (for a writer) seen on the endpoint's topic
+// that did not match since the previous call: incompatible QoS on the endpoint, an
+// inconsistent topic (same name, different type) on `topic`. Each is logged as a warning
+// naming the topic and the first offending QoS policy; returns how many were new.
+uint64_t TakeUnmatched(dds_entity_t endpoint, bool is_reader, dds_entity_t topic,
+                       const std::string& dds_topic);
+
 // Number of readers currently matched with `writer` (0 on error).
 uint32_t MatchedReaders(dds_entity_t writer);
 

@@ -22,11 +22,14 @@ Status Ros2OdometryPublisher::Open(const Participant& participant, const std::st
   writer_ = Entity();
   topic_ = std::move(topic);
   writer_ = std::move(writer);
+  dds_topic_ = name;
+  unmatched_ = 0;
   return Status::Ok();
 }
 
 Status Ros2OdometryPublisher::Publish(const Odometry& o) {
   if (!writer_.valid()) return Status(StatusCode::kNotReady, "publisher is not open");
+  unmatched_ += internal::TakeUnmatched(writer_.get(), false, topic_.get(), dds_topic_);
   nav_msgs_msg_dds__Odometry_ msg{};
   // Stamps outside the ROS range are clamped rather than refused (test garbage is allowed);
   // NaN becomes 0.

@@ -43,6 +43,7 @@ Status Ros2OdometrySubscriber::Open(const Participant& participant,
   topic_ = std::move(topic);
   reader_ = std::move(reader);
   options_ = options;
+  dds_topic_ = name;
   stats_ = OdometryStats{};
   have_latest_ = false;
   return Status::Ok();
@@ -51,6 +52,8 @@ Status Ros2OdometrySubscriber::Open(const Participant& participant,
 Status Ros2OdometrySubscriber::Poll(std::size_t* accepted) {
   if (accepted != nullptr) *accepted = 0;
   if (!reader_.valid()) return Status(StatusCode::kNotReady, "subscriber is not open");
+  stats_.unmatched_publications +=
+      internal::TakeUnmatched(reader_.get(), true, topic_.get(), dds_topic_);
   Status result;
   INTENTNAV_RETURN_IF_ERROR(internal::TakeAll<nav_msgs_msg_dds__Odometry_>(
       reader_.get(), "Odometry", [&](const nav_msgs_msg_dds__Odometry_& m) {

@@ -128,6 +128,10 @@ TEST_F(AgilexDriverTest, RcOverrideRefusesCommandsUntilReleased) {
   EXPECT_NE(s.message().find("OVERRIDDEN"), std::string::npos);
   base_->SetRcOverride(false);
   Run(0.05);
+  // Released on the base, but latched: the robot never resumes by itself.
+  EXPECT_EQ(driver_->status().state, DriverState::kOverridden);
+  ASSERT_TRUE(driver_->ClearFault(now_).ok());
+  Run(0.05);
   EXPECT_EQ(driver_->status().state, DriverState::kReady);
 }
 
@@ -137,6 +141,9 @@ TEST_F(AgilexDriverTest, EstopAndExceptionAreReportedAndFaultsClear) {
   Run(0.05);
   EXPECT_EQ(driver_->status().state, DriverState::kEstop);
   base_->SetEstop(false);
+  Run(0.05);
+  EXPECT_EQ(driver_->status().state, DriverState::kEstop);  // latched until ClearFault
+  ASSERT_TRUE(driver_->ClearFault(now_).ok());
   Run(0.05);
   EXPECT_EQ(driver_->status().state, DriverState::kReady);
 

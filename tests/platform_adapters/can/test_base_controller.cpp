@@ -146,6 +146,9 @@ TEST_F(BaseControllerTest, DriverFaultStopsAndIsReported) {
   EXPECT_EQ(ctl_->status().commanded.vx, 0.0);
   base_->SetRcOverride(false);
   Run(0.1, &cmd);
+  EXPECT_EQ(ctl_->status().stop, SafetyStop::kDriverNotReady);  // latched
+  ASSERT_TRUE(driver_->ClearFault(now_).ok());
+  Run(0.1, &cmd);
   EXPECT_EQ(ctl_->status().stop, SafetyStop::kNone);
 }
 

@@ -359,7 +359,11 @@ TEST_F(Cia402MecanumTest, LostHeartbeatIsDetectedWithinTheConsumerTimeout) {
   double worst = 0.0, best = 1e9;
   for (int phase = 0; phase < 10; ++phase) {
     SCOPED_TRACE("phase " + std::to_string(phase));
-    Build(Cia402MecanumOptions{});
+    // A powered-off drive's TPDOs stop too, which the 0.1 s feedback timeout would report
+    // first: this measures the heartbeat consumer alone.
+    Cia402MecanumOptions o;
+    o.feedback_timeout = 1.0;
+    Build(o);
     EnableAndWait();
     Drive(BodyTwist{0.2, 0, 0}, 0.5 + phase * kDt);
     const double off = now_;

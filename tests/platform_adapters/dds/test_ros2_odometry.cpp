@@ -122,15 +122,16 @@ TEST_F(OdometryTest, TimeGoingBackwardsIsReportedAndDropped) {
   EXPECT_EQ(sub_.stats().accepted, 3u);
 }
 
-TEST(Ros2OdometrySubscriber, BestEffortOptionMatchesSensorDataPublishers) {
+TEST(Ros2OdometrySubscriber, DefaultBestEffortMatchesSensorDataPublishers) {
   Participant pub_p, sub_p;
   ASSERT_TRUE(pub_p.Open(test::TestDomain(34)).ok());
   ASSERT_TRUE(sub_p.Open(test::TestDomain(34)).ok());
   Ros2OdometrySubscriber reliable_sub, best_effort_sub;
-  ASSERT_TRUE(reliable_sub.Open(sub_p).ok());
   Ros2OdometrySubscriberOptions o;
-  o.reliable = false;
+  EXPECT_FALSE(o.reliable);
   ASSERT_TRUE(best_effort_sub.Open(sub_p, o).ok());
+  o.reliable = true;
+  ASSERT_TRUE(reliable_sub.Open(sub_p, o).ok());
   // A best-effort writer, as with ROS 2's sensor-data QoS profile.
   const dds_entity_t topic = dds_create_topic(pub_p.handle(), &nav_msgs_msg_dds__Odometry__desc,
                                               "rt/state_estimation", nullptr, nullptr);
@@ -155,7 +156,9 @@ TEST(Ros2OdometrySubscriber, BestEffortOptionMatchesSensorDataPublishers) {
   ASSERT_TRUE(test::WaitUntil([&] { return best_effort_sub.TakeLatest(&out).ok(); }));
   EXPECT_EQ(out.x, 9.0);
   ASSERT_TRUE(reliable_sub.Poll().ok());
-  EXPECT_EQ(reliable_sub.stats().received, 0u);  // QoS mismatch: never matched
+  EXPECT_EQ(reliable_sub.stats().received, 0u);  // QoS mismatch: never matched, but seen
+  EXPECT_EQ(reliable_sub.stats().unmatched_publications, 1u);
+  EXPECT_EQ(best_effort_sub.stats().unmatched_publications, 0u);
 }
 
 TEST(Ros2OdometrySubscriber, RejectsBadOptions) {

@@ -23,8 +23,16 @@ struct AgilexDriverOptions {
   // Odometry pose from the 0x311 wheel distances (differential) with this track width; with
   // 0 the 0x221 body twist is integrated instead (omni bases, whose wheels do not tell vy).
   double odometry_track_width = 0.0;
+  // Fastest a wheel can travel (m/s): a 0x311 step beyond it since the previous frame means
+  // the counters restarted or jumped, and odometry is re-referenced instead of jumping.
+  // BaseConfig derives it from the controller's speed limits.
+  double odometry_max_wheel_speed = 3.0;
   // Error bits that count as a fault even while vehicle state says normal (0: only vehicle
   // state 2 "exception" is a fault). Battery warning and communication protection are not.
+  // Fault, e-stop and RC override stay reported (and the controller stopped) after the base
+  // clears them, until ClearFault(): the robot never resumes by itself. false only for a
+  // base whose vendor documents that resuming is safe.
+  bool latch_faults = true;
   uint16_t fault_mask = agilex::kErrBatteryFault | agilex::kErrMotorDriver |
                         agilex::kErrMotor1Comm | agilex::kErrMotor2Comm | agilex::kErrMotor3Comm |
                         agilex::kErrMotor4Comm;
@@ -57,7 +65,9 @@ class AgilexBaseDriver : public BaseDriver {
  private:
   Status SendControlMode(bool can_mode, double now);
   void ApplyStatus(const agilex::SystemStatus& s, double now);
-  void ApplyOdometry(const agilex::Odometry& o);
+  void Latch(DriverState state, const std::string& why);
+  void ApplyOdometry(const agilex::Odometry& o, double now);
+  void RereferenceOdometry(const std::string& why);
 
   FrameTransport* transport_;
   AgilexDriverOptions opt_;
@@ -67,10 +77,12 @@ class AgilexBaseDriver : public BaseDriver {
   std::vector<CanFrame> rx_;
   bool want_enabled_ = false;
   bool was_ready_ = false;
+  bool latched_ = false;  // a fault / e-stop / override waits for ClearFault()
   double last_enable_sent_ = -1.0;
   double last_motion_stamp_ = -1.0;
   bool have_wheel_odometry_ = false;
   agilex::Odometry last_wheel_odometry_;
+  double last_wheel_stamp_ = 0.0;
   WheelOdometry odometry_;
   uint64_t enable_requests_ = 0, reenables_ = 0;
 };

@@ -3,7 +3,8 @@
 // followed here with the SDK's planner and path follower) become BaseDriver commands at a
 // fixed rate, after velocity and acceleration limits. A watchdog commands zero velocity
 // when the command source, the pose or the base's feedback goes stale (default 300 ms,
-// below the bases' own 500 ms), and an e-stop latches zero until released. State changes
+// below the bases' own 500 ms), and an e-stop latches zero until released and a new
+// command arrives. Faults the base reports latch in the drivers until ClearFault(). State changes
 // and faults go to the process log and are readable as BaseControllerStatus (and through
 // the C API's intentnav_base_* calls).
 #pragma once
@@ -76,11 +77,15 @@ class BaseController {
   Status SetUpdate(const runtime::UpdateResult& update, double now);
   Status SetPose(const Eigen::Vector2d& position, double yaw, double stamp);
 
-  // Latching host e-stop: zero velocity now and on every tick until released.
+  // Latching host e-stop: zero velocity now and on every tick until released, and after the
+  // release until the next SetVelocity() / SetUpdate().
   Status Estop(bool engaged, double now);
 
-  // Reads the base, runs the watchdog, and sends a command when one is due. Call at the
-  // command rate or faster; never blocks.
+  // Reads the base, runs the watchdog, and sends a command when one is due. Commands follow
+  // a fixed timeline (slot n at first + n / command_rate), so any tick rate at or above the
+  // command rate gives exactly the command rate on average; a stop goes out at once.
+  // Call at the command rate or faster (twice it keeps the jitter under half a period);
+  // never blocks.
   Status Tick(double now);
 
   BaseControllerStatus status() const { return status_; }
@@ -91,6 +96,7 @@ class BaseController {
   BaseController(BaseDriver* driver, const BaseControllerOptions& options);
   BodyTwist Limit(const BodyTwist& requested, double dt) const;
   void SetStop(SafetyStop stop, double now);
+  void AdvanceTimeline(double now);
   Status CheckTime(double now, const char* what) const;
 
   BaseDriver* driver_;
@@ -98,6 +104,10 @@ class BaseController {
   BaseControllerStatus status_;
   double period_ = 0.02;
   double last_tick_ = -1.0, last_send_ = -1.0;
+  double next_send_ = -1.0;  // the command timeline's next slot
+  // After an e-stop (the host's or the base's) only a command given after it was released
+  // moves the base again.
+  bool awaiting_new_command_ = false;
   double last_command_ = -1.0, last_pose_ = -1.0;
   bool estop_ = false;
   DriverState last_driver_state_ = DriverState::kDisconnected;

@@ -31,6 +31,9 @@ struct DriverFeedback {
   Pose2 odometry;         // dead-reckoned pose in the base's odometry frame
   uint64_t frames = 0;    // feedback frames decoded
   uint64_t rejected = 0;  // frames with a known id that failed to decode
+  // Times odometry was re-referenced: the base's counters restarted (power cycle) or
+  // stepped farther than the wheels can travel; the pose carries on without the jump.
+  uint64_t odometry_rereferences = 0;
 };
 
 struct DriverStatus {

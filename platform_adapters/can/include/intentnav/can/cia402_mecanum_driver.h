@@ -10,7 +10,10 @@
 // A reboot noticed only after the heartbeat timed out stays a latched kFault (the drive was
 // gone for longer than the consumer allows): ClearFault() brings it back.
 // Faults: EMCY (code from the frame, then 0x603F read), a Fault statusword from the
-// periodic 0x6041 read, a lost heartbeat, a node NMT-stopped by someone else, bus-off.
+// periodic 0x6041 read, a lost heartbeat, a drive whose TPDO1 wheel feedback went silent
+// (per drive: its heartbeat may go on), a node NMT-stopped by someone else, bus-off.
+// The measured twist and odometry use one new TPDO from each drive per step, never a
+// silent drive's last values.
 // Every fault also sends zero velocity to both drives, so one wheel pair never keeps going.
 #pragma once
 
@@ -57,7 +60,10 @@ struct Cia402MecanumOptions {
   // Writes the RPDO1/TPDO1 mapping (0x1400/0x1600/0x1800/0x1A00) during Enable so the PDOs
   // carry exactly 0x60FF/0x606C sub 1 and 2; off for drives whose defaults already do.
   bool configure_pdo_mapping = true;
-  uint16_t tpdo_period_ms = 20;        // 0x1800:05 event timer, with the mapping
+  uint16_t tpdo_period_ms = 20;  // 0x1800:05 event timer, with the mapping
+  // s a drive's TPDO1 may stay silent while kReady (its heartbeat may still be alive)
+  // before both drives are stopped with kFault; 0 = 5 x tpdo_period_ms.
+  double feedback_timeout = 0.0;
   double feedback_rpm_per_unit = 0.1;  // 0x606C units (ZLAC: 0.1 rpm)
   SdoClientOptions sdo;                // timeout 0.1 s, 2 retries
   double state_timeout = 0.5;          // s for the statusword to follow a controlword
@@ -133,6 +139,8 @@ class Cia402MecanumDriver : public BaseDriver {
     int writes_acked = 0;  // in this sequence: a reboot after one means starting over
     double next_status_poll = 0.0;
     bool has_feedback = false;
+    bool new_sample = false;      // a TPDO not yet used for a twist
+    double feedback_since = 0.0;  // newest TPDO (or the end of the enable)
     canopen::ChannelPair raw;
   };
 
@@ -148,6 +156,8 @@ class Cia402MecanumDriver : public BaseDriver {
   void ApplyFeedback(double now);
   Node* FindNode(uint8_t id);
   double heartbeat_timeout() const;
+  double feedback_timeout() const;
+  void ForgetFeedback();
 
   FrameTransport* transport_;
   Cia402MecanumOptions opt_;

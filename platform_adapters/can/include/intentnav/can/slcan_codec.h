@@ -16,7 +16,8 @@ namespace intentnav::can {
 // An invalid frame (IsValid false) encodes to an empty string.
 std::string EncodeFrame(const CanFrame& frame);
 
-// "S6\r" for 500000; kInvalidArgument for a bitrate slcan has no code for.
+// "S6\r" for 500000; "S7\r" for both 750000 (python-can, CANable) and 800000 (Lawicel);
+// kInvalidArgument for a bitrate slcan has no code for.
 Status BitrateCommand(uint32_t bitrate, std::string* command);
 
 // {"C\r", "S<n>\r", "O\r"}: close (in case it was left open), set bitrate, open.

@@ -3,6 +3,7 @@
 // Not thread-safe: use one instance from one thread.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "intentnav/core/status.h"
@@ -19,9 +20,14 @@ class Ros2OdometryPublisher {
   // No validation beyond the stamp range: a publisher may need to emit test garbage.
   Status Publish(const Odometry& odometry);
   uint32_t matched_readers() const;
+  // Subscriptions seen on the topic that did not match (incompatible QoS, another type), as
+  // of the latest Publish(); each is also logged as a warning.
+  uint64_t unmatched_subscriptions() const { return unmatched_; }
 
  private:
   Entity topic_, writer_;
+  std::string dds_topic_;
+  uint64_t unmatched_ = 0;
 };
 
 }  // namespace intentnav::dds

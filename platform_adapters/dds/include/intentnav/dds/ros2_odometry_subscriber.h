@@ -17,9 +17,10 @@ struct Ros2OdometrySubscriberOptions {
   std::string topic = "/state_estimation";
   double quaternion_norm_tolerance = 1e-3;  // | |q| - 1 | above this is rejected
   uint32_t depth = 10;
-  // ROS 2's default profile. false: best effort, which also matches publishers using the
-  // sensor-data profile (a reliable reader does not).
-  bool reliable = true;
+  // Best effort by default: it matches both ROS 2's default (reliable) publishers and the
+  // sensor-data (best effort) profile odometry and state estimators commonly use; a
+  // reliable reader never matches a best-effort publisher. true asks for reliable delivery.
+  bool reliable = false;
 };
 
 struct OdometryStats {
@@ -28,6 +29,9 @@ struct OdometryStats {
   uint64_t rejected_non_finite = 0;
   uint64_t rejected_quaternion = 0;
   uint64_t rejected_time_backwards = 0;
+  // Publications seen on the topic that did not match (incompatible QoS, another type);
+  // each is also logged as a warning.
+  uint64_t unmatched_publications = 0;
 };
 
 class Ros2OdometrySubscriber {
@@ -49,6 +53,7 @@ class Ros2OdometrySubscriber {
  private:
   Ros2OdometrySubscriberOptions options_;
   Entity topic_, reader_;
+  std::string dds_topic_;
   OdometryStats stats_;
   bool have_latest_ = false;
   PlanarOdometry latest_;
