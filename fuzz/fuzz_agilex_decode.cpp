@@ -85,6 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   opt.omni = (mode & 1) != 0;
   opt.odometry_track_width = (mode & 2) != 0 ? 0.5 : 0.0;
   opt.lateral_sign = (mode & 4) != 0 ? -1 : 1;
+  opt.latch_faults = (mode & 8) == 0;
   intentnav::can::LoopbackBus bus(64);
   std::unique_ptr<intentnav::can::FrameTransport> host = bus.Connect();
   std::unique_ptr<intentnav::can::FrameTransport> base = bus.Connect();

@@ -14,6 +14,7 @@ add_library(intentnav_can_objects OBJECT
   src/canopen_protocol.cpp
   src/sdo_client.cpp
   src/cia402_mecanum_driver.cpp
+  src/cia402_mecanum_setup.cpp
   src/simulated_cia402_drive.cpp
   src/base_controller.cpp
   src/base_config.cpp
