@@ -118,23 +118,20 @@ void Cia402MecanumDriver::StartSequence(Node* n, bool fault_reset, double now) {
   if (opt_.configure_pdo_mapping) {
     // CiA 301 order: disable the PDO, zero the map count, write entries, restore both.
     const uint32_t rpdo = canopen::RpdoId(1, n->id), tpdo = canopen::TpdoId(1, n->id);
+    // Both channels of `object` (sub 1 and 2, 32 bit) into the PDO mapping at `mapping`.
+    auto map_channels = [&](uint16_t mapping, uint16_t object) {
+      s.push_back(write(mapping, 0, 0, 1));
+      s.push_back(write(mapping, 1, canopen::PdoMapEntry(object, 1, 32), 4));
+      s.push_back(write(mapping, 2, canopen::PdoMapEntry(object, 2, 32), 4));
+      s.push_back(write(mapping, 0, 2, 1));
+    };
     s.push_back(write(canopen::kRpdo1Communication, 1, rpdo | kPdoDisabled, 4));
-    s.push_back(write(canopen::kRpdo1Mapping, 0, 0, 1));
-    s.push_back(
-        write(canopen::kRpdo1Mapping, 1, canopen::PdoMapEntry(canopen::kTargetVelocity, 1, 32), 4));
-    s.push_back(
-        write(canopen::kRpdo1Mapping, 2, canopen::PdoMapEntry(canopen::kTargetVelocity, 2, 32), 4));
-    s.push_back(write(canopen::kRpdo1Mapping, 0, 2, 1));
+    map_channels(canopen::kRpdo1Mapping, canopen::kTargetVelocity);
     s.push_back(write(canopen::kRpdo1Communication, 1, rpdo, 4));
     s.push_back(write(canopen::kTpdo1Communication, 1, tpdo | kPdoDisabled, 4));
     s.push_back(write(canopen::kTpdo1Communication, 2, 0xFF, 1));  // event-driven
     s.push_back(write(canopen::kTpdo1Communication, 5, opt_.tpdo_period_ms, 2));
-    s.push_back(write(canopen::kTpdo1Mapping, 0, 0, 1));
-    s.push_back(
-        write(canopen::kTpdo1Mapping, 1, canopen::PdoMapEntry(canopen::kVelocityActual, 1, 32), 4));
-    s.push_back(
-        write(canopen::kTpdo1Mapping, 2, canopen::PdoMapEntry(canopen::kVelocityActual, 2, 32), 4));
-    s.push_back(write(canopen::kTpdo1Mapping, 0, 2, 1));
+    map_channels(canopen::kTpdo1Mapping, canopen::kVelocityActual);
     s.push_back(write(canopen::kTpdo1Communication, 1, tpdo, 4));
   }
   s.push_back(
