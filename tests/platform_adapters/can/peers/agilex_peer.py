@@ -1,7 +1,7 @@
 """An AgileX UGV v2 base written from the protocol manual (CAN 2.0B, 500 kbit/s, big-endian
 fields), on python-can over an emulated slcan adapter, against the SDK's host program.
 
-  agilex_peer.py HOST CONFIG SCENARIO     SCENARIO: latch | powercycle | bitrate750
+  agilex_peer.py HOST CONFIG SCENARIO     SCENARIO: latch | powercycle | bitrate750 | rate
 
 latch: the base reports a fault, then an e-stop, then an RC override, and clears each by
 itself; the host calls clear_fault some time after each. Motion must stay at zero from the
@@ -89,7 +89,7 @@ def run(host, config, scenario, events, duration, vx, wz, clear_at=(), bitrate=5
     link = Link(bitrate)
     base = AgilexBase(link)
     proc = run_host(host, config, link.adapters.host_path, bitrate, duration, vx, wz, clear_at)
-    fired = set()
+    fired = {}  # event index -> peer time it took effect
 
     def step(now):
         # Event times are on the host's clock, which starts about when its first 0x421
@@ -97,7 +97,7 @@ def run(host, config, scenario, events, duration, vx, wz, clear_at=(), bitrate=5
         host_now = now - base.enable_requests[0] if base.enable_requests else -1.0
         for i, (at, action) in enumerate(events):
             if host_now >= at and i not in fired:
-                fired.add(i)
+                fired[i] = now
                 action(base)
         base.step(now, 0.02)
 
@@ -107,11 +107,14 @@ def run(host, config, scenario, events, duration, vx, wz, clear_at=(), bitrate=5
     moving = [t for t, lin, _ in base.commands if lin != 0.0]
     if moving:
         stamps = [t for t, _, _ in base.commands if t >= moving[0] + 0.2]
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
         print(f"0x111 at the base: {len(base.commands)} frames, mean period "
-              f"{1000 * mean_period(stamps):.2f} ms over {stamps[-1] - stamps[0]:.2f} s (wall)")
+              f"{1000 * mean_period(stamps):.2f} ms (max {1000 * max(gaps, default=0):.1f} ms) "
+              f"over {stamps[-1] - stamps[0]:.2f} s (wall)")
     summary = [line for line in lines if "summary" in line]
     if summary:
         print(f"host: {summary[0]['commands_sent']} commands, {summary[0]['rate_hz']:.2f} Hz")
+    base.fired = fired
     return base, lines, offset, link.adapters
 
 
@@ -139,12 +142,18 @@ def latch(host, config):
         events += [(on, setter(kind, True)), (off, setter(kind, False))]
     base, lines, offset, _ = run(host, config, "latch", events, 4.3, 0.3, 0.0,
                                  clear_at=[c for _, _, _, c in episodes])
-    for kind, on, off, clear in episodes:
+    for n, (kind, on, off, clear) in enumerate(episodes):
         host_clear = clear + offset
+        reported = base.fired.get(2 * n, on + offset)  # the 0x211 went out at this time
         held = commands_between(base, on + offset + 0.1, host_clear - 0.05)
         checks.expect(len(held) > 10 and all(c == (0.0, 0.0) for c in held),
                       f"{kind}: {len(held)} commands from the base's stop until clear_fault, "
                       f"{sum(c != (0.0, 0.0) for c in held)} of them non-zero (want none)")
+        stop = min((t for t, lin, _ in base.commands if t >= reported and lin == 0.0),
+                   default=None)
+        if stop is not None:
+            print(f"{kind}: first zero 0x111 {1000 * (stop - reported):.0f} ms after the base's "
+                  "0x211 reported it (wall)")
         after = commands_between(base, host_clear + 0.15, host_clear + 0.35)
         checks.expect(any(lin > 0.05 for lin, _ in after),
                       f"{kind}: motion resumes after clear_fault")
@@ -177,8 +186,13 @@ def bitrate750(host, config):
     checks.finish()
 
 
+def rate(host, config):
+    """10 s of steady motion: prints the command rate the base saw (not a ctest)."""
+    run(host, config, "rate", [], 10.0, 0.2, 0.0)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 4:
         sys.exit(__doc__)
-    {"latch": latch, "powercycle": powercycle, "bitrate750": bitrate750}[sys.argv[3]](
+    {"latch": latch, "powercycle": powercycle, "bitrate750": bitrate750, "rate": rate}[sys.argv[3]](
         sys.argv[1], sys.argv[2])

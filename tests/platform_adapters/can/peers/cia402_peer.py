@@ -152,6 +152,11 @@ def tpdo_silent(host, config):
         if len(stamps) > 1:
             print(f"RPDO1 at node {node}: mean period {1000 * mean_period(stamps):.2f} ms over "
                   f"{stamps[-1] - stamps[0]:.2f} s (wall)")
+    stops = [min((t for t, a, b in d.rpdos if t >= silent_at and not a and not b), default=None)
+             for d in base.drives.values()]
+    if all(t is not None for t in stops):
+        print(f"first zero RPDO1 {1000 * (max(stops) - silent_at):.0f} ms after node 1's TPDO "
+              "went silent (wall)")
     checks.expect(pose_at_silence and pose_at_silence[0][0] > 0.05,
                   "the base was driving when node 1's TPDO went silent")
     for node, drive in base.drives.items():
