@@ -16,6 +16,11 @@ dds::DomainOptions SimDomain(uint32_t domain_id, const std::string& sample) {
   const auto ns = std::chrono::steady_clock::now().time_since_epoch().count();
   o.discovery_tag = "intentnav-" + sample + "-" + std::to_string(getpid()) + "-" +
                     std::to_string(static_cast<long long>(ns % 1000000007));
+  // Outside subscribers see nothing of the simulation unless they use the same tag.
+  std::printf(
+      "%s: simulation on loopback domain %u, discovery tag %s (an outside subscriber "
+      "needs <Tag>%s</Tag> in its Cyclone <Discovery> to see it)\n",
+      sample.c_str(), domain_id, o.discovery_tag.c_str(), o.discovery_tag.c_str());
   return o;
 }
 

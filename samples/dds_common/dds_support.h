@@ -10,7 +10,8 @@
 namespace intentnav::samples {
 
 // Loopback domain for an in-process sim with a discovery tag unique to this process, so
-// parallel runs (ctest -j) never discover each other.
+// parallel runs (ctest -j) never discover each other. Also hides the sim from outside
+// subscribers, so the tag is printed for one that wants to watch.
 dds::DomainOptions SimDomain(uint32_t domain_id, const std::string& sample);
 
 // --network-interface accepts an interface name ("eth0") or an IPv4 address: this host's

@@ -17,6 +17,7 @@
 
 #include "can_base_link.h"
 #include "intentnav/can/base_config.h"
+#include "intentnav/can/command_rate_meter.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/sim/episode.h"
 #include "intentnav/sim/episode_media.h"
@@ -106,10 +107,12 @@ int RunRobot(const can::BaseConfig& config, double duration, double vx, double w
   };
   if (Status s = driver.Enable(clock()); !s.ok()) return Fail("enable", s);
   double next_print = 0.0;
+  can::CommandRateMeter rate;
   while (!samples::g_stop_requested && clock() < duration) {
     const double now = clock();
     (void)ctl->SetVelocity({vx, 0.0, wz}, now);
     (void)ctl->Tick(now);
+    rate.Observe(ctl->status(), now);
     if (now >= next_print) {
       next_print += 1.0;
       const can::BaseControllerStatus st = ctl->status();
@@ -121,6 +124,13 @@ int RunRobot(const can::BaseConfig& config, double duration, double vx, double w
       std::fflush(stdout);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (rate.seconds() > 0.0) {
+    std::printf(
+        "achieved command rate %.2f Hz (%llu command periods in %.2f s; configured %.0f "
+        "Hz)\n",
+        rate.rate(), static_cast<unsigned long long>(rate.commands()), rate.seconds(),
+        config.controller.command_rate);
   }
   (void)ctl->Estop(true, clock());
   (void)driver.Disable(clock());

@@ -1,7 +1,8 @@
 # CAN adapters against independent peers: gtests over simulated time (the far side counts
 # raw frames, written from the protocol manuals, not the SDK's codecs) and python-can peers
 # on the far side of an emulated slcan adapter (peers/), driving the SDK's host program.
-add_executable(intentnav_can_peer_tests test_command_timeline.cpp test_fault_latching.cpp)
+add_executable(intentnav_can_peer_tests test_command_timeline.cpp test_fault_latching.cpp
+  test_odometry_rereference.cpp)
 target_link_libraries(intentnav_can_peer_tests PRIVATE intentnav_static intentnav_can
   GTest::gtest_main)
 gtest_discover_tests(intentnav_can_peer_tests DISCOVERY_TIMEOUT 60)

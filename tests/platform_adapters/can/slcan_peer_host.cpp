@@ -15,6 +15,7 @@
 
 #include "intentnav/can/base_config.h"
 #include "intentnav/can/base_controller.h"
+#include "intentnav/can/command_rate_meter.h"
 
 namespace {
 
@@ -69,18 +70,15 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   if (Status s = driver->Enable(clock()); !s.ok()) return Fail("enable", s);
-  double next_print = 0.0, first_command = -1.0;
-  uint64_t sent_at_first = 0;
+  double next_print = 0.0;
+  can::CommandRateMeter rate;
   std::size_t next_clear = 0;
   while (clock() < duration) {
     const double now = clock();
     (void)ctl->SetVelocity(twist, now);
     (void)ctl->Tick(now);
     const can::BaseControllerStatus st = ctl->status();
-    if (first_command < 0.0 && st.stop == can::SafetyStop::kNone) {
-      first_command = now;
-      sent_at_first = st.commands_sent;
-    }
+    rate.Observe(st, now);
     if (next_clear < clear_at.size() && now >= clear_at[next_clear]) {
       ++next_clear;
       const Status s = driver->ClearFault(now);
@@ -94,13 +92,9 @@ int main(int argc, char** argv) {
   }
   const double end = clock();
   const can::BaseControllerStatus st = ctl->status();
-  // The achieved wall-clock command rate since the base first accepted motion.
-  const double rate = first_command >= 0.0 && end > first_command
-                          ? (st.commands_sent - sent_at_first) / (end - first_command)
-                          : 0.0;
   PrintState(end, st);
   std::printf("{\"summary\": true, \"commands_sent\": %llu, \"rate_hz\": %.3f}\n",
-              static_cast<unsigned long long>(st.commands_sent), rate);
+              static_cast<unsigned long long>(st.commands_sent), rate.rate());
   (void)ctl->Estop(true, end);
   (void)driver->Disable(end);
   return 0;

@@ -11,6 +11,7 @@
 
 #include "intentnav/can/agilex_base_driver.h"
 #include "intentnav/can/base_controller.h"
+#include "intentnav/can/command_rate_meter.h"
 #include "intentnav/can/loopback_transport.h"
 #include "manual_agilex_base.h"
 
@@ -79,6 +80,19 @@ TEST(CommandTimeline, AStalledLoopSkipsSlotsInsteadOfBursting) {
   const double until = rig.now + 1.0;
   while (rig.now < until - 1e-9) rig.Tick(0.005);
   EXPECT_NEAR(static_cast<double>(rig.base.commands.size() - after_stall), 50.0, 1.0);
+}
+
+TEST(CommandTimeline, RateMeterReadsTheAchievedRate) {
+  Rig rig;
+  CommandRateMeter meter;
+  EXPECT_EQ(meter.rate(), 0.0);
+  for (int i = 0; rig.now < 5.0; ++i) {
+    rig.Tick(0.007);
+    meter.Observe(rig.ctl->status(), rig.now);
+  }
+  // 7 ms ticks land each send up to 7 ms late, never drifting: 50 Hz within that jitter.
+  EXPECT_NEAR(meter.rate(), 50.0, 50.0 * 0.007 / meter.seconds() + 1e-9);
+  EXPECT_GT(meter.commands(), 240u);
 }
 
 }  // namespace

@@ -187,7 +187,8 @@ def bitrate750(host, config):
 
 
 def rate(host, config):
-    """10 s of steady motion: prints the command rate the base saw (not a ctest)."""
+    """10 s of steady motion: prints the command rate the base saw (not a ctest). HOST may
+    be the wheeled_can sample, whose bring-up mode reports its achieved rate."""
     run(host, config, "rate", [], 10.0, 0.2, 0.0)
 
 

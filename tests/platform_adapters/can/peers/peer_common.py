@@ -6,6 +6,7 @@ docs/adapters.md, "Testing against independent peers"), not from the SDK's codec
 """
 
 import json
+import os
 import subprocess
 import sys
 import threading
@@ -36,14 +37,23 @@ class Link:
 
 
 def run_host(host, config, device, bitrate, duration, vx, wz, clear_at=()):
-    """Starts the SDK host program; returns the Popen (stdout: JSON lines)."""
-    args = [host, config, device, str(bitrate), str(duration), str(vx), str(wz)]
-    args += [str(t) for t in clear_at]
+    """Starts the SDK host program; returns the Popen (stdout: JSON lines). The wheeled_can
+    sample's bring-up mode may stand in for it (its output is then only printed)."""
+    if os.path.basename(host).startswith("intentnav_wheeled_can"):
+        args = [host, "--base-config", config, "--slcan-device", device, "--bitrate",
+                str(bitrate), "--duration", str(duration), "--test-vx", str(vx), "--test-wz",
+                str(wz)]
+    else:
+        args = [host, config, device, str(bitrate), str(duration), str(vx), str(wz)]
+        args += [str(t) for t in clear_at]
     return subprocess.Popen(args, stdout=subprocess.PIPE, text=True)
 
 
 def host_lines(proc, timeout):
     out, _ = proc.communicate(timeout=timeout)
+    for line in out.splitlines():
+        if not line.startswith("{"):
+            print("host: " + line)
     lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
     for line in lines:
         if "error" in line:
