@@ -85,7 +85,7 @@ class AgilexBase:
         self.left = self.right = 0.0  # the counters restart at zero
 
 
-def run(host, config, scenario, events, duration, vx, wz, clear_at=(), bitrate=500000):
+def run(host, config, events, duration, vx, wz, clear_at=(), bitrate=500000):
     link = Link(bitrate)
     base = AgilexBase(link)
     proc = run_host(host, config, link.adapters.host_path, bitrate, duration, vx, wz, clear_at)
@@ -125,7 +125,8 @@ def commands_between(base, t0, t1):
 def latch(host, config):
     checks = Checks("agilex latch")
     # (base sets it, base clears it, host clear_fault), host times shifted to peer time below.
-    episodes = [("fault", 0.8, 1.1, 1.6), ("e-stop", 2.0, 2.2, 2.7), ("RC override", 3.1, 3.3, 3.8)]
+    episodes = [("fault", 0.5, 0.7, 1.0), ("e-stop", 1.4, 1.55, 1.9),
+                ("RC override", 2.3, 2.45, 2.8)]
 
     def setter(kind, on):
         def act(b):
@@ -140,7 +141,7 @@ def latch(host, config):
     events = []
     for kind, on, off, _ in episodes:
         events += [(on, setter(kind, True)), (off, setter(kind, False))]
-    base, lines, offset, _ = run(host, config, "latch", events, 4.3, 0.3, 0.0,
+    base, lines, offset, _ = run(host, config, events, 3.2, 0.3, 0.0,
                                  clear_at=[c for _, _, _, c in episodes])
     for n, (kind, on, off, clear) in enumerate(episodes):
         host_clear = clear + offset
@@ -163,7 +164,7 @@ def latch(host, config):
 def powercycle(host, config):
     checks = Checks("agilex power cycle")
     events = [(1.5, AgilexBase.power_off), (1.7, AgilexBase.power_on)]
-    base, lines, _, _ = run(host, config, "powercycle", events, 3.2, 0.3, 0.3)
+    base, lines, _, _ = run(host, config, events, 3.2, 0.3, 0.3)
     final = [line for line in lines if "state" in line][-1]
     hx, hy = final["odom"][0], final["odom"][1]
     err = math.hypot(hx - base.x, hy - base.y)
@@ -177,7 +178,7 @@ def powercycle(host, config):
 
 def bitrate750(host, config):
     checks = Checks("agilex slcan S7")
-    base, lines, _, adapters = run(host, config, "bitrate750", [], 1.0, 0.2, 0.0, bitrate=750000)
+    base, lines, _, adapters = run(host, config, [], 1.0, 0.2, 0.0, bitrate=750000)
     checks.expect(adapters.bitrate_code(0) == "7", f"host sent S{adapters.bitrate_code(0)}")
     checks.expect(adapters.bitrate_code(1) == "7", f"python-can sent S{adapters.bitrate_code(1)}")
     ready = state_at(lines, 1.0)
@@ -189,7 +190,7 @@ def bitrate750(host, config):
 def rate(host, config):
     """10 s of steady motion: prints the command rate the base saw (not a ctest). HOST may
     be the wheeled_can sample, whose bring-up mode reports its achieved rate."""
-    run(host, config, "rate", [], 10.0, 0.2, 0.0)
+    run(host, config, [], 10.0, 0.2, 0.0)
 
 
 if __name__ == "__main__":
