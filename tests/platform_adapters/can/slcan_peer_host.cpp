@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
                  argv[0]);
     return 2;
   }
+  // Line-buffered: the peer reads every line even if this process dies (a sanitizer abort).
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   can::BaseConfig config;
   if (Status s = can::LoadBaseConfigFile(argv[1], &config); !s.ok()) return Fail("config", s);
   const uint32_t bitrate = static_cast<uint32_t>(std::strtoul(argv[3], nullptr, 10));

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
       if (dds_write(w, &m) < 0) return 1;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    dds_delete(p);
+    dds_delete(DDS_CYCLONEDDS_HANDLE);  // the domain too: nothing left for LSan
     return 0;
   }
   if (mode == "subscribe") {
@@ -93,14 +93,14 @@ int main(int argc, char** argv) {
             info.valid_data && m->pose.pose.position.x == 3.0 && m->pose.pose.position.y == 4.0;
         (void)dds_return_loan(r, samples, 1);
         if (ok) {
-          dds_delete(p);
+          dds_delete(DDS_CYCLONEDDS_HANDLE);  // the domain too: nothing left for LSan
           return 0;
         }
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     std::fprintf(stderr, "no odometry from the SDK within %.1f s\n", seconds);
-    dds_delete(p);
+    dds_delete(DDS_CYCLONEDDS_HANDLE);  // the domain too: nothing left for LSan
     return 1;
   }
   return 2;
