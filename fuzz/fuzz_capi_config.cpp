@@ -5,13 +5,18 @@
 // (the struct form of the base configuration: limits, rates, timeouts with NaN / inf /
 // negative values) for intentnav_base_create on the simulated transport, driven a few ticks.
 // Properties: C++ and C agree on accept/reject, accepted options validate, and an accepted text
-// never yields INTENTNAV_ERROR_INTERNAL. Files are never opened (a fuzzed transport must not reach
-// a real device).
+// never yields INTENTNAV_ERROR_INTERNAL. With mode bit 32 the text is also written to a
+// private temporary file and loaded with intentnav_navigator_create_from_file, which must
+// agree with the text path; with bit 64 that file is first grown (sparse) past the 1 MiB
+// limit, which must give CONFIG_FILE_REJECTED. No other file is opened (a fuzzed transport
+// must not reach a real device).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include <unistd.h>
 
 #include "fuzz_input.h"
 #include "intentnav/can/base_config.h"
@@ -23,6 +28,33 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   intentnav_set_log_callback([](int32_t, const char*, void*) {}, nullptr, INTENTNAV_LOG_ERROR);
   return 0;
 }
+
+namespace {
+
+// The same text through a file: accepted exactly when the text is (a file past 1 MiB never).
+void CheckFileLoad(const std::string& text, bool text_ok, bool oversized) {
+  static const std::string path =
+      "/tmp/intentnav_fuzz_capi_config_" + std::to_string(static_cast<long>(getpid())) + ".yaml";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) return;  // no writable /tmp: nothing to check
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
+                       (!oversized || ftruncate(fileno(f), (1 << 20) + 1 + text.size()) == 0);
+  std::fclose(f);
+  if (!written) return;
+  intentnav_navigator* nav = nullptr;
+  const intentnav_status st =
+      intentnav_navigator_create_from_file(path.c_str(), INTENTNAV_API_VERSION, &nav);
+  intentnav_navigator_destroy(nav);
+  const intentnav_status want = oversized ? INTENTNAV_ERROR_CONFIG_FILE_REJECTED : st;
+  if (st == INTENTNAV_ERROR_INTERNAL || st != want ||
+      (!oversized && (st == INTENTNAV_OK) != text_ok)) {
+    std::fprintf(stderr, "create_from_file (%s) disagrees with the text (%s)\n",
+                 intentnav_status_name(st), text_ok ? "accepted" : "refused");
+    std::abort();
+  }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0 || size > 16384) return 0;
@@ -67,6 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     intentnav_navigator_destroy(nav);
   }
+  if ((mode & 32) && (mode & 3) != 3) CheckFileLoad(c_text, cpp.ok(), (mode & 64) != 0);
   if (mode & 8) {
     intentnav::can::BaseConfig base;
     (void)intentnav::can::ParseBaseConfig(text, &base);

@@ -5,7 +5,10 @@
 // values mixed in; the payload bytes fill the pixels, points and masks.
 // Buffers are always as large as the sizes declared to the library (the documented
 // precondition); only the declared values are hostile. INTENTNAV_ERROR_INTERNAL (an
-// exception caught by the C API firewall) counts as a bug.
+// exception caught by the C API firewall) counts as a bug. Since 0.5 the depth, RGB and
+// LiDAR inputs also carry data_size (the true buffer size) and masks mask_size (true, 0 or
+// too small): with data_size set, a stride beyond the buffer (2^40, SIZE_MAX - 3, 4096 rows)
+// is claimed too, and accepting it counts as a bug.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +35,26 @@ void Check(intentnav_status st, const char* what) {
   }
   if (st == INTENTNAV_ERROR_INTERNAL) {
     std::fprintf(stderr, "%s returned INTERNAL: %s\n", what, intentnav_last_error(g_nav));
+    std::abort();
+  }
+}
+
+// A stride far beyond any buffer the fuzzer hands over (with data_size set to the truth).
+size_t HostileStride(uint8_t k, size_t row) {
+  switch (k % 3) {
+    case 0:
+      return size_t{1} << 40;
+    case 1:
+      return SIZE_MAX - 3;
+    default:
+      return row * 4096;
+  }
+}
+
+// A call that had to be refused (an over-claimed buffer) but succeeded: a bug.
+void RequireRefused(bool must_refuse, intentnav_status st, const char* what) {
+  if (must_refuse && st == INTENTNAV_OK) {
+    std::fprintf(stderr, "%s was accepted\n", what);
     std::abort();
   }
 }
@@ -166,12 +189,18 @@ void PushDepth(FuzzInput& in, double* clock) {
     }
   }
   f.data = pixels.data();
+  // data_size (0.5): the true size of the buffer, so any stride may be claimed.
+  f.data_size = pixels.size();
+  const bool hostile = stride_k >= 250 && f.struct_size >= sizeof(f);
+  if (hostile) f.stride_bytes = HostileStride(stride_k, w * bpp);
   if (!(small_w && small_h) && (f.width > 0 && f.height > 0)) {
     // No documented maximum side for depth: a huge frame comes without data (NULL must be
     // refused), never with a buffer smaller than it declares.
     f.data = nullptr;
   }
-  Check(intentnav_navigator_push_depth(g_nav, &f), "push_depth");
+  const intentnav_status st = intentnav_navigator_push_depth(g_nav, &f);
+  Check(st, "push_depth");
+  RequireRefused(hostile && f.height > 1, st, "push_depth with a stride beyond data_size");
 }
 
 void PushLidar(FuzzInput& in, double* clock) {
@@ -193,10 +222,15 @@ void PushLidar(FuzzInput& in, double* clock) {
     }
   }
   s.points = pts.data();
+  s.data_size = pts.size() * sizeof(float);  // 0.5: the true size
   if (sk == 255) {  // counts beyond the documented maximum: must be refused unread
     s.count = 4194305;
   }
-  Check(intentnav_navigator_push_lidar(g_nav, &s), "push_lidar");
+  const bool hostile = sk == 254 && s.count > 1 && s.struct_size >= sizeof(s);
+  if (hostile) s.stride_floats = size_t{1} << 40;
+  const intentnav_status st = intentnav_navigator_push_lidar(g_nav, &s);
+  Check(st, "push_lidar");
+  RequireRefused(hostile, st, "push_lidar with a stride beyond data_size");
 }
 
 void PushRgb(FuzzInput& in, double* clock) {
@@ -225,8 +259,13 @@ void PushRgb(FuzzInput& in, double* clock) {
   const uint8_t fill = in.U8();
   for (size_t i = 0; i < need; ++i) pixels[i] = static_cast<uint8_t>(fill + i);
   f.data = pixels.data();
+  f.data_size = pixels.size();  // 0.5: the true size
+  const bool hostile = stride_k >= 250 && f.struct_size >= sizeof(f);
+  if (hostile) f.stride_bytes = HostileStride(stride_k, w * 3);
   if (!(small_w && small_h) && (in.U8() & 1)) f.data = nullptr;
-  Check(intentnav_navigator_push_rgb(g_nav, &f), "push_rgb");
+  const intentnav_status st = intentnav_navigator_push_rgb(g_nav, &f);
+  Check(st, "push_rgb");
+  RequireRefused(hostile && f.height > 1, st, "push_rgb with a stride beyond data_size");
 }
 
 void PushDetections(FuzzInput& in, double* clock) {
@@ -272,6 +311,8 @@ void PushDetections(FuzzInput& in, double* clock) {
       const uint8_t m = in.U8();
       for (size_t j = 0; j < masks[i].size(); ++j) masks[i][j] = ((j * 7 + m) % 5) != 0;
       d.mask = masks[i].data();
+      // mask_size (0.5): the truth, unknown (0), or less than the box (must be refused).
+      d.mask_size = (bk & 2) ? masks[i].size() / 2 : ((bk & 4) ? 0 : masks[i].size());
     }
     std::memcpy(storage.data() + i * stored_element, &d, sizeof(d));
   }

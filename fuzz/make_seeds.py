@@ -89,19 +89,19 @@ put("canopen_decode", "timeouts", b"\x03" + bytes([0xF0, 0xE0, 0xF0, 0xD0, 0xF3,
 def pose(stamp=3, pos=0, ori=0):
     return bytes([0, 0, stamp, pos, ori])
 
-def depth(w, h, enc=0, fill=1, payload=b""):
+def depth(w, h, enc=0, fill=1, payload=b"", stride=0):
     # struct_size ok, forward stamp, sides, encoding, tight stride, default intrinsics,
     # body pose (no camera pose), fill byte, then pixel bytes.
-    return bytes([1, 0, 3, w - 1, h - 1, enc, 0, 0, 0, fill, len(payload)]) + payload
+    return bytes([1, 0, 3, w - 1, h - 1, enc, stride, 0, 0, fill, len(payload)]) + payload
 
-def lidar(points, frame=0):
-    b = bytes([2, 0, 3, frame, len(points), 0])
+def lidar(points, frame=0, stride=0):
+    b = bytes([2, 0, 3, frame, len(points), stride])
     for p in points:
         b += bytes(int(round(c / 0.05 + 115)) & 0xFF for c in p)
     return b
 
-def rgb(w, h, enc=0, fill=7):
-    return bytes([3, 0, 3, w - 1, h - 1, enc, 0, 0, fill])
+def rgb(w, h, enc=0, fill=7, stride=0):
+    return bytes([3, 0, 3, w - 1, h - 1, enc, stride, 0, fill])
 
 def dets(n, label=0, conf=200, box=(4, 4, 8, 8), mask=False):
     b = bytes([4, 3, n, 0])
@@ -129,6 +129,11 @@ put("capi_ingest", "hostile_values", bytes([0, 0, 2, 0x00, 255, 0, 0, 0, 0, 0, 0
     bytes([1, 0, 3, 210, 4, 7, 255, 250, 1, 2, 3, 4, 0, 0, 0]) +
     bytes([3, 0, 3, 205, 208, 255, 235, 200, 2, 0]) + bytes([4, 3, 250, 0]) +
     bytes([4, 3, 1, 235, 0, 0, 230, 1]))
+# Strides far beyond the buffer, with data_size set to the true size (250: 2^40, 251:
+# SIZE_MAX - 3, 252: 4096 rows; LiDAR 254: 2^40 floats): each must be refused.
+put("capi_ingest", "hostile_strides", pose() + depth(16, 12, stride=250) + depth(16, 12, stride=251) +
+    depth(16, 12, stride=252) + rgb(16, 12, stride=250) + rgb(16, 12, stride=251) +
+    lidar(walls[:4], stride=254) + out(0))
 put("capi_ingest", "panorama", pose() + bytes([3, 0, 3, 15, 7, 0x60, 0, 0, 9]) + out(2) + out(3))
 
 # ---------------------------------------------------------------- config text ----------
@@ -146,6 +151,17 @@ put("capi_config", "base_struct_sim", b"\x13" + bytes([0x00, 0x00]) + bytes([1, 
 put("capi_config", "base_struct_cia402", b"\x13" + bytes([0x01, 0x03, 0, 10, 0, 0x40, 1, 0, 20]) +
     bytes([1, 12, 0x20, 0x12, 0x23, 0x0C, 0x52, 1]))
 put("capi_config", "base_struct_hostile", b"\x13" + bytes([0x80, 1, 2, 3, 0xFF, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 7]))
+# Strict YAML: duplicate keys, a second document, quoted numbers, YAML 1.1 booleans,
+# unknown names inside category maps, and file contents that must not be echoed.
+put("capi_config", "duplicate_keys", b"\x00map: {resolution: 0.1, resolution: 0.2}\n")
+put("capi_config", "multi_document", b"\x00map: {resolution: 0.1}\n---\nmap: {resolution: 0.2}\n")
+put("capi_config", "quoted_number", b"\x00frontier: {max_count: '8'}\nmap: {resolution: \"0.1\"}\n")
+put("capi_config", "yaml11_booleans", b"\x00depth: {near_field: yes}\nplanner: {unknown_traversable: True}\n")
+put("capi_config", "unknown_category", b"\x00target:\n  category_max_shift: {zebra: 1}\n  aliases: {zebra: [horse]}\n")
+put("capi_config", "shadow_like", b"\x20root:$6$salt$hash:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n")
+# Through a file (mode 32), and a file grown past the 1 MiB limit (mode 64).
+put("capi_config", "file_load", b"\x24map:\n  resolution: 0.1\nfrontier:\n  max_count: 8\n")
+put("capi_config", "file_oversized", b"\x64map: {resolution: 0.1}\n")
 put("capi_config", "unknown_key", b"\x00map:\n  resolution: 0.05\n  bogus: 1\n")
 put("capi_config", "wrong_type", b"\x00map: {resolution: [1, 2]}\ndepth: {min_range: abc}\n")
 put("capi_config", "out_of_range", b"\x00map: {resolution: -1.0, local_window: 0}\n"

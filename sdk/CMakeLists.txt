@@ -3,6 +3,8 @@ add_library(intentnav_core OBJECT
   src/core/status.cpp
   src/core/log.cpp
   src/config/yaml_config.cpp
+  src/config/config_file.cpp
+  src/config/echo.cpp
   src/map/tiled_grid.cpp
   src/map/bev_map.cpp
   src/map/depth_image.cpp

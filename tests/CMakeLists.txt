@@ -15,6 +15,7 @@ add_executable(intentnav_unit_tests
   runtime/test_decision_scheduler.cpp
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
+  config/test_config_hardening.cpp
   eval/test_geodesic_field.cpp
   eval/test_episode_metrics.cpp
   sim/test_house_generator.cpp

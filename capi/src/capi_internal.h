@@ -21,6 +21,9 @@ struct intentnav_navigator {
 
 namespace intentnav::capi {
 
+// The highest pinned status value: anything above it is unmapped (INTERNAL / UNKNOWN_STATUS).
+constexpr int kLastPinnedStatus = INTENTNAV_ERROR_CONFIG_FILE_REJECTED;
+
 // This thread's errors of calls without a handle, and the copy intentnav_last_error returns.
 extern thread_local std::string t_handleless_error;
 extern thread_local std::string t_returned_error;

@@ -15,6 +15,8 @@
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
 #include "intentnav/can/simulated_can_base.h"
+#include "intentnav/config/config_file.h"
+#include "intentnav/config/echo.h"
 #include "intentnav/core/log.h"
 
 using intentnav::Status;
@@ -50,12 +52,13 @@ namespace {
 intentnav_status RecordBase(const intentnav_base& base, const Status& status) {
   if (status.ok()) return INTENTNAV_OK;
   const int code = static_cast<int>(status.code());
-  if (code < INTENTNAV_ERROR_NULL_ARGUMENT || code > INTENTNAV_ERROR_SELECTOR_FAILED) {
+  if (code < INTENTNAV_ERROR_NULL_ARGUMENT || code > kLastPinnedStatus) {
     return RecordBase(base,
                       Status(StatusCode::kInternal,
                              "unmapped status " + std::to_string(code) + ": " + status.message()));
   }
-  base.last_error = std::string(intentnav::StatusCodeName(status.code())) + ": " + status.message();
+  base.last_error = std::string(intentnav::StatusCodeName(status.code())) + ": " +
+                    intentnav::config::Printable(status.message(), 512);
   intentnav::Log(intentnav::LogLevel::kDebug, base.last_error);
   return static_cast<intentnav_status>(code);
 }
@@ -240,7 +243,10 @@ intentnav_status intentnav_base_create_from_file(const char* path, uint32_t api_
     *out = nullptr;
     INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
     can::BaseConfig bc;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, can::LoadBaseConfigFile(path, &bc));
+    // The same bounded, regular-file-only read as navigator configuration files.
+    std::string text;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, intentnav::config::ReadConfigFile(path, &text));
+    INTENTNAV_RECORD_IF_ERROR(nullptr, can::ParseBaseConfig(text, &bc));
     auto b = std::make_unique<intentnav_base>();
     INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, b.get()));
     *out = b.release();

@@ -4,6 +4,7 @@
 #include "intentnav/intentnav.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "capi_internal.h"
+#include "input_extent.h"
+#include "intentnav/config/echo.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/core/log.h"
 #include "intentnav/core/status.h"
@@ -31,6 +34,10 @@ namespace {
 static_assert(static_cast<int>(StatusCode::kNotReady) == INTENTNAV_ERROR_NOT_READY, "pinned");
 static_assert(static_cast<int>(StatusCode::kInternal) == INTENTNAV_ERROR_INTERNAL, "pinned");
 static_assert(static_cast<int>(StatusCode::kStructSize) == INTENTNAV_ERROR_STRUCT_SIZE, "pinned");
+static_assert(static_cast<int>(StatusCode::kTimeJump) == INTENTNAV_ERROR_TIME_JUMP, "pinned");
+static_assert(static_cast<int>(StatusCode::kConfigFileRejected) ==
+                  INTENTNAV_ERROR_CONFIG_FILE_REJECTED,
+              "pinned");
 
 }  // namespace
 
@@ -50,16 +57,22 @@ Status CheckVersion(uint32_t api_version) {
 thread_local std::string t_handleless_error;
 thread_local std::string t_returned_error;
 
+namespace {
+constexpr std::size_t kMaxMessageBytes = 512;
+}  // namespace
+
 intentnav_status Record(const intentnav_navigator* handle, const Status& status) {
   if (status.ok()) return INTENTNAV_OK;
   const int code = static_cast<int>(status.code());
-  if (code < INTENTNAV_ERROR_NULL_ARGUMENT || code > INTENTNAV_ERROR_SELECTOR_FAILED) {
+  if (code < INTENTNAV_ERROR_NULL_ARGUMENT || code > kLastPinnedStatus) {
     // A core code the C API does not know yet: never hand out an unpinned value.
     return Record(handle, Status(StatusCode::kInternal, "unmapped status " + std::to_string(code) +
                                                             ": " + status.message()));
   }
-  const std::string text =
-      std::string(intentnav::StatusCodeName(status.code())) + ": " + status.message();
+  // Last line of defence: whatever a message quotes reaches logs as printable ASCII, and
+  // no message grows without bound (echoes are cut to 64 bytes where they are made).
+  const std::string text = std::string(intentnav::StatusCodeName(status.code())) + ": " +
+                           intentnav::config::Printable(status.message(), kMaxMessageBytes);
   if (handle != nullptr) {
     std::lock_guard<std::mutex> lock(handle->mutex);
     handle->last_error = text;
@@ -330,25 +343,9 @@ class CSelector final : public intentnav::policy::Selector {
                                                      std::to_string(static_cast<int>(st)) + " (" +
                                                      intentnav_status_name(st) + ")");
     }
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(p[i])) {
-        return Status(StatusCode::kSelectorFailed, "plug-in '" + name_ +
-                                                       "' returned a non-finite probability " +
-                                                       "for candidate " + std::to_string(i));
-      }
-      if (p[i] < 0.0) {
-        return Status(StatusCode::kSelectorFailed, "plug-in '" + name_ +
-                                                       "' returned a negative probability " +
-                                                       "for candidate " + std::to_string(i));
-      }
-      sum += p[i];
-    }
-    if (std::fabs(sum - 1.0) > 1e-6) {
-      return Status(StatusCode::kSelectorFailed, "plug-in '" + name_ +
-                                                     "' returned probabilities summing to " +
-                                                     std::to_string(sum) + ", not 1");
-    }
+    // Non-finite, negative or non-normalised answers go back as they are: the navigator
+    // checks every selector's answer and counts them in selector_stats.invalid (an error
+    // status here would count them as errors).
     *probabilities = std::move(p);
     return Status::Ok();
   }
@@ -493,7 +490,7 @@ const char* intentnav_version_string(void) {
 }
 
 const char* intentnav_status_name(intentnav_status status) {
-  if (status < INTENTNAV_OK || status > INTENTNAV_ERROR_SELECTOR_FAILED) return "UNKNOWN_STATUS";
+  if (status < INTENTNAV_OK || status > kLastPinnedStatus) return "UNKNOWN_STATUS";
   return intentnav::StatusCodeName(static_cast<StatusCode>(status));
 }
 
@@ -602,6 +599,13 @@ intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
                     " is not FLOAT32_M (0) or UINT16_MM (1)");
   }
   f.image.encoding = static_cast<intentnav::map::DepthEncoding>(frame->encoding);
+  const std::size_t data_size =
+      HasField(frame->struct_size, offsetof(intentnav_depth_frame, data_size) + sizeof(size_t))
+          ? frame->data_size
+          : 0;
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, CheckImageExtent("depth", frame->width, frame->height, frame->stride_bytes,
+                                  frame->encoding == INTENTNAV_DEPTH_FLOAT32_M ? 4 : 2, data_size));
   f.intrinsics = {frame->fx, frame->fy, frame->cx, frame->cy};
   if (frame->has_camera_pose) {
     f.has_camera_pose = true;
@@ -624,6 +628,12 @@ intentnav_status intentnav_navigator_push_lidar(intentnav_navigator* navigator,
     return Fail(navigator, StatusCode::kInvalidArgument,
                 "LiDAR frame " + std::to_string(scan->frame) + " is not SENSOR (0) or WORLD (1)");
   }
+  const std::size_t data_size =
+      HasField(scan->struct_size, offsetof(intentnav_lidar_scan, data_size) + sizeof(size_t))
+          ? scan->data_size
+          : 0;
+  INTENTNAV_RECORD_IF_ERROR(navigator,
+                            CheckPointExtent(scan->count, scan->stride_floats, data_size));
   intentnav::runtime::LidarFrame f;
   f.stamp = scan->stamp;
   f.scan.points = scan->points;
@@ -841,6 +851,12 @@ intentnav_status intentnav_navigator_push_rgb(intentnav_navigator* navigator,
     return Fail(navigator, StatusCode::kInvalidArgument,
                 "RGB intrinsics need fx > 0 and fy > 0 (or all zero for the default)");
   }
+  const std::size_t data_size =
+      HasField(frame->struct_size, offsetof(intentnav_rgb_frame, data_size) + sizeof(size_t))
+          ? frame->data_size
+          : 0;
+  INTENTNAV_RECORD_IF_ERROR(navigator, CheckImageExtent("RGB", frame->width, frame->height,
+                                                        frame->stride_bytes, 3, data_size));
   intentnav::runtime::RgbFrame f;
   f.stamp = frame->stamp;
   f.data = frame->data;
@@ -919,6 +935,13 @@ intentnav_status intentnav_navigator_push_detections(intentnav_navigator* naviga
     out.y0 = d->y0;
     out.x1 = d->x1;
     out.y1 = d->y1;
+    if (d->mask != nullptr &&
+        HasField(d->struct_size, offsetof(intentnav_detection, mask_size) + sizeof(size_t)) &&
+        d->mask_size != 0 && d->mask_size < static_cast<std::size_t>(area)) {
+      return Fail(navigator, StatusCode::kBufferTooSmall,
+                  which + ".mask_size " + std::to_string(d->mask_size) + " bytes is below the " +
+                      std::to_string(area) + " of its box");
+    }
     if (d->mask != nullptr) out.mask.assign(d->mask, d->mask + area);
   }
   return Record(navigator, navigator->nav->PushDetections(stamp, dets));
@@ -1105,6 +1128,16 @@ intentnav_status intentnav_navigator_save_bev_png(const intentnav_navigator* nav
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (path == nullptr) return Fail(navigator, StatusCode::kNullArgument, "path is NULL");
+  // OpenCV picks the format from the extension: without this check "bev.jpg" would be a
+  // JPEG and "bev.tiff" a TIFF from a function that promises PNG.
+  const std::string file(path);
+  std::string ext = file.size() >= 4 ? file.substr(file.size() - 4) : std::string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png") {
+    return Fail(navigator, StatusCode::kInvalidArgument,
+                "path " + intentnav::config::Echo(file) + " does not end in .png (PNG only)");
+  }
   cv::Mat image;
   INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->RenderBev(draw_ids != 0, &image));
   return Record(navigator, intentnav::render::SaveBevPng(image, path));

@@ -27,6 +27,7 @@
 #endif
 
 #include "capi_check.h"
+#include "capi_inputs.h"
 
 /* ------------------------------------------------------------------ helpers ----------- */
 
@@ -52,36 +53,6 @@ static double tan_degrees(double degrees) {
     term_c *= -x * x / ((2.0 * k + 1.0) * (2.0 * k + 2.0));
   }
   return s / c;
-}
-
-static intentnav_pose make_pose(double stamp, double x, double y, double z) {
-  intentnav_pose p;
-  memset(&p, 0, sizeof p);
-  p.struct_size = (uint32_t)sizeof p;
-  p.stamp = stamp;
-  p.position[0] = x;
-  p.position[1] = y;
-  p.position[2] = z;
-  p.orientation[0] = 1.0;
-  return p;
-}
-
-static intentnav_navigator* create_default(void) {
-  intentnav_navigator* nav = NULL;
-  const intentnav_status s = intentnav_navigator_create(NULL, INTENTNAV_API_VERSION, &nav);
-  report(s == INTENTNAV_OK && nav != NULL, NULL, __FILE__, __LINE__,
-         "intentnav_navigator_create(NULL, INTENTNAV_API_VERSION, &nav)");
-  return nav;
-}
-
-/* Default config, poses at the origin (identity orientation) at t = 0 and t = 1. */
-static intentnav_navigator* create_with_poses(void) {
-  intentnav_navigator* nav = create_default();
-  intentnav_pose p0 = make_pose(0.0, 0.0, 0.0, 0.0), p1 = make_pose(1.0, 0.0, 0.0, 0.0);
-  if (nav == NULL) return NULL;
-  CHECK_OK(nav, intentnav_navigator_push_pose(nav, &p0));
-  CHECK_OK(nav, intentnav_navigator_push_pose(nav, &p1));
-  return nav;
 }
 
 static intentnav_window_info get_window_info(const intentnav_navigator* nav, int32_t window) {
@@ -245,22 +216,7 @@ static void build_wall_images(void) {
 }
 
 static intentnav_depth_frame make_depth_frame(double stamp) {
-  intentnav_depth_frame f;
-  memset(&f, 0, sizeof f);
-  f.struct_size = (uint32_t)sizeof f;
-  f.stamp = stamp;
-  f.data = g_wall_f32;
-  f.width = IMG_W;
-  f.height = IMG_H;
-  f.stride_bytes = 0;
-  f.encoding = INTENTNAV_DEPTH_FLOAT32_M;
-  f.fx = g_fx;
-  f.fy = g_fx;
-  f.cx = IMG_CX;
-  f.cy = IMG_CY;
-  f.has_camera_pose = 0;
-  f.camera_orientation[0] = 1.0;
-  return f;
+  return make_float_depth(stamp, g_wall_f32, IMG_W, IMG_H, g_fx, IMG_CX, IMG_CY);
 }
 
 /* LiDAR: a wall x = 3.02 m, |y| < 1, heights 0.3 .. 1.0 (>= 4 points per 0.10 m voxel),
@@ -318,10 +274,10 @@ static void test_version(void) {
   intentnav_navigator* nav = NOT_NULL_SENTINEL;
   printf("version and handshake\n");
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
-  CHECK(intentnav_version() == 400u);
+  CHECK(intentnav_version() == 500u);
   CHECK(INTENTNAV_API_VERSION == INTENTNAV_VERSION_NUMBER);
   CHECK(intentnav_version_string() != NULL);
-  CHECK(strcmp(intentnav_version_string(), "0.4.0") == 0);
+  CHECK(strcmp(intentnav_version_string(), "0.5.0") == 0);
   snprintf(expected, sizeof expected, "%d.%d.%d", INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR,
            INTENTNAV_VERSION_PATCH);
   CHECK(strcmp(intentnav_version_string(), expected) == 0);
@@ -368,7 +324,7 @@ static void test_version(void) {
 }
 
 static void test_status_names(void) {
-  static const char* const names[22] = {"OK",
+  static const char* const names[24] = {"OK",
                                         "NULL_ARGUMENT",
                                         "INVALID_ARGUMENT",
                                         "NON_FINITE",
@@ -389,10 +345,12 @@ static void test_status_names(void) {
                                         "NOT_READY",
                                         "UNKNOWN_CATEGORY",
                                         "TIMEOUT",
-                                        "SELECTOR_FAILED"};
+                                        "SELECTOR_FAILED",
+                                        "TIME_JUMP",
+                                        "CONFIG_FILE_REJECTED"};
   int i;
   printf("status names\n");
-  for (i = 0; i < 22; ++i) {
+  for (i = 0; i < 24; ++i) {
     const char* name = intentnav_status_name((intentnav_status)i);
     if (name == NULL || strcmp(name, names[i]) != 0) {
       fprintf(stderr, "  status %d: got \"%s\", expected \"%s\"\n", i, name ? name : "(null)",
@@ -405,10 +363,11 @@ static void test_status_names(void) {
         INTENTNAV_ERROR_TIME_BACKWARDS == 7 && INTENTNAV_ERROR_VERSION_MISMATCH == 12 &&
         INTENTNAV_ERROR_STRUCT_SIZE == 13 && INTENTNAV_ERROR_NOT_READY == 18 &&
         INTENTNAV_ERROR_UNKNOWN_CATEGORY == 19 && INTENTNAV_ERROR_TIMEOUT == 20 &&
-        INTENTNAV_ERROR_SELECTOR_FAILED == 21);
+        INTENTNAV_ERROR_SELECTOR_FAILED == 21 && INTENTNAV_ERROR_TIME_JUMP == 22 &&
+        INTENTNAV_ERROR_CONFIG_FILE_REJECTED == 23);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_TIME_BACKWARDS), "TIME_BACKWARDS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)-1), "UNKNOWN_STATUS") == 0);
-  CHECK(strcmp(intentnav_status_name((intentnav_status)22), "UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(intentnav_status_name((intentnav_status)24), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)99), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)INT32_MIN), "UNKNOWN_STATUS") == 0);
 }
@@ -536,8 +495,9 @@ static void test_config_file(void) {
                       INTENTNAV_ERROR_IO);
   CHECK(nav == NULL);
   nav = NOT_NULL_SENTINEL;
+  /* A directory is not a regular file: refused before reading. */
   EXPECT_THREAD_ERROR(intentnav_navigator_create_from_file("/tmp", INTENTNAV_API_VERSION, &nav),
-                      INTENTNAV_ERROR_IO);
+                      INTENTNAV_ERROR_CONFIG_FILE_REJECTED);
   CHECK(nav == NULL);
   nav = NOT_NULL_SENTINEL;
   EXPECT_THREAD_ERROR(intentnav_navigator_create_from_file(NULL, INTENTNAV_API_VERSION, &nav),
@@ -1151,7 +1111,8 @@ static void test_depth(void) {
   f = make_depth_frame(0.5);
   f.struct_size = 0;
   EXPECT_REJECTED(nav, &ref, intentnav_navigator_push_depth(nav, &f), INTENTNAV_ERROR_STRUCT_SIZE);
-  f.struct_size = (uint32_t)(sizeof f - 1);
+  /* One byte short of the first released layout (which ends at camera_orientation). */
+  f.struct_size = (uint32_t)(offsetof(intentnav_depth_frame, data_size) - 1);
   EXPECT_REJECTED(nav, &ref, intentnav_navigator_push_depth(nav, &f), INTENTNAV_ERROR_STRUCT_SIZE);
   f.struct_size = (uint32_t)offsetof(intentnav_depth_frame, camera_orientation);
   EXPECT_REJECTED(nav, &ref, intentnav_navigator_push_depth(nav, &f), INTENTNAV_ERROR_STRUCT_SIZE);

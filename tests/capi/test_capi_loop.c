@@ -408,7 +408,7 @@ static void test_version_and_status(void) {
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_UNKNOWN_CATEGORY), "UNKNOWN_CATEGORY") == 0);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_TIMEOUT), "TIMEOUT") == 0);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_SELECTOR_FAILED), "SELECTOR_FAILED") == 0);
-  CHECK(strcmp(intentnav_status_name((intentnav_status)22), "UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(intentnav_status_name((intentnav_status)24), "UNKNOWN_STATUS") == 0);
   /* Pinned enum values (equal to the C++ ones). */
   CHECK(INTENTNAV_STATE_IDLE == 0 && INTENTNAV_STATE_SWEEPING == 1 &&
         INTENTNAV_STATE_DECIDING == 2 && INTENTNAV_STATE_NAVIGATING == 3 &&
@@ -694,8 +694,10 @@ static void test_before_decision(void) {
   CHECK_OK(nav, intentnav_navigator_push_detections(nav, 0.0, NULL, 0));
   EXPECT_ERROR(nav, intentnav_navigator_push_detections(nav, -1.0, NULL, 0),
                INTENTNAV_ERROR_TIME_BACKWARDS);
+  /* Beyond the pose history, and 5 s from the depth frame: availability is checked first,
+     so this is NOT_READY (no depth in sync, no LiDAR map), as the header documents. */
   EXPECT_ERROR(nav, intentnav_navigator_push_detections(nav, 5.0, NULL, 0),
-               INTENTNAV_ERROR_POSE_UNAVAILABLE); /* beyond the pose history */
+               INTENTNAV_ERROR_NOT_READY);
   {
     intentnav_pose p = make_pose_yaw(0.5, 0.0, 0.0, 0.0);
     CHECK_OK(nav, intentnav_navigator_push_pose(nav, &p));
@@ -1042,9 +1044,9 @@ static void test_loop(void) {
   before = r;
 
   /* Garbage from a plug-in fails the decision: SELECTOR_FAILED, no new waypoint, no event.
-     The selector health counters see four failed selections (the plug-in adapter checks the
-     answer itself, so garbage arrives as an error status, with the reason in the message) and
-     nothing applied. */
+     The selector health counters see four failed selections and nothing applied: the error
+     status is counted in `errors`, the three garbage answers (NaN, negative, not summing to
+     1) in `invalid`, as the header documents. */
   memset(&sel_before, 0, sizeof sel_before);
   sel_before.struct_size = (uint32_t)sizeof sel_before;
   CHECK_OK(nav, intentnav_navigator_get_selector_stats(nav, &sel_before));
@@ -1055,10 +1057,10 @@ static void test_loop(void) {
       plugin_mode mode;
       const char* name;
       const char* needle;
-    } bad[] = {{RETURN_NAN, "nan_plugin", "non-finite"},
+    } bad[] = {{RETURN_NAN, "nan_plugin", "not finite"},
                {RETURN_ERROR, "error_plugin", "INVALID_ARGUMENT"},
                {RETURN_NEGATIVE, "negative_plugin", "negative"},
-               {RETURN_HALF, "half_plugin", "summing"}};
+               {RETURN_HALF, "half_plugin", "sum to 1"}};
     size_t b;
     for (b = 0; b < sizeof bad / sizeof bad[0]; ++b) {
       const double t = 14.0 + (double)b;
@@ -1097,7 +1099,7 @@ static void test_loop(void) {
   sel_after = sel_before;
   CHECK_OK(nav, intentnav_navigator_get_selector_stats(nav, &sel_after));
   CHECK(sel_after.requests == sel_before.requests + 4);
-  CHECK(sel_after.errors == 4 && sel_after.invalid == 0);
+  CHECK(sel_after.errors == 1 && sel_after.invalid == 3);
   CHECK(sel_after.answered == sel_before.answered && sel_after.timeouts == 0);
   CHECK(sel_after.struct_size == sizeof sel_after);
   EXPECT_ERROR(nav, intentnav_navigator_get_selector_stats(nav, NULL),

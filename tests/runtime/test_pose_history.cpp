@@ -67,5 +67,42 @@ TEST(PoseHistory, LookupOutsideTheHistory) {
   EXPECT_EQ(h.Lookup(NAN, &p).code(), StatusCode::kNonFinite);
 }
 
+TEST(PoseHistory, FarFutureStampIsRefusedAndTheStreamGoesOn) {
+  PoseHistoryOptions o;
+  o.max_time_jump = 60.0;
+  PoseHistory h(o);
+  ASSERT_TRUE(h.Push(1.0, Pose3::Identity()).ok());
+  EXPECT_EQ(h.Push(1e12, Pose3::Identity()).code(), StatusCode::kTimeJump);
+  EXPECT_EQ(h.size(), 1u);
+  EXPECT_TRUE(h.Push(1.1, Pose3::Identity()).ok());   // not TIME_BACKWARDS
+  EXPECT_TRUE(h.Push(61.1, Pose3::Identity()).ok());  // exactly the limit
+}
+
+TEST(PoseHistory, ARealPauseCostsOneRefusedStamp) {
+  PoseHistory h;  // max_time_jump 60 s
+  ASSERT_TRUE(h.Push(0.0, Pose3::Identity()).ok());
+  EXPECT_EQ(h.Push(100.0, Pose3::Identity()).code(), StatusCode::kTimeJump);
+  // A second stamp within the limit after the refused one confirms the new time base.
+  EXPECT_TRUE(h.Push(100.1, Pose3::Identity()).ok());
+  EXPECT_EQ(h.newest().stamp, 100.1);
+  // An isolated jump followed by one far beyond it is not a confirmation.
+  EXPECT_EQ(h.Push(1e9, Pose3::Identity()).code(), StatusCode::kTimeJump);
+  EXPECT_EQ(h.Push(2e9, Pose3::Identity()).code(), StatusCode::kTimeJump);
+}
+
+TEST(PoseHistory, StampInAGapOfThePoseStreamIsUnavailable) {
+  PoseHistoryOptions o;
+  o.max_interpolation_gap = 1.0;
+  PoseHistory h(o);
+  ASSERT_TRUE(h.Push(0.0, PoseFromXyzRpy(0, 0, 0, 0, 0, 0)).ok());
+  ASSERT_TRUE(h.Push(30.0, PoseFromXyzRpy(3, 0, 0, 0, 0, 0)).ok());
+  Pose3 p;
+  EXPECT_EQ(h.Lookup(15.0, &p).code(), StatusCode::kPoseUnavailable);
+  ASSERT_TRUE(h.Lookup(0.5, &p).ok());  // near the first pose: interpolated as before
+  EXPECT_NEAR(p.translation().x(), 0.05, 1e-12);
+  ASSERT_TRUE(h.Lookup(29.0, &p).ok());
+  EXPECT_NEAR(p.translation().x(), 2.9, 1e-12);
+}
+
 }  // namespace
 }  // namespace intentnav::runtime

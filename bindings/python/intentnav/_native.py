@@ -33,7 +33,7 @@ from typing import Any, Optional
 #: The C API version (MAJOR*10000 + MINOR*100 + PATCH) this package was written against:
 #: INTENTNAV_API_VERSION of the header, passed to every create call.
 EXPECTED_MAJOR = 0
-EXPECTED_MINOR = 4
+EXPECTED_MINOR = 5
 EXPECTED_PATCH = 0
 API_VERSION = EXPECTED_MAJOR * 10000 + EXPECTED_MINOR * 100 + EXPECTED_PATCH
 
@@ -65,6 +65,7 @@ class DepthFrame(Structure):
         ("has_camera_pose", c_int32),
         ("camera_position", c_double * 3),
         ("camera_orientation", c_double * 4),
+        ("data_size", c_size_t),  # 0.5
     ]
 
 
@@ -76,6 +77,7 @@ class LidarScan(Structure):
         ("count", c_size_t),
         ("stride_floats", c_size_t),
         ("frame", c_int32),
+        ("data_size", c_size_t),  # 0.5
     ]
 
 
@@ -133,6 +135,7 @@ class RgbFrame(Structure):
         ("fy", c_double),
         ("cx", c_double),
         ("cy", c_double),
+        ("data_size", c_size_t),  # 0.5
     ]
 
 
@@ -146,6 +149,7 @@ class Detection(Structure):
         ("x1", c_int32),
         ("y1", c_int32),
         ("mask", c_void_p),
+        ("mask_size", c_size_t),  # 0.5
     ]
 
 

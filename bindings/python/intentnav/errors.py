@@ -61,6 +61,8 @@ _STATUSES = {
     19: "UnknownCategory",
     20: "Timeout",
     21: "SelectorFailed",
+    22: "TimeJump",  # since 0.5
+    23: "ConfigFileRejected",  # since 0.5
 }
 
 _CLASSES: Dict[int, Type[IntentNavError]] = {}
@@ -96,6 +98,8 @@ NotReady: Type[IntentNavError] = _CLASSES[18]
 UnknownCategory: Type[IntentNavError] = _CLASSES[19]
 Timeout: Type[IntentNavError] = _CLASSES[20]
 SelectorFailed: Type[IntentNavError] = _CLASSES[21]
+TimeJump: Type[IntentNavError] = _CLASSES[22]
+ConfigFileRejected: Type[IntentNavError] = _CLASSES[23]
 
 ERROR_CLASSES: Dict[int, Type[IntentNavError]] = dict(_CLASSES)
 

@@ -39,6 +39,7 @@ from .enums import (
     Trigger,
     Window,
 )
+from . import _validate
 from ._handle import OwnedHandle
 from .errors import HandleClosedError, IntentNavError, check
 
@@ -260,7 +261,7 @@ class Navigator(OwnedHandle):
                                                               byref(handle))
             check(status, None, "intentnav_navigator_create_from_file")
         else:
-            text = None if yaml_text is None else yaml_text.encode("utf-8")
+            text = None if yaml_text is None else _validate.text(yaml_text, "yaml_text")
             status = lib.intentnav_navigator_create(text, _api_version, byref(handle))
             check(status, None, "intentnav_navigator_create")
         self._h = handle.value
@@ -331,12 +332,14 @@ class Navigator(OwnedHandle):
         dtype = np.uint16 if enc == DepthEncoding.UINT16_MM else np.float32
         buf, stride = self._image_buffer(depth, dtype, 2)
         f = _native.new(_native.DepthFrame)
-        f.stamp = float(stamp)
+        f.stamp = _validate.real(stamp, "stamp")
         f.data = buf.ctypes.data
         f.height, f.width = int(depth.shape[0]), int(depth.shape[1])
         f.stride_bytes = stride
+        f.data_size = self._extent(buf, stride)
         f.encoding = int(enc)
-        f.fx, f.fy, f.cx, f.cy = float(fx), float(fy), float(cx), float(cy)
+        f.fx, f.fy, f.cx, f.cy = (_validate.real(v, n) for v, n in
+                                  ((fx, "fx"), (fy, "fy"), (cx, "cx"), (cy, "cy")))
         if (camera_position is None) != (camera_orientation is None):
             raise ValueError("give both camera_position and camera_orientation, or neither")
         if camera_position is not None and camera_orientation is not None:
@@ -348,6 +351,14 @@ class Navigator(OwnedHandle):
         status = lib.intentnav_navigator_push_depth(h, byref(f))
         del buf  # kept alive until here: the library has consumed it
         self._check(status, "push_depth")
+
+    @staticmethod
+    def _extent(buf: np.ndarray, stride: int) -> int:
+        """Bytes the library may read at buf.ctypes.data (intentnav data_size)."""
+        if stride == 0:
+            return int(buf.nbytes)
+        row = int(buf.shape[1]) * int(buf.strides[1])
+        return stride * (int(buf.shape[0]) - 1) + row
 
     @staticmethod
     def _image_buffer(image: np.ndarray, dtype: Any, ndim_pixel: int) -> Tuple[np.ndarray, int]:
@@ -374,14 +385,15 @@ class Navigator(OwnedHandle):
             raise ValueError("rgb must be an (H, W, 3) uint8 ndarray")
         buf, stride = self._image_buffer(rgb, np.uint8, 3)
         f = _native.new(_native.RgbFrame)
-        f.stamp = float(stamp)
+        f.stamp = _validate.real(stamp, "stamp")
         f.data = buf.ctypes.data
         f.height, f.width = int(rgb.shape[0]), int(rgb.shape[1])
         f.stride_bytes = stride
+        f.data_size = self._extent(buf, stride)
         f.encoding = int(PixelEncoding.BGR8 if bgr else PixelEncoding.RGB8)
         f.panorama = int(bool(panorama))
         if intrinsics is not None:
-            f.fx, f.fy, f.cx, f.cy = (float(v) for v in intrinsics)
+            f.fx, f.fy, f.cx, f.cy = (_validate.real(v, "intrinsics") for v in intrinsics)
         status = lib.intentnav_navigator_push_rgb(h, byref(f))
         del buf
         self._check(status, "push_rgb")
@@ -393,10 +405,11 @@ class Navigator(OwnedHandle):
         if pts.ndim != 2 or pts.shape[1] < 3:
             raise ValueError("points must be an (N, 3) array")
         s = _native.new(_native.LidarScan)
-        s.stamp = float(stamp)
+        s.stamp = _validate.real(stamp, "stamp")
         s.points = pts.ctypes.data
         s.count = int(pts.shape[0])
         s.stride_floats = int(pts.shape[1])
+        s.data_size = int(pts.nbytes)
         s.frame = int(PointFrame.WORLD if world_frame else PointFrame.SENSOR)
         status = lib.intentnav_navigator_push_lidar(h, byref(s))
         del pts
@@ -416,19 +429,22 @@ class Navigator(OwnedHandle):
         for i, d in enumerate(items):
             c = arr[i]
             c.struct_size = ctypes.sizeof(_native.Detection)
-            label = d.label.encode("utf-8")
+            label = _validate.text(d.label, f"detections[{i}].label")
             keep.append(label)
             c.label = label
-            c.confidence = float(d.confidence)
-            c.x0, c.y0, c.x1, c.y1 = (int(v) for v in d.box)
+            c.confidence = _validate.real(d.confidence, f"detections[{i}].confidence")
+            box = tuple(d.box)
+            if len(box) != 4:
+                raise ValueError(f"detections[{i}].box must be (x0, y0, x1, y1)")
+            c.x0, c.y0, c.x1, c.y1 = (_validate.int32(v, f"detections[{i}].box[{k}]")
+                                      for k, v in enumerate(box))
             if d.mask is not None:
-                m = as_c_array(d.mask, np.uint8)
-                if m.size != (c.x1 - c.x0) * (c.y1 - c.y0):
-                    raise ValueError("mask must have (y1 - y0) x (x1 - x0) elements")
+                m = _validate.mask(d.mask, (c.y1 - c.y0, c.x1 - c.x0))
                 keep.append(m)
                 c.mask = m.ctypes.data
+                c.mask_size = int(m.nbytes)
         status = lib.intentnav_navigator_push_detections(
-            h, float(stamp), ctypes.cast(arr, ctypes.c_void_p) if items else None, len(items))
+            h, _validate.real(stamp, "stamp"), ctypes.cast(arr, ctypes.c_void_p) if items else None, len(items))
         del keep
         self._check(status, "push_detections")
 
@@ -503,7 +519,8 @@ class Navigator(OwnedHandle):
     def set_goal(self, category: str) -> None:
         """Starts a search for `category` (UnknownCategory outside target.categories)."""
         h = self._handle()
-        self._check(lib.intentnav_navigator_set_goal(h, category.encode("utf-8")), "set_goal")
+        self._check(lib.intentnav_navigator_set_goal(h, _validate.text(category, "category")),
+                    "set_goal")
 
     def reset(self) -> None:
         """Forgets map, poses, memory, goal and frontiers (a new episode)."""
@@ -672,7 +689,7 @@ class Navigator(OwnedHandle):
 
         cb = _native.SELECT_FN(trampoline)
         plugin = _native.new(_native.SelectorPlugin)
-        name_b = name.encode("utf-8")
+        name_b = _validate.text(name, "name")
         plugin.name = name_b
         plugin.select = cb
         plugin.user_data = None

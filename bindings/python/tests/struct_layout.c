@@ -31,6 +31,7 @@ int main(void) {
   FIELD(intentnav_depth_frame, has_camera_pose);
   FIELD(intentnav_depth_frame, camera_position);
   FIELD(intentnav_depth_frame, camera_orientation);
+  FIELD(intentnav_depth_frame, data_size);
   END();
   BEGIN("LidarScan", intentnav_lidar_scan);
   FIELD(intentnav_lidar_scan, struct_size);
@@ -39,6 +40,7 @@ int main(void) {
   FIELD(intentnav_lidar_scan, count);
   FIELD(intentnav_lidar_scan, stride_floats);
   FIELD(intentnav_lidar_scan, frame);
+  FIELD(intentnav_lidar_scan, data_size);
   END();
   BEGIN("WindowInfo", intentnav_window_info);
   FIELD(intentnav_window_info, struct_size);
@@ -90,6 +92,7 @@ int main(void) {
   FIELD(intentnav_rgb_frame, fy);
   FIELD(intentnav_rgb_frame, cx);
   FIELD(intentnav_rgb_frame, cy);
+  FIELD(intentnav_rgb_frame, data_size);
   END();
   BEGIN("Detection", intentnav_detection);
   FIELD(intentnav_detection, struct_size);
@@ -100,6 +103,7 @@ int main(void) {
   FIELD(intentnav_detection, x1);
   FIELD(intentnav_detection, y1);
   FIELD(intentnav_detection, mask);
+  FIELD(intentnav_detection, mask_size);
   END();
   BEGIN("UpdateResult", intentnav_update_result);
   FIELD(intentnav_update_result, struct_size);

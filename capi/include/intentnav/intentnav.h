@@ -32,7 +32,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- versioning ---------- */
 #define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 4
+#define INTENTNAV_VERSION_MINOR 5
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -69,6 +69,10 @@ typedef enum intentnav_status {
   INTENTNAV_ERROR_UNKNOWN_CATEGORY = 19, /**< a goal the configuration does not know */
   INTENTNAV_ERROR_TIMEOUT = 20,          /**< a wait ran out before the event */
   INTENTNAV_ERROR_SELECTOR_FAILED = 21,  /**< a selector failed or gave invalid probabilities */
+  /** a stamp more than pose_history.max_time_jump s after the latest accepted one (0.5) */
+  INTENTNAV_ERROR_TIME_JUMP = 22,
+  /** a configuration path that is not a regular file, or one over 1 MiB (0.5) */
+  INTENTNAV_ERROR_CONFIG_FILE_REJECTED = 23,
   /* Reserved: make the enum a full signed 32-bit type, so any int is a valid value. */
   INTENTNAV_STATUS_RESERVED_MIN_ = -2147483647 - 1,
   INTENTNAV_STATUS_RESERVED_MAX_ = 2147483647
@@ -80,7 +84,10 @@ INTENTNAV_API const char* intentnav_status_name(intentnav_status status);
 typedef struct intentnav_navigator intentnav_navigator;
 
 /** Message of the most recent failed call on `navigator` (any thread), or, with NULL, of
- *  this thread's most recent failed call that had no handle (create, log setup).
+ *  this thread's most recent failed call that had no handle (create, log setup). A
+ *  successful call does not clear it: read it right after the call that failed. Messages
+ *  are printable ASCII, at most 512 bytes plus the status name; they quote configuration key
+ *  names but never values or other file contents, and cut any echoed input to 64 bytes.
  *  \return a string valid until this thread's next intentnav_last_error() call; "" if none. */
 INTENTNAV_API const char* intentnav_last_error(const intentnav_navigator* navigator);
 
@@ -125,7 +132,10 @@ typedef struct intentnav_pose {
   double orientation[4]; /**< unit quaternion w, x, y, z (world <- body) */
 } intentnav_pose;
 
-/** Pushes a pose into the pose history and moves the agent on the map. Quaternions whose
+/** Pushes a pose into the pose history and moves the agent on the map. A stamp more than
+ *  pose_history.max_time_jump (60 s) after the newest pose is INTENTNAV_ERROR_TIME_JUMP and
+ *  changes nothing; a second stamp within that limit of the refused one is accepted (a real
+ *  pause of the pose stream costs one pose). Quaternions whose
  *  norm is off by more than 1e-3 are rejected (INVALID_ARGUMENT), smaller errors normalised.
  *  Positions farther than 1e6 m from the origin are INVALID_ARGUMENT (the grid's range). */
 INTENTNAV_API intentnav_status intentnav_navigator_push_pose(intentnav_navigator* navigator,
@@ -148,9 +158,23 @@ typedef struct intentnav_depth_frame {
   int32_t has_camera_pose;      /**< non-zero: use camera_* instead of body pose * mount */
   double camera_position[3];    /**< m, world (optical centre) */
   double camera_orientation[4]; /**< w, x, y, z (world <- optical frame) */
+  /** Bytes readable at `data` (0.5; 0: unknown, not checked). When set, the frame's extent,
+   *  stride_bytes * (height - 1) + width * bytes per pixel, must fit in it. Appended last:
+   *  a caller built against an older header passes a smaller struct_size and is not checked. */
+  size_t data_size;
 } intentnav_depth_frame;
 
-/** Integrates a depth frame (paper algorithm 1). Stamps may not go backwards. */
+/** Integrates a depth frame (paper algorithm 1). Stamps may not go backwards, nor jump more
+ *  than pose_history.max_time_jump past the previous frame (TIME_JUMP).
+ *  \return INTENTNAV_ERROR_SIZE_MISMATCH for a side outside 1..8192, a stride below a row,
+ *          above 1 MiB or not a multiple of the pixel size, or an extent that overflows;
+ *          INTENTNAV_ERROR_BUFFER_TOO_SMALL when data_size is set and below the extent;
+ *          INTENTNAV_ERROR_INVALID_ARGUMENT for implausible intrinsics (horizontal field of
+ *          view outside 0.5..170 degrees, vertical above 170, fy / fx outside [0.5, 2], a
+ *          principal point more than half the image outside it);
+ *          INTENTNAV_ERROR_POSE_UNAVAILABLE when no pose lies within
+ *          pose_history.max_interpolation_gap of the stamp (or it is past the newest by more
+ *          than max_extrapolation): the frame is refused, never integrated at a stale pose. */
 INTENTNAV_API intentnav_status intentnav_navigator_push_depth(intentnav_navigator* navigator,
                                                               const intentnav_depth_frame* frame);
 
@@ -164,11 +188,17 @@ typedef struct intentnav_lidar_scan {
   double stamp;         /**< s */
   const float* points;  /**< x, y, z (m) per point */
   size_t count;         /**< points; at most 4 194 304 */
-  size_t stride_floats; /**< floats between consecutive points; 0 means 3 */
+  size_t stride_floats; /**< floats between consecutive points; 0 means 3; at most 1024 */
   int32_t frame;        /**< intentnav_point_frame */
+  /** Bytes readable at `points` (0.5; 0: unknown, not checked). When set,
+   *  ((count - 1) * stride_floats + 3) * sizeof(float) must fit in it. Appended last. */
+  size_t data_size;
 } intentnav_lidar_scan;
 
-/** Integrates a LiDAR scan (paper appendix D). Non-finite points are dropped. */
+/** Integrates a LiDAR scan (paper appendix D). Non-finite points are dropped.
+ *  \return INTENTNAV_ERROR_SIZE_MISMATCH for a stride above 1024 floats or an extent that
+ *          overflows; INTENTNAV_ERROR_BUFFER_TOO_SMALL when data_size is set and below the
+ *          extent; POSE_UNAVAILABLE and TIME_JUMP as for depth frames. */
 INTENTNAV_API intentnav_status intentnav_navigator_push_lidar(intentnav_navigator* navigator,
                                                               const intentnav_lidar_scan* scan);
 
@@ -267,14 +297,19 @@ typedef struct intentnav_rgb_frame {
   /** Pinhole intrinsics (px) of a non-panoramic frame, used to ray cast detection bearings on
    *  LiDAR-only robots; all zero: a centred pinhole with the configured camera_hfov. */
   double fx, fy, cx, cy;
+  /** Bytes readable at `data` (0.5; 0: unknown, not checked). When set,
+   *  stride_bytes * (height - 1) + width * 3 must fit in it. Appended last. */
+  size_t data_size;
 } intentnav_rgb_frame;
 
 /** Pushes a colour frame; the latest one becomes the birth frame (visual memory) of the
  *  frontiers first seen after it. The pixels are copied. Stamps may not go backwards.
  *  \return INTENTNAV_ERROR_UNSUPPORTED_ENCODING for an encoding other than RGB8 / BGR8;
  *          INTENTNAV_ERROR_SIZE_MISMATCH for a side outside 1..16384, a stride below
- *          width * 3 or a panorama that is not 2:1; INTENTNAV_ERROR_NON_FINITE for a
- *          non-finite stamp or intrinsics. */
+ *          width * 3 or above 1 MiB, an extent that overflows or a panorama that is not 2:1;
+ *          INTENTNAV_ERROR_BUFFER_TOO_SMALL when data_size is set and below the extent;
+ *          INTENTNAV_ERROR_NON_FINITE for a non-finite stamp or intrinsics;
+ *          INTENTNAV_ERROR_INVALID_ARGUMENT for implausible intrinsics (as for depth). */
 INTENTNAV_API intentnav_status intentnav_navigator_push_rgb(intentnav_navigator* navigator,
                                                             const intentnav_rgb_frame* frame);
 
@@ -288,6 +323,9 @@ typedef struct intentnav_detection {
   /** NULL: the whole box is the object. Otherwise (x1 - x0) * (y1 - y0) bytes, row-major
    *  inside the box, non-zero where the object is (copied). */
   const uint8_t* mask;
+  /** Bytes readable at `mask` (0.5; 0: unknown, not checked). When set it must be at least
+   *  (x1 - x0) * (y1 - y0). Appended last: older callers pass a smaller struct_size. */
+  size_t mask_size;
 } intentnav_detection;
 
 /** Pushes the detections of the RGB frame taken at `stamp` (an empty list, count 0, is a
@@ -302,7 +340,10 @@ typedef struct intentnav_detection {
  *          selection.detection_sync of `stamp` and no LiDAR map;
  *          INTENTNAV_ERROR_INVALID_ARGUMENT for a confidence outside [0, 1], a negative,
  *          empty or inverted box, or a box of more than 2^26 pixels;
- *          INTENTNAV_ERROR_SIZE_MISMATCH for a box beyond the depth image. */
+ *          INTENTNAV_ERROR_SIZE_MISMATCH for a box beyond the depth image;
+ *          INTENTNAV_ERROR_BUFFER_TOO_SMALL for a mask_size (when set) below the box area.
+ *          Availability is checked before the pose: without a depth frame in sync and
+ *          without a LiDAR map the answer is NOT_READY even when the stamp has no pose. */
 INTENTNAV_API intentnav_status
 intentnav_navigator_push_detections(intentnav_navigator* navigator, double stamp,
                                     const intentnav_detection* detections, size_t count);
@@ -310,8 +351,12 @@ intentnav_navigator_push_detections(intentnav_navigator* navigator, double stamp
 /* ---------------------------------------------------------------- decision loop ------- */
 /** Navigator state; the values equal the C++ runtime::NavState. */
 typedef enum intentnav_nav_state {
-  INTENTNAV_STATE_IDLE = 0,       /**< no goal */
-  INTENTNAV_STATE_SWEEPING = 1,   /**< the panoramic start: turn in place (left) */
+  INTENTNAV_STATE_IDLE = 0, /**< no goal */
+  /** the panoramic start: turn in place (left). It ends when the pushed poses have turned
+   *  selection.sweep_angle - sweep_tolerance, or selection.sweep_timeout s (default 60, of
+   *  update's `now`) after its first update, logged as a warning: then the navigator decides
+   *  on the map seen so far. */
+  INTENTNAV_STATE_SWEEPING = 1,
   INTENTNAV_STATE_DECIDING = 2,   /**< waiting for the first decision of the episode */
   INTENTNAV_STATE_NAVIGATING = 3, /**< following the waypoint */
   INTENTNAV_STATE_STOP = 4,       /**< the verified target is reached */
@@ -368,8 +413,9 @@ typedef struct intentnav_update_result {
  *          the triggers as usual (intentnav_navigator_request_decision forces a new
  *          decision); INTENTNAV_ERROR_TIMEOUT likewise for a selection abandoned after
  *          selection.timeout s of `now`; INTENTNAV_ERROR_TIME_BACKWARDS when `now` is older
- *          than the previous update's (nothing changes); INTENTNAV_ERROR_NOT_READY with a
- *          goal but no pose yet. */
+ *          than the previous update's (nothing changes); INTENTNAV_ERROR_TIME_JUMP when it
+ *          is more than pose_history.max_time_jump after it (nothing changes);
+ * INTENTNAV_ERROR_NOT_READY with a goal but no pose yet. */
 INTENTNAV_API intentnav_status intentnav_navigator_update(intentnav_navigator* navigator,
                                                           double now,
                                                           intentnav_update_result* result);
@@ -469,7 +515,9 @@ INTENTNAV_API intentnav_status intentnav_navigator_render_bev(const intentnav_na
                                                               int32_t* height);
 
 /** Renders as intentnav_navigator_render_bev and writes a PNG.
- *  \return INTENTNAV_ERROR_IO when the file cannot be written. */
+ *  \return INTENTNAV_ERROR_INVALID_ARGUMENT for a path not ending in ".png" (any case;
+ *          PNG only, never another format chosen by the extension);
+ *          INTENTNAV_ERROR_IO when the file cannot be written. */
 INTENTNAV_API intentnav_status intentnav_navigator_save_bev_png(
     const intentnav_navigator* navigator, int32_t draw_ids, const char* path);
 

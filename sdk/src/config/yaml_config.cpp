@@ -1,13 +1,14 @@
 #include "intentnav/config/yaml_config.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
+#include "intentnav/config/config_file.h"
 #include "intentnav/config/yaml_section.h"
 
 namespace intentnav::config {
@@ -25,6 +26,18 @@ Status GetMount(Section& parent, const char* key, runtime::SensorMount* mount) {
   INTENTNAV_RETURN_IF_ERROR(s.Get("pitch", &mount->pitch));
   INTENTNAV_RETURN_IF_ERROR(s.Get("yaw", &mount->yaw));
   return s.Finish();
+}
+
+template <typename T>
+Status CheckCategoryKeys(const std::map<std::string, T>& map,
+                         const std::vector<std::string>& categories, const char* key) {
+  for (const auto& kv : map) {
+    if (std::find(categories.begin(), categories.end(), kv.first) == categories.end()) {
+      return Status(StatusCode::kConfigUnknownKey, std::string(key) + ": " + QuotedKey(kv.first) +
+                                                       " is not one of target.categories");
+    }
+  }
+  return Status::Ok();
 }
 
 Status Parse(const YAML::Node& root, NavigatorOptions* o) {
@@ -86,8 +99,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   } else if (window == "local") {
     o->frontier_window = runtime::MapWindow::kLocal;
   } else {
-    return Status(StatusCode::kConfigInvalidValue,
-                  "frontier.window: '" + window + "' is not 'global' or 'local'");
+    return Status(StatusCode::kConfigInvalidValue, "frontier.window: must be global or local");
   }
   INTENTNAV_RETURN_IF_ERROR(f.Get("obstacle_dilation", &o->frontier.obstacle_dilation));
   INTENTNAV_RETURN_IF_ERROR(f.Get("close_explored", &o->frontier.close_explored));
@@ -109,6 +121,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(sel.Get("field_margin", &o->selection.field_margin));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("trajectory_points", &o->selection.trajectory_points));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("timeout", &o->selection.timeout));
+  INTENTNAV_RETURN_IF_ERROR(sel.Get("sweep_timeout", &o->selection.sweep_timeout));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("fallback", &o->selection.fallback));
   INTENTNAV_RETURN_IF_ERROR(sel.Get("recoveries", &o->selection.recoveries));
   INTENTNAV_RETURN_IF_ERROR(sel.Finish());
@@ -125,6 +138,15 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(t.GetStrings("categories", &o->target.categories));
   INTENTNAV_RETURN_IF_ERROR(t.GetMap("aliases", &o->target.aliases));
   INTENTNAV_RETURN_IF_ERROR(t.GetMap("category_max_shift", &o->target.category_max_shift));
+  // A map the file gives is keyed by category: a name outside the categories is a typo.
+  if (t.Has("aliases")) {
+    INTENTNAV_RETURN_IF_ERROR(
+        CheckCategoryKeys(o->target.aliases, o->target.categories, "target.aliases"));
+  }
+  if (t.Has("category_max_shift")) {
+    INTENTNAV_RETURN_IF_ERROR(CheckCategoryKeys(o->target.category_max_shift, o->target.categories,
+                                                "target.category_max_shift"));
+  }
   INTENTNAV_RETURN_IF_ERROR(t.Get("detection_threshold", &o->target.detection_threshold));
   INTENTNAV_RETURN_IF_ERROR(t.Get("acceptance_threshold", &o->target.acceptance_threshold));
   INTENTNAV_RETURN_IF_ERROR(t.Get("buffer_frames", &o->target.buffer_frames));
@@ -155,7 +177,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
     o->footprint.shape = planning::FootprintShape::kCylinder;
   } else {
     return Status(StatusCode::kConfigInvalidValue,
-                  "planner.footprint.shape: '" + shape + "' is not 'box' or 'cylinder'");
+                  "planner.footprint.shape: must be box or cylinder");
   }
   INTENTNAV_RETURN_IF_ERROR(fp.Get("length", &o->footprint.length));
   INTENTNAV_RETURN_IF_ERROR(fp.Get("width", &o->footprint.width));
@@ -178,6 +200,8 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(p.Check());
   INTENTNAV_RETURN_IF_ERROR(p.Get("capacity", &o->pose_history.capacity));
   INTENTNAV_RETURN_IF_ERROR(p.Get("max_extrapolation", &o->pose_history.max_extrapolation));
+  INTENTNAV_RETURN_IF_ERROR(p.Get("max_interpolation_gap", &o->pose_history.max_interpolation_gap));
+  INTENTNAV_RETURN_IF_ERROR(p.Get("max_time_jump", &o->pose_history.max_time_jump));
   INTENTNAV_RETURN_IF_ERROR(p.Finish());
 
   return top.Finish();
@@ -270,6 +294,10 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
               "pose_history.capacity", "in [2, 100000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_extrapolation, 0.0, 10.0),
                                     "pose_history.max_extrapolation", "in [0, 10] s"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_interpolation_gap, 0.0, 60.0),
+                                    "pose_history.max_interpolation_gap", "in [0, 60] s"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_time_jump, 0.01, 1e9),
+                                    "pose_history.max_time_jump", "in [0.01, 1e9] s"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(o.camera_hfov, 0.1, M_PI - 0.01), "camera.hfov", "in [0.1, pi) rad"));
   const auto& se = o.selection;
@@ -290,6 +318,8 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "selection.trajectory_spacing", "in [0, 10] m"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(se.timeout, 0.0, 3600.0), "selection.timeout", "in [0, 3600] s"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(se.sweep_timeout, 0.0, 3600.0), "selection.sweep_timeout", "in [0, 3600] s"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(se.recoveries >= 0 && se.recoveries <= 1000, "selection.recoveries", "in [0, 1000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(se.fallback == "nearest" || se.fallback == "heading" ||
@@ -367,11 +397,7 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
 Status ParseNavigatorOptions(const std::string& yaml_text, NavigatorOptions* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "options output is NULL");
   YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return Status(StatusCode::kConfigParse, std::string("YAML parse error: ") + e.what());
-  }
+  INTENTNAV_RETURN_IF_ERROR(LoadSingleDocument(yaml_text, &root));
   NavigatorOptions parsed = *out;
   INTENTNAV_RETURN_IF_ERROR(Parse(root, &parsed));
   INTENTNAV_RETURN_IF_ERROR(ValidateNavigatorOptions(parsed));
@@ -380,14 +406,8 @@ Status ParseNavigatorOptions(const std::string& yaml_text, NavigatorOptions* out
 }
 
 Status LoadNavigatorOptionsFile(const std::string& path, NavigatorOptions* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(StatusCode::kIo, "cannot open configuration file '" + path + "'");
-  // istream::read turns a read error (EISDIR for a directory, EIO) into badbit;
-  // `ostream << in.rdbuf()` would swallow it and parse the file as empty.
   std::string text;
-  char chunk[4096];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) text.append(chunk, in.gcount());
-  if (in.bad()) return Status(StatusCode::kIo, "cannot read configuration file '" + path + "'");
+  INTENTNAV_RETURN_IF_ERROR(ReadConfigFile(path, &text));
   return ParseNavigatorOptions(text, out);
 }
 

@@ -48,6 +48,10 @@ const char* StatusCodeName(StatusCode code) {
       return "TIMEOUT";
     case StatusCode::kSelectorFailed:
       return "SELECTOR_FAILED";
+    case StatusCode::kTimeJump:
+      return "TIME_JUMP";
+    case StatusCode::kConfigFileRejected:
+      return "CONFIG_FILE_REJECTED";
   }
   return "UNKNOWN_STATUS";
 }

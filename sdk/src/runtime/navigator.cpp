@@ -11,6 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "intentnav/config/echo.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/core/log.h"
 #include "intentnav/planning/footprint_checker.h"
@@ -51,7 +52,9 @@ Status CheckPosition(const Pose3& pose, const char* what) {
   return Status::Ok();
 }
 
-Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sensor) {
+// A stream's next stamp: finite, not before the previous one, not a jump far past it.
+Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sensor,
+                       double max_jump, StampJumpGuard* guard) {
   if (!std::isfinite(stamp)) {
     return Status(StatusCode::kNonFinite, std::string(sensor) + " stamp is not finite");
   }
@@ -60,6 +63,8 @@ Status CheckFrameStamp(double stamp, bool has_last, double last, const char* sen
                   std::string(sensor) + " stamp " + std::to_string(stamp) +
                       " s is before the previous frame (" + std::to_string(last) + " s)");
   }
+  if (has_last) INTENTNAV_RETURN_IF_ERROR(guard->Check(stamp, last, max_jump, sensor));
+  guard->Accepted();
   return Status::Ok();
 }
 
@@ -227,6 +232,8 @@ struct Navigator::Impl {
   Pose3 lidar_mount;   // body <- LiDAR
   bool has_depth = false, has_lidar = false, has_rgb = false;
   double last_depth_stamp = 0.0, last_lidar_stamp = 0.0, last_rgb_stamp = 0.0;
+  // Far-future stamps of each stream and of Update's now (pose_history.max_time_jump).
+  StampJumpGuard depth_jump, lidar_jump, rgb_jump, detection_jump, update_jump;
   double last_detection_stamp = 0.0;
   bool has_detections = false;
 
@@ -250,6 +257,8 @@ struct Navigator::Impl {
   DecisionScheduler scheduler;
   bool sweeping = false;
   double swept = 0.0, sweep_last_yaw = 0.0;
+  bool has_sweep_start = false;  // sweep_start is the first Update of the sweep
+  double sweep_start = 0.0;
   bool force_decision = false;
   bool exhausted = false, stop_announced = false;
   std::vector<Eigen::Vector2d> blacklist;
@@ -828,7 +837,8 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
   std::lock_guard<std::mutex> lock(mutex_);
   Impl& s = *impl_;
   INTENTNAV_RETURN_IF_ERROR(map::ValidateDepthImage(frame.image, frame.intrinsics));
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_depth, s.last_depth_stamp, "depth"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_depth, s.last_depth_stamp, "depth",
+                                            s.options.pose_history.max_time_jump, &s.depth_jump));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(frame.stamp, &body));
   Pose3 camera = body * s.camera_mount;
@@ -856,7 +866,8 @@ Status Navigator::PushDepth(const DepthFrame& frame, map::DepthIntegrationStats*
 Status Navigator::PushLidar(const LidarFrame& frame, map::LidarIntegrationStats* stats) {
   std::lock_guard<std::mutex> lock(mutex_);
   Impl& s = *impl_;
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_lidar, s.last_lidar_stamp, "LiDAR"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(frame.stamp, s.has_lidar, s.last_lidar_stamp, "LiDAR",
+                                            s.options.pose_history.max_time_jump, &s.lidar_jump));
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(frame.stamp, &body));
   const auto t0 = Clock::now();
@@ -880,16 +891,20 @@ Status Navigator::PushRgb(const RgbFrame& f) {
   }
   const std::size_t packed = static_cast<std::size_t>(f.width) * 3;
   const std::size_t stride = f.stride_bytes ? f.stride_bytes : packed;
-  if (stride < packed) {
-    return Status(StatusCode::kSizeMismatch, "RGB stride " + std::to_string(stride) +
-                                                 " is below width * 3 = " + std::to_string(packed));
+  INTENTNAV_RETURN_IF_ERROR(map::ValidateRowStride(stride, packed, "RGB"));
+  const bool has_intrinsics = f.intrinsics.fx != 0.0 || f.intrinsics.fy != 0.0 ||
+                              f.intrinsics.cx != 0.0 || f.intrinsics.cy != 0.0;
+  if (!f.panorama && has_intrinsics) {
+    INTENTNAV_RETURN_IF_ERROR(
+        map::ValidatePlausibleIntrinsics(f.intrinsics, f.width, f.height, "RGB"));
   }
   if (f.panorama && f.width != 2 * f.height) {
     return Status(StatusCode::kSizeMismatch, "an equirectangular panorama must be 2:1");
   }
   std::lock_guard<std::mutex> lock(mutex_);
   Impl& s = *impl_;
-  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(f.stamp, s.has_rgb, s.last_rgb_stamp, "RGB"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(f.stamp, s.has_rgb, s.last_rgb_stamp, "RGB",
+                                            s.options.pose_history.max_time_jump, &s.rgb_jump));
   // Wrap, then convert / reproject into a new buffer: the caller's memory is not kept.
   const cv::Mat wrapped(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.data), stride);
   cv::Mat view;
@@ -927,8 +942,9 @@ Status Navigator::PushRgb(const RgbFrame& f) {
 Status Navigator::PushDetections(double stamp, const std::vector<target::Detection>& dets) {
   std::lock_guard<std::mutex> lock(mutex_);
   Impl& s = *impl_;
-  INTENTNAV_RETURN_IF_ERROR(
-      CheckFrameStamp(stamp, s.has_detections, s.last_detection_stamp, "detection"));
+  INTENTNAV_RETURN_IF_ERROR(CheckFrameStamp(stamp, s.has_detections, s.last_detection_stamp,
+                                            "detection", s.options.pose_history.max_time_jump,
+                                            &s.detection_jump));
   if (s.goal.empty()) return Status(StatusCode::kNotReady, "no goal set");
   for (const target::Detection& d : dets) {
     if (!std::isfinite(d.confidence) || d.confidence < 0.0 || d.confidence > 1.0) {
@@ -941,11 +957,21 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
       return Status(StatusCode::kSizeMismatch, "detection mask does not match its box");
     }
   }
+  const bool depth_in_sync =
+      s.has_depth && std::abs(stamp - s.last_depth_stamp) <= s.options.selection.detection_sync;
+  // What localises the detections is checked before the pose, so a frame without depth
+  // nearby is NOT_READY (as documented) even when its stamp also has no pose.
+  if (!depth_in_sync && !s.has_lidar) {
+    return Status(StatusCode::kNotReady,
+                  "no depth frame within " + std::to_string(s.options.selection.detection_sync) +
+                      " s of the detections and no LiDAR map to ray cast in");
+  }
+  if (!depth_in_sync && !s.has_rgb) {
+    return Status(StatusCode::kNotReady, "no RGB frame for the detections");
+  }
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(stamp, &body));
   target::TargetEvent event = target::TargetEvent::kNone;
-  const bool depth_in_sync =
-      s.has_depth && std::abs(stamp - s.last_depth_stamp) <= s.options.selection.detection_sync;
   // Reachability for the navigable shift: the planner's mask around the agent, loaded lazily
   // (only a frame that accepts a target needs it).
   std::vector<uint8_t> flags;
@@ -981,9 +1007,8 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
     tf.camera_pose = s.depth_camera;
     tf.agent_pose = body;
     INTENTNAV_RETURN_IF_ERROR(s.verifier.Update(tf, dets, reachable, &event));
-  } else if (s.has_lidar) {
+  } else {
     // LiDAR-only robots (appendix D): the best matching box's bearing, ray cast in the map.
-    if (!s.has_rgb) return Status(StatusCode::kNotReady, "no RGB frame for the detections");
     target::RayCastFrame rf;
     rf.stamp = stamp;
     rf.width = s.rgb.cols;
@@ -997,10 +1022,6 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
       return st.ok() && found;
     };
     INTENTNAV_RETURN_IF_ERROR(s.verifier.UpdateByRayCast(rf, dets, locate, reachable, &event));
-  } else {
-    return Status(StatusCode::kNotReady,
-                  "no depth frame within " + std::to_string(s.options.selection.detection_sync) +
-                      " s of the detections and no LiDAR map to ray cast in");
   }
   if (!lazy.ok()) Log(LogLevel::kWarn, "target reachability: " + lazy.message());
   if (event == target::TargetEvent::kAccepted) {
@@ -1025,7 +1046,7 @@ Status Navigator::SetGoal(const std::string& category) {
   const std::vector<std::string>& known = s.options.target.categories;
   if (std::find(known.begin(), known.end(), category) == known.end()) {
     return Status(StatusCode::kUnknownCategory,
-                  "goal '" + category + "' is not a configured ObjectNav category");
+                  "goal " + config::Echo(category) + " is not a configured ObjectNav category");
   }
   INTENTNAV_RETURN_IF_ERROR(s.verifier.SetGoal(category));
   s.goal = category;
@@ -1047,6 +1068,7 @@ Status Navigator::SetGoal(const std::string& category) {
   ++s.epoch;
   s.sweeping = s.options.selection.sweep_angle > 0.0;
   s.swept = 0.0;
+  s.has_sweep_start = false;
   if (s.map.has_agent()) s.sweep_last_yaw = s.AgentYaw();
   s.map_dirty = true;
   return Status::Ok();
@@ -1072,6 +1094,7 @@ Status Navigator::Reset() {
   s.hold_target_requested = false;
   s.target_hold_until = -1.0;
   s.sweeping = false;
+  s.has_sweep_start = false;
   s.fresh_target = s.force_decision = s.exhausted = s.stop_announced = false;
   s.has_last = false;
   s.followed = 0;
@@ -1115,6 +1138,15 @@ Status Navigator::Update(double now, UpdateResult* result) {
                                                     " s is before the previous update (" +
                                                     std::to_string(s.last_update) + " s)");
     }
+    if (s.has_update) {
+      INTENTNAV_RETURN_IF_ERROR(s.update_jump.Check(
+          now, s.last_update, s.options.pose_history.max_time_jump, "update time"));
+    }
+    s.update_jump.Accepted();
+    if (s.sweeping && !s.has_sweep_start) {
+      s.has_sweep_start = true;
+      s.sweep_start = now;
+    }
     s.has_update = true;
     s.last_update = now;
     if (s.hold_target_requested) {
@@ -1131,6 +1163,17 @@ Status Navigator::Update(double now, UpdateResult* result) {
     if (s.sweeping &&
         s.swept >= s.options.selection.sweep_angle - s.options.selection.sweep_tolerance) {
       s.sweeping = false;
+    } else if (s.sweeping && s.options.selection.sweep_timeout > 0.0 &&
+               now - s.sweep_start >= s.options.selection.sweep_timeout) {
+      // A robot that does not turn (stuck, or a base that ignores turn commands) would
+      // sweep forever: decide on the map seen so far.
+      s.sweeping = false;
+      char buf[1100];  // room for any double the format prints
+      std::snprintf(buf, sizeof buf,
+                    "navigator: panoramic sweep timed out after %.1f s (selection.sweep_timeout) "
+                    "with %.2f of %.2f rad turned; deciding on the map so far",
+                    now - s.sweep_start, s.swept, s.options.selection.sweep_angle);
+      Log(LogLevel::kWarn, buf);
     }
     if (status.ok() && !s.sweeping && !s.in_flight && !s.scheduler.ShouldStop(agent)) {
       Trigger trigger = Trigger::kNone;

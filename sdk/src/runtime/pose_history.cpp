@@ -6,6 +6,18 @@
 
 namespace intentnav::runtime {
 
+Status StampJumpGuard::Check(double stamp, double latest, double max_jump, const char* stream) {
+  if (stamp - latest <= max_jump) return Status::Ok();
+  if (has_refused_ && stamp > refused_ && stamp - refused_ <= max_jump) return Status::Ok();
+  has_refused_ = true;
+  refused_ = stamp;
+  return Status(StatusCode::kTimeJump, std::string(stream) + " stamp " + std::to_string(stamp) +
+                                           " s is more than " + std::to_string(max_jump) +
+                                           " s (pose_history.max_time_jump) after the latest (" +
+                                           std::to_string(latest) +
+                                           " s); a second stamp close after it is accepted");
+}
+
 PoseHistory::PoseHistory(const PoseHistoryOptions& options) : options_(options) {}
 
 Status PoseHistory::Push(double stamp, const Pose3& pose) {
@@ -21,6 +33,11 @@ Status PoseHistory::Push(double stamp, const Pose3& pose) {
                                                   " s is not after the newest pose (" +
                                                   std::to_string(poses_.back().stamp) + " s)");
   }
+  if (!poses_.empty()) {
+    INTENTNAV_RETURN_IF_ERROR(
+        jump_guard_.Check(stamp, poses_.back().stamp, options_.max_time_jump, "pose"));
+  }
+  jump_guard_.Accepted();
   if (poses_.size() >= std::max<std::size_t>(options_.capacity, 2)) poses_.pop_front();
   poses_.push_back({stamp, pose});
   return Status::Ok();
@@ -46,6 +63,12 @@ Status PoseHistory::Lookup(double stamp, Pose3* pose) const {
                                       [](double s, const StampedPose& p) { return s < p.stamp; });
   const StampedPose& b = *after;
   const StampedPose& a = *(after - 1);
+  if (std::min(stamp - a.stamp, b.stamp - stamp) > options_.max_interpolation_gap) {
+    return Status(StatusCode::kPoseUnavailable,
+                  "stamp " + std::to_string(stamp) + " s lies in a gap of the pose history (" +
+                      std::to_string(a.stamp) + " .. " + std::to_string(b.stamp) +
+                      " s) wider than max_interpolation_gap on both sides");
+  }
   const double t = (stamp - a.stamp) / (b.stamp - a.stamp);
   const Eigen::Quaterniond qa(a.pose.linear());
   const Eigen::Quaterniond qb(b.pose.linear());

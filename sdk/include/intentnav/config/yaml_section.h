@@ -1,6 +1,9 @@
 // Strict YAML sections for every typed-options loader in the SDK and its adapters: each
 // key read is remembered, and Finish() fails on the first key nobody read, so a typo in a
 // configuration file is an error that names the key instead of a silently ignored setting.
+// Strict also means: one document, no duplicate keys, numbers and booleans unquoted, and
+// booleans spelled true / false (YAML 1.1's yes / on / True are refused, as 1 is).
+// Messages quote key names only (escaped, truncated), never a value or other file content.
 #pragma once
 
 #include <map>
@@ -11,20 +14,53 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "intentnav/config/echo.h"
 #include "intentnav/core/status.h"
 
 namespace intentnav::config {
+
+// A key as an error message may quote it: a name of letters, digits, '_' and '-' (at most
+// kMaxEchoBytes) in quotes; anything else is described, not quoted (a line of a file that is
+// not a configuration, such as /etc/shadow, must not reach a log).
+inline std::string QuotedKey(const std::string& key) {
+  bool name = !key.empty() && key.size() <= kMaxEchoBytes;
+  for (char c : key) {
+    name = name && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.');
+  }
+  if (name) return "'" + key + "'";
+  return "<a " + std::to_string(key.size()) + "-byte key that is not a configuration name>";
+}
+
+// Parses exactly one YAML document: more than one is kConfigParse (a second document would
+// be silently ignored otherwise).
+inline Status LoadSingleDocument(const std::string& yaml_text, YAML::Node* root) {
+  try {
+    std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1) {
+      return Status(StatusCode::kConfigParse, "configuration text holds " +
+                                                  std::to_string(docs.size()) +
+                                                  " YAML documents; exactly one is read");
+    }
+    *root = docs.empty() ? YAML::Node() : docs.front();
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's messages name a line and column, but escape them anyway.
+    return Status(StatusCode::kConfigParse, "YAML parse error: " + Printable(e.what(), 160));
+  }
+  return Status::Ok();
+}
 
 // A YAML mapping whose every key must be consumed; Finish() reports the first that was not.
 class Section {
  public:
   Section(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
 
+  // A mapping (or absent) with scalar, unique keys.
   Status Check() const {
     if (node_ && !node_.IsNull() && !node_.IsMap()) {
       return Status(StatusCode::kConfigInvalidValue, Name() + ": expected a mapping");
     }
-    return Status::Ok();
+    return CheckKeys(node_, path_);
   }
 
   template <typename T>
@@ -33,16 +69,7 @@ class Section {
     if (!node_ || node_.IsNull()) return Status::Ok();
     const YAML::Node child = node_[key];
     if (!child) return Status::Ok();
-    if (!child.IsScalar()) {
-      return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a scalar");
-    }
-    try {
-      *value = child.as<T>();
-    } catch (const YAML::Exception&) {
-      return Status(StatusCode::kConfigInvalidValue,
-                    Key(key) + ": '" + child.Scalar() + "' is not a valid " + TypeName<T>());
-    }
-    return Status::Ok();
+    return ReadScalar(child, Key(key), value);
   }
 
   // A sequence of strings, e.g. [chair, bed].
@@ -63,6 +90,7 @@ class Section {
     if (!child) return Status::Ok();
     if (!child.IsMap())
       return Status(StatusCode::kConfigInvalidValue, Key(key) + ": expected a mapping");
+    INTENTNAV_RETURN_IF_ERROR(CheckKeys(child, Key(key)));
     std::map<std::string, T> out;
     for (const auto& kv : child) {
       const std::string k = kv.first.Scalar();
@@ -70,19 +98,15 @@ class Section {
       if constexpr (std::is_same_v<T, std::vector<std::string>>) {
         INTENTNAV_RETURN_IF_ERROR(ReadStrings(kv.second, name, &out[k]));
       } else {
-        if (!kv.second.IsScalar())
-          return Status(StatusCode::kConfigInvalidValue, name + ": expected a scalar");
-        try {
-          out[k] = kv.second.as<T>();
-        } catch (const YAML::Exception&) {
-          return Status(StatusCode::kConfigInvalidValue,
-                        name + ": '" + kv.second.Scalar() + "' is not a valid " + TypeName<T>());
-        }
+        INTENTNAV_RETURN_IF_ERROR(ReadScalar(kv.second, name, &out[k]));
       }
     }
     *value = std::move(out);
     return Status::Ok();
   }
+
+  // Whether the mapping holds `key` (does not count as reading it).
+  bool Has(const char* key) const { return node_ && node_.IsMap() && node_[key]; }
 
   Section Sub(const char* key) {
     seen_.insert(key);
@@ -96,7 +120,8 @@ class Section {
     for (const auto& kv : node_) {
       const std::string k = kv.first.Scalar();
       if (seen_.count(k) == 0) {
-        return Status(StatusCode::kConfigUnknownKey, "unknown configuration key '" + Key(k) + "'");
+        return Status(StatusCode::kConfigUnknownKey,
+                      "unknown configuration key " + QuotedKey(Key(k)));
       }
     }
     return Status::Ok();
@@ -105,25 +130,79 @@ class Section {
  private:
   template <typename T>
   static const char* TypeName() {
-    if constexpr (std::is_same_v<T, bool>) return "boolean";
-    if constexpr (std::is_integral_v<T>) return "integer";
-    if constexpr (std::is_floating_point_v<T>) return "number";
-    return "string";
+    if constexpr (std::is_same_v<T, bool>) return "a boolean (true or false)";
+    if constexpr (std::is_integral_v<T>) return "an integer";
+    if constexpr (std::is_floating_point_v<T>) return "a number";
+    return "a string";
   }
+
+  // One scalar of type T. Numbers and booleans must be plain (unquoted) scalars, booleans
+  // exactly true / false, unsigned integers non-negative; the value is never quoted back.
+  template <typename T>
+  static Status ReadScalar(const YAML::Node& n, const std::string& name, T* value) {
+    if (!n.IsScalar()) {
+      return Status(StatusCode::kConfigInvalidValue, QuotedKey(name) + ": expected a scalar");
+    }
+    const std::string bad = QuotedKey(name) + ": expected " + TypeName<T>();
+    if constexpr (!std::is_same_v<T, std::string>) {
+      // yaml-cpp tags a quoted scalar "!" and a plain one "?": '8' is a string, not 8.
+      if (n.Tag() == "!") return Status(StatusCode::kConfigInvalidValue, bad + ", not a string");
+    }
+    if constexpr (std::is_same_v<T, bool>) {
+      if (n.Scalar() != "true" && n.Scalar() != "false") {
+        return Status(StatusCode::kConfigInvalidValue, bad);
+      }
+    }
+    if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+      // yaml-cpp reads "-1" into an unsigned type by wrapping it.
+      if (!n.Scalar().empty() && n.Scalar()[0] == '-') {
+        return Status(StatusCode::kConfigInvalidValue, bad + " >= 0");
+      }
+    }
+    try {
+      *value = n.as<T>();
+    } catch (const YAML::Exception&) {
+      return Status(StatusCode::kConfigInvalidValue, bad);
+    }
+    return Status::Ok();
+  }
+
+  // Every key of a mapping is a scalar and appears once (yaml-cpp keeps duplicates, and
+  // node[key] silently returns the first).
+  static Status CheckKeys(const YAML::Node& map, const std::string& path) {
+    if (!map || !map.IsMap()) return Status::Ok();
+    std::set<std::string> keys;
+    for (const auto& kv : map) {
+      const std::string where = path.empty() ? std::string("<root>") : QuotedKey(path);
+      if (!kv.first.IsScalar()) {
+        return Status(StatusCode::kConfigInvalidValue, where + ": a key is not a scalar");
+      }
+      const std::string k = kv.first.Scalar();
+      if (!keys.insert(k).second) {
+        return Status(
+            StatusCode::kConfigInvalidValue,
+            "duplicate configuration key " + QuotedKey(path.empty() ? k : path + "." + k));
+      }
+    }
+    return Status::Ok();
+  }
+
   static Status ReadStrings(const YAML::Node& n, const std::string& name,
                             std::vector<std::string>* value) {
     if (!n.IsSequence())
-      return Status(StatusCode::kConfigInvalidValue, name + ": expected a list of strings");
+      return Status(StatusCode::kConfigInvalidValue,
+                    QuotedKey(name) + ": expected a list of strings");
     std::vector<std::string> out;
     for (const auto& item : n) {
       if (!item.IsScalar() || item.Scalar().empty())
-        return Status(StatusCode::kConfigInvalidValue, name + ": expected non-empty strings");
+        return Status(StatusCode::kConfigInvalidValue,
+                      QuotedKey(name) + ": expected non-empty strings");
       out.push_back(item.Scalar());
     }
     *value = std::move(out);
     return Status::Ok();
   }
-  std::string Name() const { return path_.empty() ? "<root>" : path_; }
+  std::string Name() const { return path_.empty() ? "<root>" : QuotedKey(path_); }
   std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
 
   YAML::Node node_;

@@ -29,7 +29,9 @@ enum class StatusCode : int {
   kNotReady = 18,
   kUnknownCategory = 19,  // a goal or label the configuration does not know
   kTimeout = 20,
-  kSelectorFailed = 21,  // a selector returned an error or an invalid distribution
+  kSelectorFailed = 21,      // a selector returned an error or an invalid distribution
+  kTimeJump = 22,            // a stamp too far ahead of the latest accepted one of its stream
+  kConfigFileRejected = 23,  // a configuration path that is not a regular file of bounded size
 };
 
 // Stable, upper-case name of a code ("INVALID_ARGUMENT").

@@ -30,6 +30,26 @@ struct PinholeIntrinsics {
   double cy = 0.0;
 };
 
+// Bytes a row stride may span at most: a larger one (2^40, SIZE_MAX - 3) is a corrupted
+// value, and stride x rows of it would wrap around or leave the caller's buffer.
+constexpr std::size_t kMaxRowStride = std::size_t{1} << 20;
+
+// stride * (rows - 1) + row_bytes without wrapping around: false on overflow or rows < 1.
+bool RowSpan(std::size_t stride, int32_t rows, std::size_t row_bytes, std::size_t* span);
+
+// A row stride of at least row_bytes and at most kMaxRowStride (kSizeMismatch otherwise).
+Status ValidateRowStride(std::size_t stride, std::size_t row_bytes, const char* what);
+
+// Plausible pinhole intrinsics for a width x height image: finite, fx, fy > 0, horizontal
+// field of view in [kMinPlausibleFov, kMaxPlausibleFov] degrees (vertical at most the
+// maximum), fy / fx in [1 / kMaxPixelAspect, kMaxPixelAspect], principal point within half
+// the image size outside the image. kInvalidArgument / kNonFinite otherwise.
+constexpr double kMinPlausibleFov = 0.5;    // degrees
+constexpr double kMaxPlausibleFov = 170.0;  // degrees
+constexpr double kMaxPixelAspect = 2.0;
+Status ValidatePlausibleIntrinsics(const PinholeIntrinsics& intrinsics, int32_t width,
+                                   int32_t height, const char* what);
+
 // Checks pointer, dimensions, stride, encoding and intrinsics; never inspects pixels.
 Status ValidateDepthImage(const DepthImageView& image, const PinholeIntrinsics& intrinsics);
 

@@ -36,6 +36,11 @@ struct SelectionOptions {
   uint32_t seed = 0;                // drives Decide() and the random baseline
   double sweep_angle = 2.0 * M_PI;  // rad of the 12-step panoramic start (0 disables it)
   double sweep_tolerance = 0.26;    // rad: a sweep within this of sweep_angle is complete
+  // The sweep ends when the body yaw has turned sweep_angle - sweep_tolerance (summed from
+  // the poses), or this many s of navigator time (Update's now) after its first update,
+  // whichever comes first: a robot that cannot turn would otherwise sweep forever. The
+  // timeout is logged (warning). 0: no timeout.
+  double sweep_timeout = 60.0;
   // Detections are localised with the depth frame closest in time, if within this window.
   double detection_sync = 0.1;            // s
   std::size_t trajectory_points = 20000;  // BEV trajectory polyline cap (oldest dropped)
