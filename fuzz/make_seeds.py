@@ -129,8 +129,8 @@ put("capi_ingest", "hostile_values", bytes([0, 0, 2, 0x00, 255, 0, 0, 0, 0, 0, 0
     bytes([1, 0, 3, 210, 4, 7, 255, 250, 1, 2, 3, 4, 0, 0, 0]) +
     bytes([3, 0, 3, 205, 208, 255, 235, 200, 2, 0]) + bytes([4, 3, 250, 0]) +
     bytes([4, 3, 1, 235, 0, 0, 230, 1]))
-# Strides far beyond the buffer, with data_size set to the true size (250: 2^40, 251:
-# SIZE_MAX - 3, 252: 4096 rows; LiDAR 254: 2^40 floats): each must be refused.
+# Strides far beyond the buffer, with data_size set to the true size (stride bytes 250..252
+# pick 2^40, SIZE_MAX - 3 and 4096 rows in turn; LiDAR 254: 2^40 floats): each is refused.
 put("capi_ingest", "hostile_strides", pose() + depth(16, 12, stride=250) + depth(16, 12, stride=251) +
     depth(16, 12, stride=252) + rgb(16, 12, stride=250) + rgb(16, 12, stride=251) +
     lidar(walls[:4], stride=254) + out(0))

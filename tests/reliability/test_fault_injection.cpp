@@ -219,7 +219,11 @@ TEST(FaultInjection, HungSelectorWithoutFallbackIsTimeoutAndNoWaypoint) {
 }
 
 TEST(FaultInjection, TimeoutZeroDisablesTheWatchdog) {
-  Rig rig(WithFallback("nearest", 0.0));
+  NavigatorOptions o = WithFallback("nearest", 0.0);
+  // Updates 100 s apart stand for a long wait; without a larger limit each would be a
+  // TIME_JUMP (pose_history.max_time_jump, 60 s by default).
+  o.pose_history.max_time_jump = 1000.0;
+  Rig rig(o);
   auto gate = std::make_shared<Gate>();
   ASSERT_NE(StartSearch(&rig, std::make_unique<FaultySelector>(Fault::kNone, gate)), nullptr);
   UpdateResult r;
