@@ -277,7 +277,10 @@ intentnav_status CheckImageArgs(const intentnav_navigator* handle, const uint8_t
 class CSelector final : public intentnav::policy::Selector {
  public:
   CSelector(const intentnav_selector_plugin& plugin, const rt::Navigator* navigator)
-      : name_(plugin.name ? plugin.name : "c_plugin"),
+      // The name reaches every selector message: cut and escaped like any echoed input.
+      : name_(plugin.name
+                  ? intentnav::config::Printable(plugin.name, intentnav::config::kMaxEchoBytes)
+                  : "c_plugin"),
         select_(plugin.select),
         user_data_(plugin.user_data),
         wants_images_(plugin.wants_images != 0),
@@ -1140,7 +1143,13 @@ intentnav_status intentnav_navigator_save_bev_png(const intentnav_navigator* nav
   }
   cv::Mat image;
   INTENTNAV_RECORD_IF_ERROR(navigator, navigator->nav->RenderBev(draw_ids != 0, &image));
-  return Record(navigator, intentnav::render::SaveBevPng(image, path));
+  const Status saved = intentnav::render::SaveBevPng(image, path);
+  if (saved.code() == StatusCode::kIo) {
+    // The renderer's message quotes the whole path: echo it cut to 64 bytes instead.
+    return Fail(navigator, StatusCode::kIo,
+                "cannot write the BEV to " + intentnav::config::Echo(file));
+  }
+  return Record(navigator, saved);
   INTENTNAV_CAPI_END(navigator)
 }
 

@@ -520,6 +520,16 @@ static void test_contracts(void) {
                      INTENTNAV_ERROR_INVALID_ARGUMENT, ".png");
     CHECK(access(jpg, F_OK) != 0);
   }
+  /* A long unwritable path is echoed cut to 64 bytes. */
+  {
+    char path[600];
+    memset(path, 'd', sizeof path);
+    memcpy(path, "/nonexistent/", 13);
+    memcpy(path + sizeof path - 5, ".png", 5);
+    EXPECT_ERROR_MSG(nav, intentnav_navigator_save_bev_png(nav, 0, path), INTENTNAV_ERROR_IO,
+                     "...");
+    CHECK(strlen(intentnav_last_error(nav)) < 200);
+  }
   intentnav_navigator_destroy(nav);
   g_nav = NULL;
 }
