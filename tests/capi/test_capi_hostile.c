@@ -534,6 +534,49 @@ static void test_contracts(void) {
   g_nav = NULL;
 }
 
+static intentnav_status nan_selector(const intentnav_selector_request* request,
+                                     double* probabilities, void* user_data) {
+  (void)user_data;
+  probabilities[0] = NAN;
+  return request->candidate_count > 0 ? INTENTNAV_OK : INTENTNAV_ERROR_INTERNAL;
+}
+
+static void test_plugin_name_echo(void) {
+  /* A 1000-byte plug-in name with a terminal escape reaches the message cut and escaped. */
+  static char name[1001];
+  intentnav_navigator* nav = create_yaml("selection:\n  sweep_angle: 0\n");
+  intentnav_selector_plugin plugin;
+  intentnav_update_result r;
+  intentnav_pose p = make_pose(0.0, 0.0, 0.0, 0.0);
+  intentnav_depth_frame f = make_depth(0.0);
+  const char* message;
+  size_t k;
+  printf("plug-in names in messages\n");
+  if (nav == NULL) return;
+  g_nav = nav;
+  memset(name, 'n', 1000);
+  name[0] = '\033';
+  memset(&plugin, 0, sizeof plugin);
+  plugin.struct_size = (uint32_t)sizeof plugin;
+  plugin.name = name;
+  plugin.select = nan_selector;
+  CHECK_OK(nav, intentnav_navigator_push_pose(nav, &p));
+  CHECK_OK(nav, intentnav_navigator_push_depth(nav, &f));
+  CHECK_OK(nav, intentnav_navigator_set_selector(nav, &plugin));
+  CHECK_OK(nav, intentnav_navigator_set_goal(nav, "chair"));
+  memset(&r, 0, sizeof r);
+  r.struct_size = (uint32_t)sizeof r;
+  CHECK_OK(nav, intentnav_navigator_update(nav, 0.0, &r));
+  CHECK(r.candidate_count > 0);
+  CHECK_OK(nav, intentnav_navigator_wait_for_decision(nav, 30.0));
+  CHECK_STATUS(nav, intentnav_navigator_update(nav, 0.25, &r), INTENTNAV_ERROR_SELECTOR_FAILED);
+  message = intentnav_last_error(nav);
+  CHECK(strlen(message) < 300 && strstr(message, "\\x1bnnn") != NULL);
+  for (k = 0; message[k] != '\0'; ++k) CHECK((unsigned char)message[k] >= 0x20);
+  intentnav_navigator_destroy(nav);
+  g_nav = NULL;
+}
+
 typedef struct sweep_log {
   int timeouts;
 } sweep_log;
@@ -595,6 +638,7 @@ int main(void) {
   test_strict_yaml();
   test_contracts();
   test_sweep_timeout();
+  test_plugin_name_echo();
 
   printf("%d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;
