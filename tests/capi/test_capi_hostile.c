@@ -201,6 +201,19 @@ static void test_depth_extent(void) {
   g_nav = NULL;
 }
 
+static void lidar_stride_body(void) {
+  intentnav_navigator* nav = create_with_poses();
+  intentnav_lidar_scan scan = make_scan(0.5);
+  if (nav == NULL) return;
+  g_nav = nav;
+  scan.stride_floats = (size_t)1 << 40; /* points 4 TiB apart */
+  scan.data_size = 0;
+  EXPECT_REFUSED(nav, intentnav_navigator_push_lidar(nav, &scan), INTENTNAV_ERROR_SIZE_MISMATCH,
+                 "stride");
+  intentnav_navigator_destroy(nav);
+  g_nav = NULL;
+}
+
 static void test_rgb_and_lidar_extent(void) {
   intentnav_navigator* nav = create_with_poses();
   intentnav_rgb_frame rgb;
@@ -226,11 +239,7 @@ static void test_rgb_and_lidar_extent(void) {
   scan.data_size = sizeof g_points - 4;
   EXPECT_REFUSED(nav, intentnav_navigator_push_lidar(nav, &scan), INTENTNAV_ERROR_BUFFER_TOO_SMALL,
                  "data_size");
-  scan = make_scan(0.5);
-  scan.stride_floats = (size_t)1 << 40;
-  scan.data_size = 0;
-  EXPECT_REFUSED(nav, intentnav_navigator_push_lidar(nav, &scan), INTENTNAV_ERROR_SIZE_MISMATCH,
-                 "stride");
+  in_child("a LiDAR stride of 2^40 floats is SIZE_MISMATCH", lidar_stride_body);
   scan = make_scan(0.5);
   scan.count = SIZE_MAX / 2;
   scan.data_size = 0;
@@ -347,6 +356,67 @@ static void test_time_jump(void) {
   /* A frame next to a pose is fine. */
   f = make_depth(29.9);
   CHECK_OK(nav, intentnav_navigator_push_depth(nav, &f));
+  intentnav_navigator_destroy(nav);
+  g_nav = NULL;
+}
+
+/* Occupied cells of the global window west of `x_min` (world x), and in total. */
+static void count_occupied(const intentnav_navigator* nav, double x_min, long* west, long* all) {
+  intentnav_window_info info;
+  uint8_t* layer;
+  size_t n;
+  int32_t row, col;
+  *west = *all = -1;
+  memset(&info, 0, sizeof info);
+  info.struct_size = (uint32_t)sizeof info;
+  if (intentnav_navigator_get_window(nav, INTENTNAV_WINDOW_GLOBAL, &info) != INTENTNAV_OK) return;
+  n = (size_t)info.width * (size_t)info.height;
+  layer = (uint8_t*)malloc(n);
+  if (layer == NULL) return;
+  if (intentnav_navigator_read_layer(nav, INTENTNAV_WINDOW_GLOBAL, INTENTNAV_LAYER_OCCUPANCY, layer,
+                                     n, 0) == INTENTNAV_OK) {
+    *west = *all = 0;
+    for (row = 0; row < info.height; ++row) {
+      for (col = 0; col < info.width; ++col) {
+        const double x = info.origin_x + (col + 0.5) * info.resolution;
+        if (layer[(size_t)row * info.width + col] == 0) continue;
+        ++*all;
+        if (x < x_min) ++*west;
+      }
+    }
+  }
+  free(layer);
+}
+
+static void test_stale_pose_phantoms(void) {
+  /* The robot drives along +x towards a wall at x = 3 m (its depth image: z-depth 3 - x
+     everywhere). One pose stamped 1e12 arrives on the way. 0.4 accepted it, refused every
+     later pose and integrated the frames at the stale pose, drawing the approaching wall as
+     obstacles on open floor. Ground truth: every occupied cell lies at the wall. */
+  intentnav_navigator* nav = create_yaml(NULL);
+  static float wall[W * H];
+  long west = 0, all = 0;
+  int k, i;
+  printf("no phantom obstacles after a far-future pose\n");
+  if (nav == NULL) return;
+  g_nav = nav;
+  for (k = 0; k < 25; ++k) {
+    const double t = 0.1 * k, x = 0.1 * k;
+    intentnav_pose p = make_pose(t, x, 0.0, 0.0);
+    intentnav_depth_frame f = make_float_depth(t, wall, W, H, FX, 0.5 * (W - 1), 0.5 * (H - 1));
+    CHECK_OK(nav, intentnav_navigator_push_pose(nav, &p));
+    if (k == 4) {
+      intentnav_pose future = make_pose(1e12, x, 0.0, 0.0);
+      CHECK_STATUS(nav, intentnav_navigator_push_pose(nav, &future), INTENTNAV_ERROR_TIME_JUMP);
+    }
+    for (i = 0; i < W * H; ++i) wall[i] = (float)(3.0 - x);
+    f.data_size = sizeof wall;
+    CHECK_OK(nav, intentnav_navigator_push_depth(nav, &f));
+  }
+  count_occupied(nav, 2.85, &west, &all);
+  if (g_verbose) printf("    occupied cells: %ld, west of x = 2.85 m: %ld\n", all, west);
+  CHECK(all > 0);   /* the wall was mapped */
+  CHECK(west == 0); /* and nothing on the floor before it */
   intentnav_navigator_destroy(nav);
   g_nav = NULL;
 }
@@ -633,6 +703,7 @@ int main(void) {
   test_mask_size();
   test_config_paths();
   test_time_jump();
+  test_stale_pose_phantoms();
   test_intrinsics();
   test_echoes();
   test_strict_yaml();
