@@ -15,4 +15,11 @@ if(NOT INTENTNAV_SANITIZE)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_c_example.py
                    ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER} $<TARGET_FILE:intentnav>
                    ${CMAKE_CURRENT_BINARY_DIR}/readme_c_example)
+  # Every marked shell block of the firmware guide and the README, run as written against a
+  # staging install (run_doc_commands.py; needs the whole build, like install_and_consume).
+  add_test(NAME doc_commands_firmware
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_commands.py
+                   --build-dir ${PROJECT_BINARY_DIR} --work-dir ${CMAKE_CURRENT_BINARY_DIR}/doc_commands
+                   ${PROJECT_SOURCE_DIR}/docs/embedding-in-firmware.md)
+  set_tests_properties(doc_commands_firmware PROPERTIES TIMEOUT 300)
 endif()
