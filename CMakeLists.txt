@@ -98,5 +98,10 @@ if(BUILD_TESTING)
   add_subdirectory(tests/docs)
 endif()
 
+# The shipped navigator and base profiles, beside the model: share/intentnav/configs/.
+include(GNUInstallDirs)
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/intentnav/configs
+        COMPONENT runtime FILES_MATCHING PATTERN "*.yaml")
+
 # Last, so every install rule above is packaged.
 include(packaging/cpack.cmake)

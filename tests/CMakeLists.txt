@@ -13,6 +13,7 @@ add_executable(intentnav_unit_tests
   runtime/test_navigator.cpp
   runtime/test_navigator_loop.cpp
   runtime/test_search_diagnostics.cpp
+  runtime/test_target_localisation.cpp
   runtime/test_decision_scheduler.cpp
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp

@@ -20,6 +20,6 @@ if(NOT INTENTNAV_SANITIZE)
   add_test(NAME doc_commands_firmware
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_commands.py
                    --build-dir ${PROJECT_BINARY_DIR} --work-dir ${CMAKE_CURRENT_BINARY_DIR}/doc_commands
-                   ${PROJECT_SOURCE_DIR}/docs/embedding-in-firmware.md)
+                   ${PROJECT_SOURCE_DIR}/docs/embedding-in-firmware.md ${PROJECT_SOURCE_DIR}/README.md)
   set_tests_properties(doc_commands_firmware PROPERTIES TIMEOUT 300)
 endif()

@@ -34,7 +34,9 @@ foreach(check
     "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
     "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
-    "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim")
+    "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
+    "contents_libintentnav0;./usr/share/intentnav/configs/habitat_sim.yaml"
+    "contents_libintentnav0;./usr/share/intentnav/configs/platform/agilex_scout.yaml")
   list(GET check 0 var)
   list(GET check 1 needle)
   string(FIND "${${var}}" "${needle}" at)

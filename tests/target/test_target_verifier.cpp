@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "intentnav/sim/scene_renderer.h"
@@ -95,6 +96,37 @@ TEST(TargetVerifier, AcceptedAfterTwoOfThreeFramesAtANavigablePointInFront) {
   EXPECT_LT(v.target()->waypoint.x(), 1.75);
 }
 
+TEST(TargetVerifier, ApproachMovesTheWaypointNearerTheObjectOnTheCurrentMap) {
+  // Seen from afar, only floor up to x = 1.2 is mapped: the waypoint lands there, 0.8 m from
+  // the object's front. Once the floor in front of the object is mapped, Approach moves it to the
+  // nearest navigable point (0.3 m clear), and a second Approach finds nothing nearer.
+  World w;
+  const Pose3 body = testing::BodyPose(0, 0, 0);
+  const sim::RenderedFrame f = w.Render(body);
+  const Detection det = DetectionOf(f, "chair", 0.8);
+  const ReachableFn far_map = [](double x, double y) { return x <= 1.2 && Reachable(x, y); };
+  TargetVerifier v;
+  ASSERT_TRUE(v.SetGoal("chair").ok());
+  ASSERT_TRUE(v.Update(FrameOf(f, body, 0), {det}, far_map).ok());
+  ASSERT_TRUE(v.Update(FrameOf(f, body, 1), {det}, far_map).ok());
+  ASSERT_TRUE(v.target().has_value());
+  EXPECT_NEAR(v.target()->waypoint.x(), 1.2, 0.11);
+  const Eigen::Vector2d agent = v.target()->waypoint;
+  // Nothing nearer on the same map: unchanged.
+  EXPECT_FALSE(v.Approach(agent, far_map));
+  EXPECT_NEAR(v.target()->waypoint.x(), 1.2, 0.11);
+  // The floor in front of the object is mapped now.
+  ASSERT_TRUE(v.Approach(agent, Reachable));
+  EXPECT_TRUE(Reachable(v.target()->waypoint.x(), v.target()->waypoint.y()));
+  EXPECT_GT(v.target()->waypoint.x(), 1.55);
+  EXPECT_LT(v.target()->waypoint.x(), 1.75);
+  EXPECT_FALSE(v.Approach(v.target()->waypoint, Reachable));
+  // Without a target there is nothing to approach.
+  TargetVerifier none;
+  ASSERT_TRUE(none.SetGoal("chair").ok());
+  EXPECT_FALSE(none.Approach(agent, Reachable));
+}
+
 TEST(TargetVerifier, ConfidenceAliasesAndWrongClasses) {
   World w;
   const Pose3 body = testing::BodyPose(0, 0, 0);
@@ -173,6 +205,14 @@ TEST(TargetVerifier, RemovedAfterNMissOnlyWhenItShouldHaveBeenSeen) {
   for (int i = 0; i < 10; ++i)
     ASSERT_TRUE(o.Update(FrameOf(blocked, body, 2 + i), {}, Reachable).ok());
   EXPECT_TRUE(o.target().has_value());
+  // No depth return at its pixel (a hole, or beyond the sensor's range, which the navigator
+  // keeps as 0): no evidence that it could be seen, never counted.
+  sim::RenderedFrame holes = f;
+  std::fill(holes.depth.begin(), holes.depth.end(), 0.0f);
+  TargetVerifier h = accepted();
+  for (int i = 0; i < 10; ++i)
+    ASSERT_TRUE(h.Update(FrameOf(holes, body, 2 + i), {}, Reachable).ok());
+  EXPECT_TRUE(h.target().has_value());
   // Looking away (outside the frustum): never counted.
   TargetVerifier a = accepted();
   const Pose3 away = testing::BodyPose(0, 0, M_PI);

@@ -158,6 +158,7 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(t.Get("max_shift", &o->target.max_shift));
   INTENTNAV_RETURN_IF_ERROR(t.Get("n_miss", &o->target.n_miss));
   INTENTNAV_RETURN_IF_ERROR(t.Get("occlusion_margin", &o->target.occlusion_margin));
+  INTENTNAV_RETURN_IF_ERROR(t.Get("approach_distance", &o->target.approach_distance));
   INTENTNAV_RETURN_IF_ERROR(t.Finish());
 
   Section pl = top.Sub("planner");
@@ -359,6 +360,8 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(t.n_miss >= 1 && t.n_miss <= 1000, "target.n_miss", "in [1, 1000]"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(t.occlusion_margin, 0.0, 10.0), "target.occlusion_margin", "in [0, 10] m"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(t.approach_distance, 0.0, 10.0), "target.approach_distance", "in [0, 10] m"));
   const auto& pl = o.planner;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(pl.robot_radius, 0.0, 2.0), "planner.robot_radius", "in [0, 2] m"));

@@ -743,8 +743,63 @@ struct Navigator::Impl {
   }
 
   // Copies a depth frame as float metres for target localisation.
+  // Whether (x, y) can hold the target's navigable point: on the planner's mask, reachable
+  // from the agent, and the robot fits there (FCL footprint) facing the way it would arrive.
+  // The mask (around the agent and the first point asked, with selection.field_margin, which
+  // covers every category's shift) is loaded on the first question; a loading failure stays
+  // in `status`.
+  struct TargetReach {
+    std::vector<uint8_t> flags;
+    std::optional<eval::GeodesicField> field;
+    Status status;
+  };
+  bool TargetReachable(double x, double y, TargetReach* r) {
+    if (!r->field) {
+      const map::CellRect rect = FieldWindow({Eigen::Vector2d(x, y)});
+      r->field.emplace(eval::NoCornerCutting());
+      r->status = LoadPlanner(rect, &r->flags);
+      if (r->status.ok()) r->status = planner.DistanceField(map.agent_cell(), &*r->field);
+      if (r->status.ok())
+        r->status = footprint.SetMap(r->flags.data(), rect, options.map.resolution, false);
+    }
+    if (!r->status.ok() || !std::isfinite(r->field->DistanceAt(x, y))) return false;
+    const Eigen::Vector2d from = Agent();
+    const double yaw = std::atan2(y - from.y(), x - from.x());
+    bool collides = true;
+    return footprint.Collides({x, y}, yaw, &collides).ok() && !collides;
+  }
+
+  // At the target's waypoint but farther than target.approach_distance from the object: the
+  // waypoint was placed on the map as seen from afar. Before stopping, move it to a navigable
+  // point nearer the object on the current map, if there is one (then the robot goes on).
+  void ApproachTarget(double now, const Eigen::Vector2d& agent,
+                      std::vector<WaypointEvent>* events) {
+    const std::optional<target::TargetHypothesis>& t = verifier.target();
+    const std::optional<Waypoint>& w = scheduler.waypoint();
+    if (!t || !w || !w->is_target || options.target.approach_distance <= 0.0) return;
+    if ((agent - t->object.head<2>()).norm() <= options.target.approach_distance) return;
+    TargetReach reach;
+    const bool moved =
+        verifier.Approach(agent, [&](double x, double y) { return TargetReachable(x, y, &reach); });
+    if (!moved) return;
+    scheduler.MoveWaypoint(verifier.target()->waypoint);
+    events->push_back({WaypointEventKind::kNewWaypoint, now, *scheduler.waypoint(), followed});
+    if (LogEnabled(LogLevel::kInfo)) {
+      const double d = (verifier.target()->waypoint - t->object.head<2>()).norm();
+      Log(LogLevel::kInfo, "navigator: target waypoint moved nearer the object (" +
+                               std::to_string(d) + " m from it)");
+    }
+  }
+
+  // Keeps the frame for localising detections. Only depth in the valid range
+  // (depth.min_range .. max_range, as for mapping) is kept: simulators and many sensors clamp
+  // what is beyond their range to the limit, and a far object's mask at the clamp distance
+  // would put the target short of where it is.
   void KeepDepth(const DepthFrame& f, const Pose3& camera) {
     const int32_t w = f.image.width, h = f.image.height;
+    const float lo = static_cast<float>(options.depth.filter.min_range);
+    const float hi = static_cast<float>(options.depth.filter.max_range);
+    const auto valid = [&](float z) { return std::isfinite(z) && z >= lo && z <= hi ? z : 0.f; };
     depth_m.resize(static_cast<std::size_t>(w) * h);
     const std::size_t elem = f.image.encoding == map::DepthEncoding::kFloat32Metres ? 4 : 2;
     const std::size_t stride =
@@ -754,10 +809,10 @@ struct Navigator::Impl {
       float* out = depth_m.data() + static_cast<std::size_t>(v) * w;
       if (f.image.encoding == map::DepthEncoding::kFloat32Metres) {
         const auto* row = reinterpret_cast<const float*>(base + v * stride);
-        for (int32_t u = 0; u < w; ++u) out[u] = std::isfinite(row[u]) && row[u] > 0 ? row[u] : 0.f;
+        for (int32_t u = 0; u < w; ++u) out[u] = valid(row[u]);
       } else {
         const auto* row = reinterpret_cast<const uint16_t*>(base + v * stride);
-        for (int32_t u = 0; u < w; ++u) out[u] = row[u] * 0.001f;
+        for (int32_t u = 0; u < w; ++u) out[u] = valid(row[u] * 0.001f);
       }
     }
     depth_w = w;
@@ -983,25 +1038,10 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
   Pose3 body;
   INTENTNAV_RETURN_IF_ERROR(s.poses.Lookup(stamp, &body));
   target::TargetEvent event = target::TargetEvent::kNone;
-  // Reachability for the navigable shift: the planner's mask around the agent, loaded lazily
-  // (only a frame that accepts a target needs it).
-  std::vector<uint8_t> flags;
-  std::optional<eval::GeodesicField> field;
-  Status lazy;
+  // Reachability for the navigable shift, loaded only when a frame accepts a target.
+  Impl::TargetReach reach;
   const target::ReachableFn reachable = [&](double x, double y) {
-    if (!field) {
-      const map::CellRect rect = s.FieldWindow({Eigen::Vector2d(x, y)});
-      field.emplace(eval::NoCornerCutting());
-      lazy = s.LoadPlanner(rect, &flags);
-      if (lazy.ok()) lazy = s.planner.DistanceField(s.map.agent_cell(), &*field);
-      if (lazy.ok()) lazy = s.footprint.SetMap(flags.data(), rect, s.options.map.resolution, false);
-    }
-    if (!lazy.ok() || !std::isfinite(field->DistanceAt(x, y))) return false;
-    // The robot must fit there (FCL footprint), facing the way it would arrive: from the agent.
-    const Eigen::Vector2d from = s.Agent();
-    const double yaw = std::atan2(y - from.y(), x - from.x());
-    bool collides = true;
-    return s.footprint.Collides({x, y}, yaw, &collides).ok() && !collides;
+    return s.TargetReachable(x, y, &reach);
   };
   if (depth_in_sync) {
     if (s.depth_w > 0 && std::any_of(dets.begin(), dets.end(), [&](const target::Detection& d) {
@@ -1034,7 +1074,7 @@ Status Navigator::PushDetections(double stamp, const std::vector<target::Detecti
     };
     INTENTNAV_RETURN_IF_ERROR(s.verifier.UpdateByRayCast(rf, dets, locate, reachable, &event));
   }
-  if (!lazy.ok()) Log(LogLevel::kWarn, "target reachability: " + lazy.message());
+  if (!reach.status.ok()) Log(LogLevel::kWarn, "target reachability: " + reach.status.message());
   if (event == target::TargetEvent::kAccepted) {
     s.fresh_target = true;
     if (s.has_rgb) INTENTNAV_RETURN_IF_ERROR(s.memory.RememberTarget(s.rgb, stamp));
@@ -1186,6 +1226,8 @@ Status Navigator::Update(double now, UpdateResult* result) {
                     now - s.sweep_start, s.swept, s.options.selection.sweep_angle);
       Log(LogLevel::kWarn, buf);
     }
+    if (status.ok() && !s.sweeping && s.scheduler.ShouldStop(agent))
+      s.ApproachTarget(now, agent, &events);
     if (status.ok() && !s.sweeping && !s.in_flight && !s.scheduler.ShouldStop(agent)) {
       Trigger trigger = Trigger::kNone;
       status = s.scheduler.Check(now, agent, s.fresh_target, &trigger);

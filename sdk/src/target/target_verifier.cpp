@@ -72,7 +72,8 @@ Eigen::Vector3d TargetVerifier::WaypointOf(const std::vector<Eigen::Vector3d>& c
 }
 
 bool TargetVerifier::ExpectedVisible(const TargetFrame& f, const Eigen::Vector3d& p) const {
-  // Inside the frustum and not behind an obstacle in this frame's depth.
+  // Inside the frustum, with a depth return at its pixel that is not in front of it: no
+  // return (a hole, or beyond the sensor's range) is no evidence that it could be seen.
   const Eigen::Vector3d c = f.camera_pose.inverse() * p;
   if (c.z() <= 0.1) return false;
   const double u = f.intrinsics.fx * c.x() / c.z() + f.intrinsics.cx;
@@ -80,7 +81,7 @@ bool TargetVerifier::ExpectedVisible(const TargetFrame& f, const Eigen::Vector3d
   const int iu = static_cast<int>(std::lround(u)), iv = static_cast<int>(std::lround(v));
   if (iu < 0 || iv < 0 || iu >= f.width || iv >= f.height) return false;
   const float d = f.depth[static_cast<std::size_t>(iv) * f.width + iu];
-  return !(d > 0.0f && d < c.z() - options_.occlusion_margin);
+  return d > 0.0f && d >= c.z() - options_.occlusion_margin;
 }
 
 Status TargetVerifier::Localise(const TargetFrame& f, const Detection& det,
@@ -150,6 +151,15 @@ Status TargetVerifier::Localise(const TargetFrame& f, const Detection& det,
   if (!found) return Status::Ok();
   *out = TargetHypothesis{p, *found, f.stamp, 0};
   return Status::Ok();
+}
+
+bool TargetVerifier::Approach(const Eigen::Vector2d& agent, const ReachableFn& reachable) {
+  if (!target_) return false;
+  const Eigen::Vector2d p = target_->object.head<2>();
+  const std::optional<Eigen::Vector2d> q = NavigablePoint(p, agent, reachable);
+  if (!q || (*q - p).norm() + options_.step > (target_->waypoint - p).norm()) return false;
+  target_->waypoint = *q;
+  return true;
 }
 
 std::optional<Eigen::Vector2d> TargetVerifier::NavigablePoint(const Eigen::Vector2d& p2,

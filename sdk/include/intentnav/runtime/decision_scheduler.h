@@ -34,6 +34,10 @@ class DecisionScheduler {
   Status Check(double now, const Eigen::Vector2d& agent, bool fresh_target, Trigger* trigger);
   // Records the decision taken at `now`.
   Status OnDecision(double now, const Waypoint& waypoint);
+  // Moves the followed waypoint (the target's, refined) without counting a decision.
+  void MoveWaypoint(const Eigen::Vector2d& position) {
+    if (waypoint_) waypoint_->position = position;
+  }
   // True once the followed waypoint is the target and the agent is within stop_distance.
   bool ShouldStop(const Eigen::Vector2d& agent) const;
 

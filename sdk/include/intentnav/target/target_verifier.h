@@ -54,6 +54,10 @@ struct TargetOptions {
       {"toilet", 1.5}, {"plant", 2.0}, {"tv_monitor", 2.0}};
   int n_miss = 5;                 // expected-but-missed frames before removal
   double occlusion_margin = 0.3;  // m: depth this much in front of the target occludes it
+  // m: at the target's waypoint, an agent farther than this from the object looks for a
+  // navigable point nearer it before it stops (the waypoint was placed on the map as seen from
+  // afar, which may not reach the object's surroundings yet). 0: stop at the first waypoint.
+  double approach_distance = 0.9;
 };
 
 struct TargetHypothesis {
@@ -106,6 +110,11 @@ class TargetVerifier {
 
   const std::optional<TargetHypothesis>& target() const { return target_; }
   void Reset();
+
+  // The held target's waypoint moves to a navigable point nearer the object on the current
+  // map (the same retreat-then-rings search, toward `agent`), when one is nearer by more than
+  // `step`. True when it moved.
+  bool Approach(const Eigen::Vector2d& agent, const ReachableFn& reachable);
 
   // Exposed for tests: p = 0.7 B + 0.3 A over a point set (the largest component).
   static Eigen::Vector3d WaypointOf(const std::vector<Eigen::Vector3d>& component,
