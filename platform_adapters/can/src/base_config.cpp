@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "intentnav/can/slcan_transport.h"
 #include "intentnav/can/socketcan_transport.h"
+#include "intentnav/config/config_file.h"
 #include "intentnav/config/yaml_section.h"
 
 namespace intentnav::can {
@@ -174,11 +173,7 @@ Status Validate(const BaseConfig& c) {
 Status ParseBaseConfig(const std::string& yaml_text, BaseConfig* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "base config output is NULL");
   YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return Status(StatusCode::kConfigParse, std::string("YAML parse error: ") + e.what());
-  }
+  INTENTNAV_RETURN_IF_ERROR(config::LoadSingleDocument(yaml_text, &root));
   BaseConfig parsed = *out;
   INTENTNAV_RETURN_IF_ERROR(Parse(root, &parsed));
   INTENTNAV_RETURN_IF_ERROR(Validate(parsed));
@@ -187,12 +182,10 @@ Status ParseBaseConfig(const std::string& yaml_text, BaseConfig* out) {
 }
 
 Status LoadBaseConfigFile(const std::string& path, BaseConfig* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(StatusCode::kIo, "cannot open base configuration '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Status(StatusCode::kIo, "cannot read base configuration '" + path + "'");
-  return ParseBaseConfig(text.str(), out);
+  // The same reader as the navigator's files: a regular file of at most 1 MiB, or refused.
+  std::string text;
+  INTENTNAV_RETURN_IF_ERROR(config::ReadConfigFile(path, &text));
+  return ParseBaseConfig(text, out);
 }
 
 Status OpenCanTransport(const std::string& spec, uint32_t slcan_bitrate,

@@ -59,6 +59,9 @@ TEST(BaseConfig, BadConfigsNameTheKeyAndChangeNothing) {
       {"base: {command_rate: fast}", StatusCode::kConfigInvalidValue, "base.command_rate"},
       {"base: [1, 2", StatusCode::kConfigParse, "YAML"},
       {"wheels: 4", StatusCode::kConfigUnknownKey, "wheels"},
+      // A second document would be ignored silently otherwise.
+      {"base: {protocol: agilex}\n---\nbase: {protocol: cia402}\n", StatusCode::kConfigParse,
+       "2 YAML documents"},
   };
   for (const auto& c : cases) {
     BaseConfig cfg;
@@ -70,6 +73,10 @@ TEST(BaseConfig, BadConfigsNameTheKeyAndChangeNothing) {
   }
   BaseConfig cfg;
   EXPECT_EQ(LoadBaseConfigFile("/nonexistent/base.yaml", &cfg).code(), StatusCode::kIo);
+  // Not a regular file: refused before anything is read (a FIFO or /dev/zero would block or
+  // fill memory).
+  EXPECT_EQ(LoadBaseConfigFile("/dev/zero", &cfg).code(), StatusCode::kConfigFileRejected);
+  EXPECT_EQ(LoadBaseConfigFile("/tmp", &cfg).code(), StatusCode::kConfigFileRejected);
   EXPECT_EQ(ParseBaseConfig("", nullptr).code(), StatusCode::kNullArgument);
 }
 

@@ -135,17 +135,23 @@ def tpdo_silent(host, config):
     checks = Checks("cia402 silent TPDO")
     link = Link()
     base = Base(link)
-    silent_at, duration = 1.8, 3.0
+    # Node 1 goes silent once the base has driven 8 cm (not at a fixed time: on a loaded
+    # machine the enable chain may take longer than usual, and the base must be driving).
+    duration = 4.0
+    silence = {"at": None}
     proc = run_host(host, config, link.adapters.host_path, 500000, duration, 0.2, 0.0)
-    pose_at_silence = []
 
     def step(now):
-        if now >= silent_at and not base.drives[1].tpdo_silent:
+        if silence["at"] is None and base.x > 0.08:
+            silence["at"] = now
             base.drives[1].tpdo_silent = True
-            pose_at_silence.append((base.x, base.y))
         base.step(now, 0.01)
 
     lines = run_session(link, proc, step, 0.01, base.on_frame)
+    if silence["at"] is None:
+        checks.expect(False, "the base drove 8 cm before the host's run ended")
+        return checks.finish()
+    silent_at = silence["at"]
     for node, drive in base.drives.items():
         moving = [t for t, a, b in drive.rpdos if a or b]
         stamps = [t for t, _, _ in drive.rpdos if moving and moving[0] + 0.2 <= t < silent_at]
@@ -157,8 +163,6 @@ def tpdo_silent(host, config):
     if all(t is not None for t in stops):
         print(f"first zero RPDO1 {1000 * (max(stops) - silent_at):.0f} ms after node 1's TPDO "
               "went silent (wall)")
-    checks.expect(pose_at_silence and pose_at_silence[0][0] > 0.05,
-                  "the base was driving when node 1's TPDO went silent")
     for node, drive in base.drives.items():
         late = [(a, b) for t, a, b in drive.rpdos if t >= silent_at + 0.25]
         moving = sum(1 for a, b in late if a or b)
