@@ -1226,7 +1226,9 @@ Status Navigator::Update(double now, UpdateResult* result) {
                     now - s.sweep_start, s.swept, s.options.selection.sweep_angle);
       Log(LogLevel::kWarn, buf);
     }
-    if (status.ok() && !s.sweeping && s.scheduler.ShouldStop(agent))
+    // Once per arrival: after STOP is announced the search (a distance field) is not rerun
+    // on every update of a robot that keeps calling.
+    if (status.ok() && !s.sweeping && !s.stop_announced && s.scheduler.ShouldStop(agent))
       s.ApproachTarget(now, agent, &events);
     if (status.ok() && !s.sweeping && !s.in_flight && !s.scheduler.ShouldStop(agent)) {
       Trigger trigger = Trigger::kNone;
