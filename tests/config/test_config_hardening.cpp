@@ -71,6 +71,10 @@ TEST(StrictYaml, RefusesWhatALenientReaderHalfAccepts) {
   EXPECT_EQ(code("map: {resolution: 0.1, resolution: 0.2}"), StatusCode::kConfigInvalidValue);
   EXPECT_EQ(code("map: {resolution: 0.1}\n---\nmap: {resolution: 0.2}\n"),
             StatusCode::kConfigParse);
+  // A lone ',' made yaml-cpp 0.7's LoadAll loop forever, allocating (fuzz_capi_config).
+  EXPECT_EQ(code(","), StatusCode::kConfigParse);
+  EXPECT_EQ(code("map: {resolution: 0.1}\n,\n"), StatusCode::kConfigParse);
+  EXPECT_EQ(code(",\n,\n,"), StatusCode::kConfigParse);
   EXPECT_EQ(code("frontier: {max_count: '8'}"), StatusCode::kConfigInvalidValue);
   EXPECT_EQ(code("depth: {near_field: yes}"), StatusCode::kConfigInvalidValue);
   EXPECT_EQ(code("depth: {near_field: True}"), StatusCode::kConfigInvalidValue);

@@ -8,10 +8,12 @@
 
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "intentnav/config/echo.h"
@@ -32,17 +34,41 @@ inline std::string QuotedKey(const std::string& key) {
   return "<a " + std::to_string(key.size()) + "-byte key that is not a configuration name>";
 }
 
+// Counts documents without building them. yaml-cpp 0.7 (Debian 12) has no limit of its own:
+// its LoadAll loops forever, allocating, on a stray flow token such as "," (upstream
+// jbeder/yaml-cpp#1040, fixed by PR 1319 in 0.8), so documents are counted through the
+// parser's event interface and counting stops at two.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 // Parses exactly one YAML document: more than one is kConfigParse (a second document would
 // be silently ignored otherwise).
 inline Status LoadSingleDocument(const std::string& yaml_text, YAML::Node* root) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
-    if (docs.size() > 1) {
-      return Status(StatusCode::kConfigParse, "configuration text holds " +
-                                                  std::to_string(docs.size()) +
-                                                  " YAML documents; exactly one is read");
+    std::istringstream stream(yaml_text);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    int documents = 0;
+    while (documents < 2 && parser.HandleNextDocument(counter)) ++documents;
+    if (documents > 1) {
+      return Status(StatusCode::kConfigParse,
+                    "configuration text is not exactly one YAML document (a second document, "
+                    "or a stray ',' outside a flow collection)");
     }
-    *root = docs.empty() ? YAML::Node() : docs.front();
+    *root = documents == 0 ? YAML::Node() : YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     // yaml-cpp's messages name a line and column, but escape them anyway.
     return Status(StatusCode::kConfigParse, "YAML parse error: " + Printable(e.what(), 160));
