@@ -14,6 +14,11 @@ add_library(intentnav_core OBJECT
   src/frontier/frontier_extractor.cpp
   src/runtime/pose_history.cpp
   src/runtime/navigator.cpp
+  src/runtime/map_ingest.cpp
+  src/runtime/search_space.cpp
+  src/runtime/decision_loop.cpp
+  src/runtime/decision_request.cpp
+  src/runtime/selection_worker.cpp
   src/runtime/decision_scheduler.cpp
   src/runtime/panorama_reprojection.cpp
   src/runtime/latency_stats.cpp

@@ -15,6 +15,8 @@ add_executable(intentnav_unit_tests
   runtime/test_search_diagnostics.cpp
   runtime/test_target_localisation.cpp
   runtime/test_decision_scheduler.cpp
+  runtime/test_decision_loop.cpp
+  runtime/test_selection_worker.cpp
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
   config/test_config_hardening.cpp

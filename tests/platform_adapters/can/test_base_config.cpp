@@ -61,9 +61,9 @@ TEST(BaseConfig, BadConfigsNameTheKeyAndChangeNothing) {
       {"wheels: 4", StatusCode::kConfigUnknownKey, "wheels"},
       // A second document would be ignored silently otherwise.
       {"base: {protocol: agilex}\n---\nbase: {protocol: cia402}\n", StatusCode::kConfigParse,
-       "exactly one YAML document"},
+       "2 or more documents"},
       // yaml-cpp 0.7's LoadAll loops forever on a lone ',' (found by fuzz_capi_config).
-      {",", StatusCode::kConfigParse, "exactly one YAML document"},
+      {",", StatusCode::kConfigParse, "2 or more documents"},
   };
   for (const auto& c : cases) {
     BaseConfig cfg;

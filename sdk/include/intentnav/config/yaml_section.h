@@ -65,8 +65,8 @@ inline Status LoadSingleDocument(const std::string& yaml_text, YAML::Node* root)
     while (documents < 2 && parser.HandleNextDocument(counter)) ++documents;
     if (documents > 1) {
       return Status(StatusCode::kConfigParse,
-                    "configuration text is not exactly one YAML document (a second document, "
-                    "or a stray ',' outside a flow collection)");
+                    "configuration text is not one YAML document: it holds 2 or more documents, "
+                    "or a stray ',' outside a flow collection");
     }
     *root = documents == 0 ? YAML::Node() : YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {

@@ -1,13 +1,19 @@
-// Navigator: the SDK's runtime object (docs/architecture.md). Validates and timestamps sensor
-// input, looks poses up in the pose history and feeds the map integrators; keeps frontier
-// birth frames in the visual memory; verifies target detections; and on each decision
-// trigger builds the candidate set, renders the BEV, serialises the prompt and hands the
-// selection to a worker thread, so Update() never waits for a selector.
+// Navigator: the SDK's runtime object (docs/architecture.md), a thin front over its parts:
+// - MapIngest (map_ingest.h): validates and timestamps sensor input, looks poses up in the
+//   pose history, feeds the map integrators, keeps the frames that localise detections;
+// - SearchSpace (search_space.h): frontiers, given-up frontiers, bump marks, recovery,
+//   reachable candidates, path planning;
+// - DecisionLoop (decision_loop.h): the search's state machine and decision triggers;
+// - SelectionWorker (selection_worker.h): the selector on its own thread, its watchdog and
+//   fallback, so Update() never waits for a selector;
+// with the visual memory and the target verifier between them. Each Update() resolves a
+// finished selection, refreshes the frontiers, advances the state machine and, on a trigger,
+// builds the candidate set, BEV render and prompt (decision_request.h) for the worker.
 //
-// Threading: every public method is thread-safe (one state mutex; the selector runs outside
-// it on the worker thread, which shares only a small channel, with its own mutex, with the
-// navigator). The waypoint callback runs on the thread calling Update(). Every
-// method leaves the state unchanged when it returns an error.
+// Threading: every public method is thread-safe (one state mutex over all parts; the selector
+// runs outside it on the worker thread, which shares only a small channel, with its own
+// mutex, with the navigator). The waypoint callback runs on the thread calling Update(),
+// outside the lock. Every method leaves the state unchanged when it returns an error.
 #pragma once
 
 #include <condition_variable>
@@ -26,40 +32,15 @@
 #include "intentnav/core/status.h"
 #include "intentnav/policy/prompt.h"
 #include "intentnav/policy/selector.h"
+#include "intentnav/runtime/decision_loop.h"
+#include "intentnav/runtime/decision_request.h"
 #include "intentnav/runtime/latency_stats.h"
 #include "intentnav/runtime/navigator_options.h"
+#include "intentnav/runtime/search_space.h"
+#include "intentnav/runtime/selection_worker.h"
+#include "intentnav/runtime/sensor_frames.h"
 
 namespace intentnav::runtime {
-
-struct DepthFrame {
-  double stamp = 0.0;  // s
-  map::DepthImageView image;
-  map::PinholeIntrinsics intrinsics;
-  // World <- optical frame when the source knows it (a simulator); otherwise the camera pose
-  // is the interpolated body pose composed with the configured camera mount.
-  bool has_camera_pose = false;
-  Pose3 camera_pose = Pose3::Identity();
-};
-
-struct LidarFrame {
-  double stamp = 0.0;  // s
-  map::LidarScanView scan;
-};
-
-enum class PixelEncoding : int { kRgb8 = 0, kBgr8 = 1 };
-
-struct RgbFrame {
-  double stamp = 0.0;  // s
-  const uint8_t* data = nullptr;
-  int32_t width = 0, height = 0;
-  std::size_t stride_bytes = 0;  // 0: tightly packed
-  PixelEncoding encoding = PixelEncoding::kRgb8;
-  // An equirectangular panorama, reprojected into options().panorama's pinhole view.
-  bool panorama = false;
-  // Pinhole intrinsics of a non-panoramic frame, used to ray cast detection bearings on
-  // LiDAR-only robots; all zero: centred pinhole with options().camera_hfov.
-  map::PinholeIntrinsics intrinsics;
-};
 
 enum class NavState : int {
   kIdle = 0,        // no goal
@@ -85,72 +66,6 @@ struct UpdateResult {
   bool fallback = false;
 };
 
-// One decision, as the selector saw it and as it was resolved.
-struct DecisionRecord {
-  uint64_t id = 0;
-  double stamp = 0.0;
-  Trigger trigger = Trigger::kNone;
-  std::vector<candidates::Candidate> candidates;
-  std::vector<double> probabilities;
-  int32_t chosen = -1;
-  // The candidate nearest the waypoint followed when the decision was requested
-  // (policy::SelectorCandidate::followed); -1 when none.
-  int32_t followed = -1;
-  cv::Mat bev;  // RGB 448 x 448 render the selector saw
-  policy::Prompt prompt;
-  // Who resolved it: the selector asked (its name()) or, when that one failed, timed out or
-  // answered garbage, the fallback baseline (fallback = true, `failure` says why). Empty
-  // while unresolved; a failure without fallback leaves chosen = -1 and fills `failure`.
-  std::string selector;
-  bool fallback = false;
-  std::string failure;
-};
-
-// Selector health since construction (Reset() keeps it, like Latency()).
-struct SelectorStats {
-  uint64_t requests = 0;   // selections handed to the worker
-  uint64_t answered = 0;   // valid answers applied
-  uint64_t errors = 0;     // the selector returned an error status or threw
-  uint64_t invalid = 0;    // wrong size, non-finite, negative or not summing to 1
-  uint64_t timeouts = 0;   // abandoned after selection.timeout
-  uint64_t fallbacks = 0;  // decisions made by selection.fallback
-  uint64_t stale = 0;      // answers for an older decision or episode (discarded)
-  // Answers of abandoned (timed-out) selectors that arrived later (discarded).
-  uint64_t late_answers = 0;
-  // Abandoned worker threads still blocked in a selector (they exit when it returns).
-  uint64_t hung_workers = 0;
-};
-
-// Why the search has what it has to choose from (Navigator::Diagnose): what a robot engineer
-// asks when the navigator reports EXHAUSTED, and what the benchmark's failure table reports.
-struct SearchDiagnostics {
-  int32_t frontiers = 0;    // on the map, in the configured frontier window
-  int32_t given_up = 0;     // of them, suppressed because the follower gave them up
-  int32_t reachable = 0;    // of the others, reachable on the planner's mask from the agent
-  int32_t unreachable = 0;  // of the others, not reachable (inflation, bump marks, no path)
-  bool agent_on_planner_mask = true;  // false: the agent's own cell is not traversable
-  int32_t bump_cells = 0;             // cells marked occupied by MarkCollision this goal
-  // More frontiers the map would have without the bump marks: marks that cut frontiers off
-  // the agent's explored component (frontiers are extracted on that component only).
-  int32_t behind_bump_marks = 0;
-  int32_t recoveries = 0;  // selection.recoveries used for this goal
-  bool target = false;     // a verified target is held
-};
-
-enum class WaypointEventKind : int {
-  kNewWaypoint = 0,
-  kTargetAccepted = 1,
-  kTargetLost = 2,
-  kStop = 3,
-  kExhausted = 4
-};
-
-struct WaypointEvent {
-  WaypointEventKind kind = WaypointEventKind::kNewWaypoint;
-  double stamp = 0.0;
-  Waypoint waypoint;
-  uint64_t decision = 0;
-};
 using WaypointCallback = std::function<void(const WaypointEvent&)>;
 
 class Navigator {
@@ -247,7 +162,7 @@ class Navigator {
  private:
   explicit Navigator(const NavigatorOptions& options);
   struct Impl;
-  mutable std::mutex mutex_;  // guards *impl_; the worker waits on it too
+  mutable std::mutex mutex_;  // guards *impl_ (every part); the selector thread never takes it
   std::unique_ptr<Impl> impl_;
   NavigatorOptions options_;
 };
