@@ -20,6 +20,58 @@ CellRect Intersect(const CellRect& a, const CellRect& b) {
   return CellRect{r0, c0, std::max(0, r1 - r0), std::max(0, c1 - c0)};
 }
 
+// Row-major order: the order of Frontier::cells, and of ties between equally good cells.
+bool RowMajor(const CellIndex& a, const CellIndex& b) {
+  return a.row != b.row ? a.row < b.row : a.col < b.col;
+}
+
+// Largest first, ties by representative row, then column: the order the policy sees.
+bool Larger(const Frontier& a, const Frontier& b) {
+  if (a.size != b.size) return a.size > b.size;
+  if (a.cell.row != b.cell.row) return a.cell.row < b.cell.row;
+  return a.cell.col < b.cell.col;
+}
+
+// Frontiers live in explored space, and explored space lives in allocated tiles, so only the
+// allocated part of the window (+1 cell of unknown around it) is worth reading.
+bool WorkingRegion(const map::BevMap& map, const CellRect& window, CellRect* roi) {
+  CellRect bounds;
+  if (!map.grid().AllocatedBounds(&bounds)) return false;
+  bounds = CellRect{bounds.row0 - 1, bounds.col0 - 1, bounds.rows + 2, bounds.cols + 2};
+  *roi = Intersect(window, bounds);
+  return roi->area() != 0;
+}
+
+// A frontier of the grouped cells (global indices), with a representative that is on the
+// frontier and in the robot's component (a centroid can fall in unknown space or a wall).
+Frontier MakeFrontier(const map::BevMap& map, const std::vector<cv::Point>& cells, int row_off,
+                      int col_off) {
+  Frontier f;
+  f.size = static_cast<uint32_t>(cells.size());
+  double cy = 0.0, cx = 0.0;
+  f.cells.reserve(cells.size());
+  for (const cv::Point& p : cells) {
+    f.cells.push_back(CellIndex{p.y + row_off, p.x + col_off});
+    cy += p.y + row_off;
+    cx += p.x + col_off;
+  }
+  cy /= cells.size();
+  cx /= cells.size();
+  // Representative: the frontier cell nearest the centroid. Ties go to the first cell in
+  // row-major order.
+  std::sort(f.cells.begin(), f.cells.end(), RowMajor);
+  double best = 1e300;
+  for (const CellIndex& cell : f.cells) {
+    const double d = (cell.row - cy) * (cell.row - cy) + (cell.col - cx) * (cell.col - cx);
+    if (d < best) {
+      best = d;
+      f.cell = cell;
+    }
+  }
+  f.position = map.geometry().CellCentre(f.cell);
+  return f;
+}
+
 }  // namespace
 
 FrontierExtractor::FrontierExtractor(const FrontierOptions& options) : options_(options) {
@@ -35,15 +87,25 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
     return Status(StatusCode::kInvalidArgument, "frontier window is empty");
   }
   const double res = map.geometry().resolution();
+  CellRect roi;
+  if (!WorkingRegion(map, window, &roi)) return Status::Ok();
+  BuildFreeMask(map, roi, res);
+  const CellIndex agent_cell = map.agent_cell();
+  const cv::Point agent(agent_cell.col - roi.col0, agent_cell.row - roi.row0);
+  cv::Point seed;
+  if (!FindSeed(agent, res, &seed)) return Status::Ok();
+  const cv::Rect comp_box = MarkComponentFrontier(seed);
+  DropWindowBorder(window, roi, comp_box);
+  DropNearRobot(agent, comp_box, res);
+  std::vector<Frontier> found =
+      GroupFrontierCells(map, roi.row0 + comp_box.y, roi.col0 + comp_box.x);
+  MergeAndRank(&found, out);
+  return Status::Ok();
+}
 
-  // Work only on the allocated part of the window (+1 cell of unknown around it): frontiers
-  // live in explored space, and explored space lives in allocated tiles.
-  CellRect bounds;
-  if (!map.grid().AllocatedBounds(&bounds)) return Status::Ok();
-  bounds = CellRect{bounds.row0 - 1, bounds.col0 - 1, bounds.rows + 2, bounds.cols + 2};
-  const CellRect roi = Intersect(window, bounds);
-  if (roi.area() == 0) return Status::Ok();
-
+// Free space is explored and not (dilated) occupied: the closing fills single-cell holes,
+// the dilation removes corner artifacts where walls meet.
+void FrontierExtractor::BuildFreeMask(const map::BevMap& map, const CellRect& roi, double res) {
   flags_.create(roi.rows, roi.cols, CV_8UC1);
   map.ReadFlags(roi, flags_.data, flags_.step);
   explored_.create(roi.rows, roi.cols, CV_8UC1);
@@ -76,40 +138,49 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
     uint8_t* f = free_.ptr<uint8_t>(r);
     for (int c = 0; c < roi.cols; ++c) f[c] = e[c] & ~o[c];
   }
+}
 
-  // Seed: the agent cell, or the nearest free cell within seed_search_radius.
-  const CellIndex agent = map.agent_cell();
-  const int ar = agent.row - roi.row0, ac = agent.col - roi.col0;
+// The flood fill needs a free start: the agent cell, or when that is not free (inside a
+// dilated obstacle, say) the nearest free cell within seed_search_radius.
+bool FrontierExtractor::FindSeed(const cv::Point& agent, double res, cv::Point* seed) const {
   const int search = static_cast<int>(std::ceil(options_.seed_search_radius / res));
   int best_d2 = INT32_MAX;
-  cv::Point seed(-1, -1);
+  *seed = cv::Point(-1, -1);
   for (int dr = -search; dr <= search; ++dr) {
     for (int dc = -search; dc <= search; ++dc) {
-      const int r = ar + dr, c = ac + dc, d2 = dr * dr + dc * dc;
-      if (r < 0 || c < 0 || r >= roi.rows || c >= roi.cols || d2 > search * search) continue;
+      const int r = agent.y + dr, c = agent.x + dc, d2 = dr * dr + dc * dc;
+      if (r < 0 || c < 0 || r >= free_.rows || c >= free_.cols || d2 > search * search) continue;
       // Scan order makes ties deterministic (first in row-major order wins).
       if (d2 < best_d2 && free_.at<uint8_t>(r, c)) {
         best_d2 = d2;
-        seed = cv::Point(c, r);
+        *seed = cv::Point(c, r);
       }
     }
   }
-  if (seed.x < 0) return Status::Ok();
+  return seed->x >= 0;
+}
 
-  // Robot-connected explored free component (4-connected: no diagonal squeeze past walls).
+// Only frontiers the robot can reach count: frontier_ gets the cells of the robot-connected
+// free component (4-connected: no diagonal squeeze past walls) with an unexplored
+// 4-neighbour (outside the roi counts as unexplored). Returns the component's box (+1 cell),
+// the frame of frontier_.
+cv::Rect FrontierExtractor::MarkComponentFrontier(const cv::Point& seed) {
   cv::Rect comp_box;
   cv::floodFill(free_, seed, cv::Scalar(128), &comp_box, cv::Scalar(0), cv::Scalar(0), 4);
   comp_box = cv::Rect(comp_box.x - 1, comp_box.y - 1, comp_box.width + 2, comp_box.height + 2) &
-             cv::Rect(0, 0, roi.cols, roi.rows);
+             cv::Rect(0, 0, free_.cols, free_.rows);
   const cv::Mat comp = free_(comp_box) == 128;
-  // Frontier cells: component cells with an unexplored 4-neighbour (outside the roi counts
-  // as unexplored).
   cv::Mat unknown = explored_(comp_box) == 0;
   cv::dilate(unknown, unknown, cross_kernel_, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
              cv::Scalar(255));
   cv::bitwise_and(comp, unknown, frontier_);
+  return comp_box;
+}
 
-  // Drop cells at the window border and near the robot.
+// The window's edge is not a real boundary of the explored space: cells there would be
+// frontiers of the crop, not of the map.
+void FrontierExtractor::DropWindowBorder(const CellRect& window, const CellRect& roi,
+                                         const cv::Rect& comp_box) {
   const int margin = std::max(0, options_.border_margin);
   const int w_r0 = window.row0 - roi.row0 - comp_box.y, w_c0 = window.col0 - roi.col0 - comp_box.x;
   for (int r = 0; r < frontier_.rows; ++r) {
@@ -121,19 +192,27 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
       if (row_at_border || wc < margin || wc >= window.cols - margin) row[c] = 0;
     }
   }
+}
+
+// Unknown cells right around the robot are its own blind spot, not a place to go.
+void FrontierExtractor::DropNearRobot(const cv::Point& agent, const cv::Rect& comp_box,
+                                      double res) {
   const int near = static_cast<int>(std::ceil(options_.min_robot_distance / res));
   const double near2 = std::pow(options_.min_robot_distance / res, 2);
   for (int dr = -near; dr <= near; ++dr) {
     for (int dc = -near; dc <= near; ++dc) {
-      const int r = ar - comp_box.y + dr, c = ac - comp_box.x + dc;
+      const int r = agent.y - comp_box.y + dr, c = agent.x - comp_box.x + dc;
       if (r < 0 || c < 0 || r >= frontier_.rows || c >= frontier_.cols) continue;
       if (dr * dr + dc * dc < near2) frontier_.at<uint8_t>(r, c) = 0;
     }
   }
+}
 
-  // Group frontier cells into 8-connected components by a breadth-first walk over the
-  // (sparse) frontier cells only; visited cells are cleared in frontier_.
-  const int row_off = roi.row0 + comp_box.y, col_off = roi.col0 + comp_box.x;
+// One frontier per 8-connected group of at least min_cells cells, by a breadth-first walk
+// over the (sparse) frontier cells only; visited cells are cleared in frontier_. The offsets
+// turn frontier_ cells into global indices.
+std::vector<Frontier> FrontierExtractor::GroupFrontierCells(const map::BevMap& map, int row_off,
+                                                            int col_off) {
   cv::findNonZero(frontier_, nonzero_);
   std::vector<Frontier> found;
   for (const cv::Point& start : nonzero_) {
@@ -156,44 +235,19 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
       }
     }
     if (static_cast<int32_t>(queue_.size()) < options_.min_cells) continue;
-    Frontier f;
-    f.size = static_cast<uint32_t>(queue_.size());
-    double cy = 0.0, cx = 0.0;
-    f.cells.reserve(queue_.size());
-    for (const cv::Point& p : queue_) {
-      f.cells.push_back(CellIndex{p.y + row_off, p.x + col_off});
-      cy += p.y + row_off;
-      cx += p.x + col_off;
-    }
-    cy /= queue_.size();
-    cx /= queue_.size();
-    // Representative: the frontier cell nearest the centroid, so it is on the frontier and
-    // in the robot's component (a centroid can fall in unknown space or a wall). Ties go to
-    // the first cell in row-major order.
-    std::sort(f.cells.begin(), f.cells.end(), [](const CellIndex& a, const CellIndex& b) {
-      return a.row != b.row ? a.row < b.row : a.col < b.col;
-    });
-    double best = 1e300;
-    for (const CellIndex& cell : f.cells) {
-      const double d = (cell.row - cy) * (cell.row - cy) + (cell.col - cx) * (cell.col - cx);
-      if (d < best) {
-        best = d;
-        f.cell = cell;
-      }
-    }
-    f.position = map.geometry().CellCentre(f.cell);
-    found.push_back(std::move(f));
+    found.push_back(MakeFrontier(map, queue_, row_off, col_off));
   }
+  return found;
+}
 
-  // Largest first; merge representatives within merge_distance into the larger frontier.
-  auto larger = [](const Frontier& a, const Frontier& b) {
-    if (a.size != b.size) return a.size > b.size;
-    if (a.cell.row != b.cell.row) return a.cell.row < b.cell.row;
-    return a.cell.col < b.cell.col;
-  };
-  std::sort(found.begin(), found.end(), larger);
+// Groups split by an obstacle or a gap are one place to go: representatives within
+// merge_distance merge into the larger frontier, and at most max_count (the candidate IDs)
+// are kept, largest first.
+void FrontierExtractor::MergeAndRank(std::vector<Frontier>* found,
+                                     std::vector<Frontier>* out) const {
+  std::sort(found->begin(), found->end(), Larger);
   const double merge2 = options_.merge_distance * options_.merge_distance;
-  for (Frontier& f : found) {
+  for (Frontier& f : *found) {
     Frontier* into = nullptr;
     for (Frontier& kept : *out) {
       if ((kept.position - f.position).squaredNorm() < merge2) {
@@ -208,15 +262,10 @@ Status FrontierExtractor::Extract(const map::BevMap& map, const CellRect& window
       out->push_back(std::move(f));
     }
   }
-  std::stable_sort(out->begin(), out->end(), larger);
+  std::stable_sort(out->begin(), out->end(), Larger);
   if (static_cast<int32_t>(out->size()) > options_.max_count)
     out->resize(std::max(0, options_.max_count));
-  for (Frontier& f : *out) {
-    std::sort(f.cells.begin(), f.cells.end(), [](const CellIndex& a, const CellIndex& b) {
-      return a.row != b.row ? a.row < b.row : a.col < b.col;
-    });
-  }
-  return Status::Ok();
+  for (Frontier& f : *out) std::sort(f.cells.begin(), f.cells.end(), RowMajor);
 }
 
 }  // namespace intentnav::frontier

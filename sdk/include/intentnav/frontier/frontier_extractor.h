@@ -42,6 +42,16 @@ class FrontierExtractor {
   Status Extract(const map::BevMap& map, const map::CellRect& window, std::vector<Frontier>* out);
 
  private:
+  // The stages of Extract, in order; each works on the buffers below (roi-relative cells).
+  void BuildFreeMask(const map::BevMap& map, const map::CellRect& roi, double res);
+  bool FindSeed(const cv::Point& agent, double res, cv::Point* seed) const;
+  cv::Rect MarkComponentFrontier(const cv::Point& seed);
+  void DropWindowBorder(const map::CellRect& window, const map::CellRect& roi,
+                        const cv::Rect& comp_box);
+  void DropNearRobot(const cv::Point& agent, const cv::Rect& comp_box, double res);
+  std::vector<Frontier> GroupFrontierCells(const map::BevMap& map, int row_off, int col_off);
+  void MergeAndRank(std::vector<Frontier>* found, std::vector<Frontier>* out) const;
+
   FrontierOptions options_;
   cv::Mat flags_, explored_, occupied_, free_, frontier_;
   std::vector<cv::Point> nonzero_, queue_;
