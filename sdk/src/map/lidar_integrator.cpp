@@ -29,14 +29,8 @@ uint64_t HashKey(uint64_t k) {
   return k;
 }
 
-}  // namespace
-
-LidarIntegrator::LidarIntegrator(const LidarIntegratorOptions& options) : options_(options) {}
-
-Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor_pose,
-                                  const Pose3& agent_pose, BevMap* map,
-                                  LidarIntegrationStats* stats) {
-  if (map == nullptr) return Status(StatusCode::kNullArgument, "map is NULL");
+// Everything Integrate rejects before touching the map, so an error leaves it unchanged.
+Status CheckScan(const LidarScanView& scan, const Pose3& sensor_pose, const Pose3& agent_pose) {
   if (scan.points == nullptr && scan.count > 0) {
     return Status(StatusCode::kNullArgument, "LiDAR points are NULL");
   }
@@ -45,10 +39,10 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
                                                  std::to_string(scan.stride_floats) +
                                                  " floats is below 3 (x, y, z)");
   }
-  if (scan.count > kMaxPoints) {
+  if (scan.count > LidarIntegrator::kMaxPoints) {
     return Status(StatusCode::kSizeMismatch, "LiDAR scan of " + std::to_string(scan.count) +
                                                  " points exceeds the limit of " +
-                                                 std::to_string(kMaxPoints));
+                                                 std::to_string(LidarIntegrator::kMaxPoints));
   }
   if (scan.frame != PointFrame::kSensor && scan.frame != PointFrame::kWorld) {
     return Status(StatusCode::kInvalidArgument, "LiDAR point frame is neither SENSOR nor WORLD");
@@ -56,11 +50,51 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
   if (!IsFinite(sensor_pose) || !IsFinite(agent_pose)) {
     return Status(StatusCode::kNonFinite, "sensor or agent pose contains NaN or inf");
   }
+  return Status::Ok();
+}
+
+// The working window's cell of a world point (floor of the map's cell grid, window-relative).
+CellIndex WindowCell(float x, float y, float inv_res, const CellRect& rect) {
+  return CellIndex{static_cast<int32_t>(std::floor(-y * inv_res)) - rect.row0,
+                   static_cast<int32_t>(std::floor(x * inv_res)) - rect.col0};
+}
+
+}  // namespace
+
+LidarIntegrator::LidarIntegrator(const LidarIntegratorOptions& options) : options_(options) {}
+
+Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor_pose,
+                                  const Pose3& agent_pose, BevMap* map,
+                                  LidarIntegrationStats* stats) {
+  if (map == nullptr) return Status(StatusCode::kNullArgument, "map is NULL");
+  INTENTNAV_RETURN_IF_ERROR(CheckScan(scan, sensor_pose, agent_pose));
   LidarIntegrationStats local;
   LidarIntegrationStats& st = stats ? *stats : local;
   st = LidarIntegrationStats{};
   st.input_points = scan.count;
 
+  const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
+  FilterPoints(scan, sensor_pose, agent_pose);
+  st.removed_speckle = RemoveSpeckle();
+  st.kept_points = points_.size();
+
+  const double res = map->geometry().resolution();
+  const CellRect rect = ReadWindow(*map, origin);
+  const float inv_res = static_cast<float>(1.0 / res);
+  st.obstacle_points = MarkObstacles(rect, inv_res);
+  const int32_t nbins =
+      std::max(16, static_cast<int32_t>(std::ceil(2.0 * M_PI * options_.max_range / res)));
+  BinFarthestReturns(origin, rect, inv_res, nbins);
+  st.rays = CastRays(rect, WindowCell(origin.x(), origin.y(), inv_res, rect));
+  map->grid().MergeOr(rect, window_.data(), rect.cols);
+  return Status::Ok();
+}
+
+// Only returns that say something about the floor plan count: finite, outside the body,
+// within range, inside the camera-facing sector and below the top of the obstacle band.
+// points_ gets them in the world frame, flagged as obstacles when inside the band.
+void LidarIntegrator::FilterPoints(const LidarScanView& scan, const Pose3& sensor_pose,
+                                   const Pose3& agent_pose) {
   const Eigen::Matrix3f r = sensor_pose.linear().cast<float>();
   const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
   const bool transform = scan.frame == PointFrame::kSensor;
@@ -75,7 +109,6 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
   const float band_min = static_cast<float>(options_.band_min);
   const float band_max = static_cast<float>(options_.band_max);
 
-  // 1. Transform and filter: finite, near-body, range, sector, height.
   points_.clear();
   points_.reserve(scan.count);
   for (std::size_t i = 0; i < scan.count; ++i) {
@@ -95,67 +128,72 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
     if (z_rel > band_max) continue;
     points_.push_back({w.x(), w.y(), w.z(), static_cast<uint8_t>(z_rel >= band_min)});
   }
+}
 
-  // 2. Speckle removal: voxels with fewer than speckle_min_points points are dropped.
-  if (options_.speckle_min_points > 1 && !points_.empty()) {
-    std::size_t capacity = 64;
-    while (capacity < 2 * points_.size()) capacity <<= 1;
-    voxel_keys_.assign(capacity, kEmptyKey);
-    voxel_counts_.assign(capacity, 0);
-    const float inv_voxel = static_cast<float>(1.0 / options_.speckle_voxel);
-    auto slot = [&](uint64_t key) {
-      std::size_t s = HashKey(key) & (capacity - 1);
-      while (voxel_keys_[s] != kEmptyKey && voxel_keys_[s] != key) s = (s + 1) & (capacity - 1);
-      return s;
-    };
-    for (const Point& p : points_) {
-      const uint64_t key = VoxelKey(p.x, p.y, p.z, inv_voxel);
-      const std::size_t s = slot(key);
-      voxel_keys_[s] = key;
-      ++voxel_counts_[s];
-    }
-    const uint32_t need = static_cast<uint32_t>(options_.speckle_min_points);
-    const std::size_t before = points_.size();
-    points_.erase(std::remove_if(points_.begin(), points_.end(),
-                                 [&](const Point& p) {
-                                   return voxel_counts_[slot(VoxelKey(p.x, p.y, p.z, inv_voxel))] <
-                                          need;
-                                 }),
-                  points_.end());
-    st.removed_speckle = before - points_.size();
+// Isolated returns (dust, multipath) would become phantom obstacles and ray ends: points in
+// voxels with fewer than speckle_min_points points are dropped. Returns how many.
+std::size_t LidarIntegrator::RemoveSpeckle() {
+  if (options_.speckle_min_points <= 1 || points_.empty()) return 0;
+  std::size_t capacity = 64;
+  while (capacity < 2 * points_.size()) capacity <<= 1;
+  voxel_keys_.assign(capacity, kEmptyKey);
+  voxel_counts_.assign(capacity, 0);
+  const float inv_voxel = static_cast<float>(1.0 / options_.speckle_voxel);
+  auto slot = [&](uint64_t key) {
+    std::size_t s = HashKey(key) & (capacity - 1);
+    while (voxel_keys_[s] != kEmptyKey && voxel_keys_[s] != key) s = (s + 1) & (capacity - 1);
+    return s;
+  };
+  for (const Point& p : points_) {
+    const uint64_t key = VoxelKey(p.x, p.y, p.z, inv_voxel);
+    const std::size_t s = slot(key);
+    voxel_keys_[s] = key;
+    ++voxel_counts_[s];
   }
-  st.kept_points = points_.size();
+  const uint32_t need = static_cast<uint32_t>(options_.speckle_min_points);
+  const std::size_t before = points_.size();
+  points_.erase(std::remove_if(points_.begin(), points_.end(),
+                               [&](const Point& p) {
+                                 return voxel_counts_[slot(VoxelKey(p.x, p.y, p.z, inv_voxel))] <
+                                        need;
+                               }),
+                points_.end());
+  return before - points_.size();
+}
 
-  // 3. Working window around the sensor, seeded with the current map so rays see old walls.
-  const GridGeometry& geo = map->geometry();
+// Rays must see the walls of earlier scans too: window_ gets the map's cells within reach of
+// the sensor (max_range plus two cells). Returns the window's rectangle.
+CellRect LidarIntegrator::ReadWindow(const BevMap& map, const Eigen::Vector3f& origin) {
+  const GridGeometry& geo = map.geometry();
   const double res = geo.resolution();
   const double reach = options_.max_range + 2.0 * res;
   const CellIndex lo = geo.WorldToCell(origin.x() - reach, origin.y() + reach);
   const CellIndex hi = geo.WorldToCell(origin.x() + reach, origin.y() - reach);
   const CellRect rect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
   window_.resize(rect.area());
-  map->ReadFlags(rect, window_.data(), rect.cols);
+  map.ReadFlags(rect, window_.data(), rect.cols);
+  return rect;
+}
 
-  // 4. Obstacles first, so this scan's walls stop this scan's rays.
-  const float inv_res = static_cast<float>(1.0 / res);
-  auto cell_of = [&](float x, float y) {
-    return CellIndex{static_cast<int32_t>(std::floor(-y * inv_res)) - rect.row0,
-                     static_cast<int32_t>(std::floor(x * inv_res)) - rect.col0};
-  };
+// Obstacles go in before any ray, so this scan's walls stop this scan's rays. Returns the
+// obstacle points inside the window.
+std::size_t LidarIntegrator::MarkObstacles(const CellRect& rect, float inv_res) {
   std::size_t obstacles = 0;
   for (const Point& p : points_) {
     if (!p.obstacle) continue;
-    const CellIndex c = cell_of(p.x, p.y);
+    const CellIndex c = WindowCell(p.x, p.y, inv_res, rect);
     if (c.row < 0 || c.row >= rect.rows || c.col < 0 || c.col >= rect.cols) continue;
     window_[static_cast<std::size_t>(c.row) * rect.cols + c.col] |= kOccupied | kExplored;
     ++obstacles;
   }
-  st.obstacle_points = obstacles;
+  return obstacles;
+}
 
-  // 5. One ray per bearing bin to the farthest return of the bin. Bins are narrow enough
-  //    that neighbouring rays are at most one cell apart at max range.
-  const int32_t nbins =
-      std::max(16, static_cast<int32_t>(std::ceil(2.0 * M_PI * options_.max_range / res)));
+// One ray per bearing bin is enough and much cheaper than one per point: bin_cell_ gets the
+// farthest return of each bin (bin_range2_ < 0: none). Bins are narrow enough that
+// neighbouring rays are at most one cell apart at max range.
+void LidarIntegrator::BinFarthestReturns(const Eigen::Vector3f& origin, const CellRect& rect,
+                                         float inv_res, int32_t nbins) {
   bin_range2_.assign(nbins, -1.0f);
   bin_cell_.resize(nbins);
   const float bins_per_rad = static_cast<float>(nbins / (2.0 * M_PI));
@@ -167,16 +205,20 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
     b = std::min(std::max(b, 0), nbins - 1);
     if (range2 > bin_range2_[b]) {
       bin_range2_[b] = range2;
-      bin_cell_[b] = cell_of(p.x, p.y);
+      bin_cell_[b] = WindowCell(p.x, p.y, inv_res, rect);
     }
   }
+}
+
+// The cells a ray crosses were seen free: each bin's ray marks them explored up to its return
+// or the first occupied cell, so free space never leaks through walls. Returns the rays cast.
+std::size_t LidarIntegrator::CastRays(const CellRect& rect, const CellIndex& origin_cell) {
   cv::Mat window(rect.rows, rect.cols, CV_8UC1, window_.data());
-  const CellIndex o = cell_of(origin.x(), origin.y());
   std::size_t rays = 0;
-  for (int32_t b = 0; b < nbins; ++b) {
+  for (std::size_t b = 0; b < bin_range2_.size(); ++b) {
     if (bin_range2_[b] < 0.0f) continue;
     ++rays;
-    cv::LineIterator it(window, cv::Point(o.col, o.row),
+    cv::LineIterator it(window, cv::Point(origin_cell.col, origin_cell.row),
                         cv::Point(bin_cell_[b].col, bin_cell_[b].row), 8);
     for (int i = 0; i < it.count; ++i, ++it) {
       uint8_t& cell = **it;
@@ -185,9 +227,7 @@ Status LidarIntegrator::Integrate(const LidarScanView& scan, const Pose3& sensor
       if (i > 0 && (cell & kOccupied)) break;
     }
   }
-  st.rays = rays;
-  map->grid().MergeOr(rect, window_.data(), rect.cols);
-  return Status::Ok();
+  return rays;
 }
 
 }  // namespace intentnav::map

@@ -56,6 +56,15 @@ class LidarIntegrator {
     float x, y, z;
     uint8_t obstacle;
   };
+  // The stages of Integrate, in order; each works on the buffers below.
+  void FilterPoints(const LidarScanView& scan, const Pose3& sensor_pose, const Pose3& agent_pose);
+  std::size_t RemoveSpeckle();
+  CellRect ReadWindow(const BevMap& map, const Eigen::Vector3f& origin);
+  std::size_t MarkObstacles(const CellRect& rect, float inv_res);
+  void BinFarthestReturns(const Eigen::Vector3f& origin, const CellRect& rect, float inv_res,
+                          int32_t nbins);
+  std::size_t CastRays(const CellRect& rect, const CellIndex& origin_cell);
+
   LidarIntegratorOptions options_;
   std::vector<Point> points_;
   std::vector<uint64_t> voxel_keys_;
