@@ -214,7 +214,25 @@ struct LearnedSelector::Impl {
     return Status::Ok();
   }
 
+  // The ego embeddings of one decision: the head's ego / has_image inputs, the frames to
+  // encode, and what to commit to the cache and counters once the decision succeeds.
+  struct EgoInputs {
+    torch::Tensor ego, has_image;  // float32 [1, n, embed_dim], [1, n]
+    LearnedSelectorCounters delta;
+    std::vector<std::size_t> to_encode;    // candidate index of each distinct image to encode
+    std::vector<std::size_t> encode_row;   // per candidate: row in the batch, or SIZE_MAX
+    std::vector<uint64_t> hits;            // cached frames used (made most recent on success)
+    std::vector<std::vector<float>> rows;  // the encoder's output, one row per to_encode
+  };
+
   Status SelectLocked(const SelectorInput& in, std::vector<double>* probabilities);
+  // The stages of SelectLocked, in order.
+  Status CheckInput(const SelectorInput& in, int64_t* goal) const;
+  void LookUpEmbeddings(const SelectorInput& in, EgoInputs* ego);
+  Status EncodeMissing(const SelectorInput& in, EgoInputs* ego);
+  void GeometryInputs(const SelectorInput& in, torch::Tensor* geometry, torch::Tensor* ctype) const;
+  std::vector<double> Probabilities(const std::vector<double>& logits) const;
+  void Commit(const SelectorInput& in, EgoInputs* ego);
 };
 
 LearnedSelector::LearnedSelector(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -309,6 +327,33 @@ Status LearnedSelector::Select(const SelectorInput& in, std::vector<double>* pro
 
 Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
                                            std::vector<double>* probabilities) {
+  int64_t goal = 0;
+  INTENTNAV_RETURN_IF_ERROR(CheckInput(in, &goal));
+  cv::Mat bev_small;
+  INTENTNAV_RETURN_IF_ERROR(PrepareBevInput(in.bev, info.bev_size, &bev_small));
+  EgoInputs ego;
+  LookUpEmbeddings(in, &ego);
+  INTENTNAV_RETURN_IF_ERROR(EncodeMissing(in, &ego));
+  torch::Tensor geometry, ctype;
+  GeometryInputs(in, &geometry, &ctype);
+  torch::Tensor bev = torch::empty({1, info.bev_size, info.bev_size, 3}, torch::kUInt8);
+  CopyImage(bev_small, bev.data_ptr<uint8_t>());
+  std::vector<double> logits;
+  {
+    c10::InferenceMode guard;
+    INTENTNAV_RETURN_IF_ERROR(
+        Head(bev, goal, in.agent_yaw, ego.ego, ego.has_image, geometry, ctype, &logits));
+  }
+  std::vector<double> p = Probabilities(logits);
+  Commit(in, &ego);
+  *probabilities = std::move(p);
+  return Status::Ok();
+}
+
+// What the model cannot take is an input error, before any work: too many candidates,
+// image lists of the wrong length, a goal outside the model's categories, no BEV. goal gets
+// the goal's index in the categories.
+Status LearnedSelector::Impl::CheckInput(const SelectorInput& in, int64_t* goal) const {
   INTENTNAV_RETURN_IF_ERROR(ValidateSelectorInput(in));
   const std::size_t n = in.candidates.size();
   if (n > static_cast<std::size_t>(info.max_candidates)) {
@@ -327,87 +372,96 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     return Status(StatusCode::kUnknownCategory,
                   "goal '" + in.goal + "' is not a category of the model in " + dir);
   }
-  const int64_t goal = goal_it - info.categories.begin();
+  *goal = goal_it - info.categories.begin();
   if (in.bev.empty()) {
     return Status(StatusCode::kInvalidArgument, "the learned selector needs the BEV render");
   }
-  cv::Mat bev_small;
-  INTENTNAV_RETURN_IF_ERROR(PrepareBevInput(in.bev, info.bev_size, &bev_small));
+  return Status::Ok();
+}
 
+// Cached frames skip the encoder: hits are copied into the ego rows now (a later insertion
+// may evict them); the distinct uncached frames with an image are queued for one batch.
+void LearnedSelector::Impl::LookUpEmbeddings(const SelectorInput& in, EgoInputs* ego) {
+  const std::size_t n = in.candidates.size();
   const int e = info.embed_dim;
-  torch::Tensor ego = torch::zeros({1, static_cast<int64_t>(n), e}, torch::kFloat32);
-  torch::Tensor has_image = torch::zeros({1, static_cast<int64_t>(n)}, torch::kFloat32);
-  float* ego_p = ego.data_ptr<float>();
-  float* has_p = has_image.data_ptr<float>();
-
-  // Cache lookups: hits are copied out now (a later insertion may evict them).
-  LearnedSelectorCounters delta;
-  std::vector<std::size_t> to_encode;   // candidate index of each distinct image to encode
-  std::vector<std::size_t> encode_row;  // per candidate: row in the batch, or SIZE_MAX
-  std::vector<uint64_t> hits;           // cached frames used (made most recent on success)
-  encode_row.assign(n, SIZE_MAX);
-  {
-    std::unordered_map<uint64_t, std::size_t> batch_of_id;
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    for (std::size_t i = 0; i < n; ++i) {
-      const uint64_t id = in.image_ids.empty() ? 0 : in.image_ids[i];
-      const bool has_mat = !in.images.empty() && !in.images[i].empty();
-      if (id != 0) {
-        auto it = cache.find(id);
-        if (it != cache.end()) {
-          std::copy(it->second.embedding.begin(), it->second.embedding.end(), ego_p + i * e);
-          has_p[i] = 1.0f;
-          ++delta.cache_hits;
-          hits.push_back(id);
-          continue;
-        }
-        ++delta.cache_misses;
-        auto b = batch_of_id.find(id);
-        if (b != batch_of_id.end()) {  // a frame shared by two candidates: encoded once
-          encode_row[i] = b->second;
-          continue;
-        }
-        if (!has_mat) {
-          ++delta.missing_images;
-          continue;
-        }
-        batch_of_id.emplace(id, to_encode.size());
-      } else if (!has_mat) {
-        continue;  // no memory frame
+  ego->ego = torch::zeros({1, static_cast<int64_t>(n), e}, torch::kFloat32);
+  ego->has_image = torch::zeros({1, static_cast<int64_t>(n)}, torch::kFloat32);
+  float* ego_p = ego->ego.data_ptr<float>();
+  float* has_p = ego->has_image.data_ptr<float>();
+  ego->encode_row.assign(n, SIZE_MAX);
+  std::unordered_map<uint64_t, std::size_t> batch_of_id;
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  for (std::size_t i = 0; i < n; ++i) {
+    const uint64_t id = in.image_ids.empty() ? 0 : in.image_ids[i];
+    const bool has_mat = !in.images.empty() && !in.images[i].empty();
+    if (id != 0) {
+      auto it = cache.find(id);
+      if (it != cache.end()) {
+        std::copy(it->second.embedding.begin(), it->second.embedding.end(), ego_p + i * e);
+        has_p[i] = 1.0f;
+        ++ego->delta.cache_hits;
+        ego->hits.push_back(id);
+        continue;
       }
-      encode_row[i] = to_encode.size();
-      to_encode.push_back(i);
+      ++ego->delta.cache_misses;
+      auto b = batch_of_id.find(id);
+      if (b != batch_of_id.end()) {  // a frame shared by two candidates: encoded once
+        ego->encode_row[i] = b->second;
+        continue;
+      }
+      if (!has_mat) {
+        ++ego->delta.missing_images;
+        continue;
+      }
+      batch_of_id.emplace(id, ego->to_encode.size());
+    } else if (!has_mat) {
+      continue;  // no memory frame
     }
+    ego->encode_row[i] = ego->to_encode.size();
+    ego->to_encode.push_back(i);
   }
+}
 
-  std::vector<std::vector<float>> rows;
-  if (!to_encode.empty()) {
-    const int s = info.ego_size;
-    torch::Tensor batch =
-        torch::empty({static_cast<int64_t>(to_encode.size()), s, s, 3}, torch::kUInt8);
-    uint8_t* bp = batch.data_ptr<uint8_t>();
-    for (std::size_t r = 0; r < to_encode.size(); ++r) {
-      cv::Mat small;
-      INTENTNAV_RETURN_IF_ERROR(PrepareEgoInput(in.images[to_encode[r]], s, &small));
-      CopyImage(small, bp + r * static_cast<std::size_t>(s * s * 3));
-    }
-    c10::InferenceMode guard;
-    INTENTNAV_RETURN_IF_ERROR(Encode(batch, &rows));
-    delta.encodes = to_encode.size();
-    delta.encoder_calls = 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (encode_row[i] == SIZE_MAX) continue;
-      const std::vector<float>& row = rows[encode_row[i]];
-      std::copy(row.begin(), row.end(), ego_p + i * e);
-      has_p[i] = 1.0f;
-    }
+// The queued frames go through ego_encoder in one batched call; every candidate that shares
+// a queued frame gets its row.
+Status LearnedSelector::Impl::EncodeMissing(const SelectorInput& in, EgoInputs* ego) {
+  if (ego->to_encode.empty()) return Status::Ok();
+  const std::size_t n = in.candidates.size();
+  const int e = info.embed_dim;
+  const int s = info.ego_size;
+  torch::Tensor batch =
+      torch::empty({static_cast<int64_t>(ego->to_encode.size()), s, s, 3}, torch::kUInt8);
+  uint8_t* bp = batch.data_ptr<uint8_t>();
+  for (std::size_t r = 0; r < ego->to_encode.size(); ++r) {
+    cv::Mat small;
+    INTENTNAV_RETURN_IF_ERROR(PrepareEgoInput(in.images[ego->to_encode[r]], s, &small));
+    CopyImage(small, bp + r * static_cast<std::size_t>(s * s * 3));
   }
+  c10::InferenceMode guard;
+  INTENTNAV_RETURN_IF_ERROR(Encode(batch, &ego->rows));
+  ego->delta.encodes = ego->to_encode.size();
+  ego->delta.encoder_calls = 1;
+  float* ego_p = ego->ego.data_ptr<float>();
+  float* has_p = ego->has_image.data_ptr<float>();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ego->encode_row[i] == SIZE_MAX) continue;
+    const std::vector<float>& row = ego->rows[ego->encode_row[i]];
+    std::copy(row.begin(), row.end(), ego_p + i * e);
+    has_p[i] = 1.0f;
+  }
+  return Status::Ok();
+}
 
+// The head's per-candidate inputs in the model's layout: geometry (eq. 4, then PathFeature
+// and VisitFeature as the model asks) and the candidate type.
+void LearnedSelector::Impl::GeometryInputs(const SelectorInput& in, torch::Tensor* geometry,
+                                           torch::Tensor* ctype) const {
+  const std::size_t n = in.candidates.size();
   const int gf = info.geometry_features;
-  torch::Tensor geometry = torch::empty({1, static_cast<int64_t>(n), gf}, torch::kFloat32);
-  torch::Tensor ctype = torch::empty({1, static_cast<int64_t>(n)}, torch::kInt64);
-  float* g = geometry.data_ptr<float>();
-  int64_t* t = ctype.data_ptr<int64_t>();
+  *geometry = torch::empty({1, static_cast<int64_t>(n), gf}, torch::kFloat32);
+  *ctype = torch::empty({1, static_cast<int64_t>(n)}, torch::kInt64);
+  float* g = geometry->data_ptr<float>();
+  int64_t* t = ctype->data_ptr<int64_t>();
   for (std::size_t i = 0; i < n; ++i) {
     const SelectorCandidate& c = in.candidates[i];
     for (int k = 0; k < 3; ++k) g[i * gf + k] = static_cast<float>(c.feature[k]);
@@ -415,16 +469,12 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     if (gf > 4) g[i * gf + 4] = static_cast<float>(VisitFeature(c));
     t[i] = c.type == CandidateType::kTarget ? 1 : c.followed && info.candidate_types > 2 ? 2 : 0;
   }
-  torch::Tensor bev = torch::empty({1, info.bev_size, info.bev_size, 3}, torch::kUInt8);
-  CopyImage(bev_small, bev.data_ptr<uint8_t>());
+}
 
-  std::vector<double> logits;
-  {
-    c10::InferenceMode guard;
-    INTENTNAV_RETURN_IF_ERROR(
-        Head(bev, goal, in.agent_yaw, ego, has_image, geometry, ctype, &logits));
-  }
-  // Softmax in double over the n logits.
+// The paper decodes one token (argmax, ties to the lowest index); sampling wants the softmax
+// itself, in double over the n logits.
+std::vector<double> LearnedSelector::Impl::Probabilities(const std::vector<double>& logits) const {
+  const std::size_t n = logits.size();
   const double mx = *std::max_element(logits.begin(), logits.end());
   std::vector<double> p(n);
   double sum = 0.0;
@@ -439,28 +489,29 @@ Status LearnedSelector::Impl::SelectLocked(const SelectorInput& in,
     std::fill(p.begin(), p.end(), 0.0);
     p[best] = 1.0;
   }
+  return p;
+}
 
-  // Success: commit the new embeddings and the counters.
-  {
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    for (uint64_t id : hits) {
-      auto it = cache.find(id);
-      if (it != cache.end()) lru.splice(lru.begin(), lru, it->second.lru);
-    }
-    for (std::size_t r = 0; r < to_encode.size(); ++r) {
-      const std::size_t i = to_encode[r];
-      const uint64_t id = in.image_ids.empty() ? 0 : in.image_ids[i];
-      if (id != 0) Insert(id, std::move(rows[r]));
-    }
-    counters.selects += 1;
-    counters.cache_hits += delta.cache_hits;
-    counters.cache_misses += delta.cache_misses;
-    counters.encodes += delta.encodes;
-    counters.encoder_calls += delta.encoder_calls;
-    counters.missing_images += delta.missing_images;
+// Errors leave the cache and counters unchanged, so only a successful decision makes its hits
+// most recent, caches its new embeddings and counts.
+void LearnedSelector::Impl::Commit(const SelectorInput& in, EgoInputs* ego) {
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  for (uint64_t id : ego->hits) {
+    auto it = cache.find(id);
+    if (it != cache.end()) lru.splice(lru.begin(), lru, it->second.lru);
   }
-  *probabilities = std::move(p);
-  return Status::Ok();
+  for (std::size_t r = 0; r < ego->to_encode.size(); ++r) {
+    const std::size_t i = ego->to_encode[r];
+    const uint64_t id = in.image_ids.empty() ? 0 : in.image_ids[i];
+    if (id != 0) Insert(id, std::move(ego->rows[r]));
+  }
+  const LearnedSelectorCounters& delta = ego->delta;
+  counters.selects += 1;
+  counters.cache_hits += delta.cache_hits;
+  counters.cache_misses += delta.cache_misses;
+  counters.encodes += delta.encodes;
+  counters.encoder_calls += delta.encoder_calls;
+  counters.missing_images += delta.missing_images;
 }
 
 LearnedSelectorCounters LearnedSelector::counters() const {
