@@ -216,9 +216,8 @@ Status Require(bool ok, const char* key, const std::string& rule) {
 
 bool Between(double v, double lo, double hi) { return v >= lo && v <= hi; }  // false for NaN
 
-}  // namespace
-
-Status ValidateNavigatorOptions(const NavigatorOptions& o) {
+// The grid and the depth height bands (map.* keys in the file): every layer is sized by them.
+Status ValidateMap(const NavigatorOptions& o) {
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(o.map.resolution, 0.005, 1.0), "map.resolution", "in [0.005, 1] m"));
   INTENTNAV_RETURN_IF_ERROR(
@@ -239,6 +238,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(b.floor_band, 0.0, 2.0), "map.floor_band", "in [0, 2] m"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(b.obstacle_top, b.floor_band, 10.0), "map.obstacle_top",
                                     "in [floor_band, 10] m"));
+  return Status::Ok();
+}
+
+// Depth filter and near-field ranges: a minimum above the maximum would drop every pixel.
+Status ValidateDepth(const NavigatorOptions& o) {
   const auto& f = o.depth.filter;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(f.min_range, 0.0, 100.0), "depth.min_range", "in [0, 100] m"));
@@ -256,6 +260,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(nf.bin_width, 1e-3, M_PI), "depth.near_field_bin", "in [0.001, pi] rad"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(nf.max_range, 0.0, 20.0), "depth.near_field_range", "in [0, 20] m"));
+  return Status::Ok();
+}
+
+// LiDAR sector, band and ranges: a band or range the wrong way round would keep no return.
+Status ValidateLidar(const NavigatorOptions& o) {
   const auto& l = o.lidar;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(l.sector, 1e-3, 2.0 * M_PI + 1e-9), "lidar.sector", "in (0, 2 pi] rad"));
@@ -275,6 +284,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(l.speckle_voxel, 0.01, 10.0), "lidar.speckle_voxel", "in [0.01, 10] m"));
   INTENTNAV_RETURN_IF_ERROR(Require(l.speckle_min_points >= 0 && l.speckle_min_points <= 1000,
                                     "lidar.speckle_min_points", "in [0, 1000]"));
+  return Status::Ok();
+}
+
+// Frontier filters; max_count is capped by the 32 candidate IDs the policy has.
+Status ValidateFrontier(const NavigatorOptions& o) {
   const auto& fr = o.frontier;
   INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.obstacle_dilation, 0.0, 2.0),
                                     "frontier.obstacle_dilation", "in [0, 2] m"));
@@ -290,6 +304,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "frontier.border_margin", "in [0, 64] cells"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(fr.seed_search_radius, 0.0, 5.0),
                                     "frontier.seed_search_radius", "in [0, 5] m"));
+  return Status::Ok();
+}
+
+// Pose-history bounds decide which frame stamps can be placed on the map.
+Status ValidatePoseHistory(const NavigatorOptions& o) {
   INTENTNAV_RETURN_IF_ERROR(
       Require(o.pose_history.capacity >= 2 && o.pose_history.capacity <= 100000,
               "pose_history.capacity", "in [2, 100000]"));
@@ -299,8 +318,18 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "pose_history.max_interpolation_gap", "in [0, 60] s"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(o.pose_history.max_time_jump, 0.01, 1e9),
                                     "pose_history.max_time_jump", "in [0.01, 1e9] s"));
+  return Status::Ok();
+}
+
+// The camera FOV is drawn as the BEV's cone, which needs an angle below pi.
+Status ValidateCamera(const NavigatorOptions& o) {
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(o.camera_hfov, 0.1, M_PI - 0.01), "camera.hfov", "in [0.1, pi) rad"));
+  return Status::Ok();
+}
+
+// Selector and fallback names are checked here, so a typo fails when the options are read.
+Status ValidateSelection(const NavigatorOptions& o) {
   const auto& se = o.selection;
   INTENTNAV_RETURN_IF_ERROR(Require(se.selector == "random" || se.selector == "nearest" ||
                                         se.selector == "heading" || se.selector == "learned",
@@ -326,6 +355,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
   INTENTNAV_RETURN_IF_ERROR(Require(se.fallback == "nearest" || se.fallback == "heading" ||
                                         se.fallback == "random" || se.fallback == "none",
                                     "selection.fallback", "nearest, heading, random or none"));
+  return Status::Ok();
+}
+
+// Decision timing: the distances that trigger a decision or a STOP, and the period.
+Status ValidateScheduler(const NavigatorOptions& o) {
   const auto& sc = o.scheduler;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(sc.reach_distance, 0.0, 10.0), "scheduler.reach_distance", "in [0, 10] m"));
@@ -333,6 +367,12 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(sc.period, 0.01, 3600.0), "scheduler.period", "in [0.01, 3600] s"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(sc.stop_distance, 0.0, 10.0), "scheduler.stop_distance", "in [0, 10] m"));
+  return Status::Ok();
+}
+
+// Target verification: thresholds and counts are ordered (detection <= acceptance, positives
+// <= buffer frames).
+Status ValidateTarget(const NavigatorOptions& o) {
   const auto& t = o.target;
   INTENTNAV_RETURN_IF_ERROR(Require(!t.categories.empty(), "target.categories", "non-empty"));
   INTENTNAV_RETURN_IF_ERROR(
@@ -362,6 +402,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
       Require(Between(t.occlusion_margin, 0.0, 10.0), "target.occlusion_margin", "in [0, 10] m"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(t.approach_distance, 0.0, 10.0), "target.approach_distance", "in [0, 10] m"));
+  return Status::Ok();
+}
+
+// Planner inflation and the collision footprint, whose sizes must be positive.
+Status ValidatePlanner(const NavigatorOptions& o) {
   const auto& pl = o.planner;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(pl.robot_radius, 0.0, 2.0), "planner.robot_radius", "in [0, 2] m"));
@@ -376,6 +421,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
   }
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(fp.margin, 0.0, 1.0), "planner.footprint.margin", "in [0, 1] m"));
+  return Status::Ok();
+}
+
+// Visual-memory bounds cap the memory the stored frames can take.
+Status ValidateMemory(const NavigatorOptions& o) {
   const auto& vm = o.memory;
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(vm.key_resolution, 0.05, 10.0), "memory.key_resolution", "in [0.05, 10] m"));
@@ -387,6 +437,11 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
                                     "memory.max_entries", "in [1, 1000000]"));
   INTENTNAV_RETURN_IF_ERROR(Require(vm.max_bytes >= 1024 && vm.max_bytes <= (std::size_t{1} << 32),
                                     "memory.max_bytes", "in [1 KiB, 4 GiB]"));
+  return Status::Ok();
+}
+
+// Sensor mounts place every frame on the map: non-finite or far-off components are errors.
+Status ValidateMounts(const NavigatorOptions& o) {
   for (const auto* mount : {&o.camera_mount, &o.lidar_mount}) {
     const char* key = mount == &o.camera_mount ? "camera.mount" : "lidar.mount";
     for (double v : {mount->x, mount->y, mount->z, mount->roll, mount->pitch, mount->yaw}) {
@@ -395,6 +450,24 @@ Status ValidateNavigatorOptions(const NavigatorOptions& o) {
     }
   }
   return Status::Ok();
+}
+
+}  // namespace
+
+Status ValidateNavigatorOptions(const NavigatorOptions& o) {
+  // Sections in a fixed order, so the first bad key named never depends on the others.
+  INTENTNAV_RETURN_IF_ERROR(ValidateMap(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateDepth(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateLidar(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateFrontier(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidatePoseHistory(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateCamera(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateSelection(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateScheduler(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateTarget(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidatePlanner(o));
+  INTENTNAV_RETURN_IF_ERROR(ValidateMemory(o));
+  return ValidateMounts(o);
 }
 
 Status ParseNavigatorOptions(const std::string& yaml_text, NavigatorOptions* out) {
