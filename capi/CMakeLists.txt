@@ -5,7 +5,7 @@
 
 # The C API sources, compiled once (position-independent, like the core) for both libraries.
 add_library(intentnav_capi_objects OBJECT src/intentnav_capi.cpp src/intentnav_base_capi.cpp
-  src/input_extent.cpp)
+  src/input_extent.cpp src/output_buffer.cpp)
 target_include_directories(intentnav_capi_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(intentnav_capi_objects PRIVATE INTENTNAV_BUILDING)
 target_link_libraries(intentnav_capi_objects PRIVATE intentnav_core intentnav_can_objects yaml-cpp)

@@ -27,3 +27,12 @@ target_compile_options(intentnav_capi_base_c_test PRIVATE -Wno-unused-function)
 
 # Hostile and careless input (same rules; forks for the cases that used to crash).
 intentnav_add_c_api_test(capi_hostile_c intentnav_capi_hostile_c_test test_capi_hostile.c)
+
+# The output-buffer convention of the C API's sources on its own (C++: the helper is
+# private to capi/src, so this test sees the sources' headers, not only intentnav.h).
+add_executable(intentnav_capi_output_buffer_test test_output_buffer.cpp)
+target_include_directories(intentnav_capi_output_buffer_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/capi/src)
+target_link_libraries(intentnav_capi_output_buffer_test PRIVATE intentnav_static opencv_core
+  GTest::gtest_main)
+add_test(NAME capi_output_buffer COMMAND intentnav_capi_output_buffer_test)
