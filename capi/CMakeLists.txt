@@ -3,8 +3,20 @@
 # The CAN adapters (platform_adapters/can) are part of the library: their objects are linked
 # in like the core's, and the base controller has its own C API section.
 
-# The C API sources, compiled once (position-independent, like the core) for both libraries.
-add_library(intentnav_capi_objects OBJECT src/intentnav_capi.cpp src/intentnav_base_capi.cpp
+# The C API sources, one per object (capi_internal.h holds what they share), compiled once
+# (position-independent, like the core) for both libraries.
+add_library(intentnav_capi_objects OBJECT
+  src/intentnav_errors_capi.cpp          # status names, last error, logging, version
+  src/intentnav_navigator_capi.cpp       # create, create_from_file, destroy
+  src/intentnav_ingest_capi.cpp          # push_pose / depth / lidar / rgb / detections
+  src/intentnav_decision_loop_capi.cpp   # goal, reset, update, wait, request, waypoint events
+  src/intentnav_map_capi.cpp             # windows, layers, frontiers, map stats, paths
+  src/intentnav_decision_record_capi.cpp # last decision, candidates and their images, prompt
+  src/intentnav_bev_capi.cpp             # BEV render and PNG
+  src/intentnav_diagnostics_capi.cpp     # selector stats, latency
+  src/intentnav_selector_capi.cpp        # the C selector plug-in
+  src/intentnav_follower_capi.cpp        # the waypoint follower
+  src/intentnav_base_capi.cpp            # the CAN base controller
   src/input_extent.cpp src/output_buffer.cpp)
 target_include_directories(intentnav_capi_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(intentnav_capi_objects PRIVATE INTENTNAV_BUILDING)

@@ -1,10 +1,15 @@
-// Shared by the C API's translation units (the navigator API and the base-controller API):
-// the navigator handle, last-error recording, struct-size checks and the exception firewall.
+// Shared by the C API's translation units (one per object: the navigator's lifecycle,
+// ingest, decision loop, queries, selector plug-in and follower, and the base controller):
+// the navigator handle, last-error recording, struct-size checks, the conversions more than
+// one of them needs, and the exception firewall. Private: never installed.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <exception>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -49,6 +54,18 @@ Status CheckVersion(uint32_t api_version);
 
 // A caller's update result back to the C++ form (for the follower and the base controller).
 Status FromUpdateResult(const intentnav_update_result& u, runtime::UpdateResult* out);
+
+// Whether all `n` values are finite (ingest and follower options refuse NaN and inf).
+inline bool Finite(const double* v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+// A decision's candidate as the C struct (for the candidate getter and the selector
+// plug-in); chosen, probability and followed are left 0 for the caller to fill.
+intentnav_candidate ToCandidate(const candidates::Candidate& c);
 
 }  // namespace intentnav::capi
 

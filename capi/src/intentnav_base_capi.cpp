@@ -18,6 +18,7 @@
 #include "intentnav/config/config_file.h"
 #include "intentnav/config/echo.h"
 #include "intentnav/core/log.h"
+#include "output_buffer.h"
 
 using intentnav::Status;
 using intentnav::StatusCode;
@@ -334,9 +335,7 @@ intentnav_status intentnav_base_get_status(const intentnav_base* base, intentnav
     std::memset(&r, 0, sizeof r);
     FillStatus(*base, &r);
     // A caller built against an older, shorter struct gets the prefix it knows.
-    const uint32_t size = out->struct_size;
-    std::memcpy(out, &r, std::min<std::size_t>(size, sizeof r));
-    out->struct_size = size;
+    CopyOut(out, r);
     return Status::Ok();
   });
 }
