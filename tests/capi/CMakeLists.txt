@@ -18,8 +18,17 @@ endfunction()
 # The C API test: exactly what a C host sees.
 intentnav_add_c_api_test(capi_c intentnav_capi_c_test test_capi.c)
 
-# The decision loop through the C API (same rules).
+# The decision loop through the C API (same rules), in four executables sharing the scene
+# of capi_loop_scene.h: the loop's contract (ingest, getters before a decision, callbacks),
+# a decision and its products, selector plug-ins and latency, and the waypoint follower.
 intentnav_add_c_api_test(capi_loop_c intentnav_capi_loop_c_test test_capi_loop.c)
+intentnav_add_c_api_test(capi_decision_c intentnav_capi_decision_c_test test_capi_decision.c)
+intentnav_add_c_api_test(capi_selector_c intentnav_capi_selector_c_test test_capi_selector.c)
+intentnav_add_c_api_test(capi_follower_c intentnav_capi_follower_c_test test_capi_follower.c)
+foreach(_t loop decision selector follower)
+  # Not every test uses every helper of the shared scene.
+  target_compile_options(intentnav_capi_${_t}_c_test PRIVATE -Wno-unused-function)
+endforeach()
 
 # The CAN base controller through the C API (same rules).
 intentnav_add_c_api_test(capi_base_c intentnav_capi_base_c_test test_capi_base.c m)
