@@ -18,8 +18,17 @@ endfunction()
 # The C API test: exactly what a C host sees.
 intentnav_add_c_api_test(capi_c intentnav_capi_c_test test_capi.c)
 
-# The decision loop through the C API (same rules).
+# The decision loop through the C API (same rules), in four executables sharing the scene
+# of capi_loop_scene.h: the loop's contract (ingest, getters before a decision, callbacks),
+# a decision and its products, selector plug-ins and latency, and the waypoint follower.
 intentnav_add_c_api_test(capi_loop_c intentnav_capi_loop_c_test test_capi_loop.c)
+intentnav_add_c_api_test(capi_decision_c intentnav_capi_decision_c_test test_capi_decision.c)
+intentnav_add_c_api_test(capi_selector_c intentnav_capi_selector_c_test test_capi_selector.c)
+intentnav_add_c_api_test(capi_follower_c intentnav_capi_follower_c_test test_capi_follower.c)
+foreach(_t loop decision selector follower)
+  # Not every test uses every helper of the shared scene.
+  target_compile_options(intentnav_capi_${_t}_c_test PRIVATE -Wno-unused-function)
+endforeach()
 
 # The CAN base controller through the C API (same rules).
 intentnav_add_c_api_test(capi_base_c intentnav_capi_base_c_test test_capi_base.c m)
@@ -27,3 +36,12 @@ target_compile_options(intentnav_capi_base_c_test PRIVATE -Wno-unused-function)
 
 # Hostile and careless input (same rules; forks for the cases that used to crash).
 intentnav_add_c_api_test(capi_hostile_c intentnav_capi_hostile_c_test test_capi_hostile.c)
+
+# The output-buffer convention of the C API's sources on its own (C++: the helper is
+# private to capi/src, so this test sees the sources' headers, not only intentnav.h).
+add_executable(intentnav_capi_output_buffer_test test_output_buffer.cpp)
+target_include_directories(intentnav_capi_output_buffer_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/capi/src)
+target_link_libraries(intentnav_capi_output_buffer_test PRIVATE intentnav_static opencv_core
+  GTest::gtest_main)
+add_test(NAME capi_output_buffer COMMAND intentnav_capi_output_buffer_test)
