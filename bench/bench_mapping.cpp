@@ -10,7 +10,7 @@
 #include "intentnav/map/depth_integrator.h"
 #include "intentnav/map/lidar_integrator.h"
 #include "intentnav/render/bev_renderer.h"
-#include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/world/box_scene.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "intentnav/runtime/navigator.h"
-#include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/world/box_scene.h"
 
 namespace {
 

@@ -4,10 +4,10 @@
 //        --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "intentnav/sim/box_scene.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/house_appearance.h"
-#include "intentnav/sim/scene_renderer.h"
+#include "intentnav/sim/world/box_scene.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/house_appearance.h"
+#include "intentnav/sim/world/scene_renderer.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "intentnav/sim/episode_runner.h"
+#include "intentnav/sim/episodes/episode_runner.h"
 
 namespace sim = intentnav::sim;
 

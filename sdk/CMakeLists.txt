@@ -31,7 +31,6 @@ add_library(intentnav_core OBJECT
   src/planning/footprint_checker.cpp
   src/target/target_verifier.cpp
   src/target/lidar_target_locator.cpp
-  src/eval/episode_metrics.cpp
 )
 target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

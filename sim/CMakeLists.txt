@@ -1,51 +1,64 @@
-# Synthetic worlds: the analytic box scene used by tests and the mapping sample, seeded
-# procedural houses (ProcTHOR-style) built on it, the RGB-D / semantic renderer, the
-# simulated detector and sensor noise. Depends only on the core's headers, not its library.
+# The simulator, one folder per concern; each folder belongs to one library, and its headers
+# are under include/intentnav/sim/<folder>/:
+#   world/                            intentnav_sim
+#   episodes/                         intentnav_sim_tasks
+#   closed_loop/ benchmark/ training/ intentnav_sim_bench
+#   tools/                            the intentnav-sim CLI
+# None of the headers is installed: only the intentnav-sim tool is.
+
+# world/: the analytic box scene used by tests and the mapping sample, seeded procedural
+# houses (ProcTHOR-style) built on it, the RGB-D / semantic renderer, the simulated detector
+# and sensor noise. Depends only on the core's headers, not its library.
 add_library(intentnav_sim STATIC
-  src/box_scene.cpp
-  src/scene_renderer.cpp
-  src/house_appearance.cpp
-  src/house_generator.cpp
-  src/house_render.cpp
-  src/simulated_detector.cpp
-  src/sensor_noise.cpp
+  world/box_scene.cpp
+  world/scene_renderer.cpp
+  world/house_appearance.cpp
+  world/house_generator.cpp
+  world/house_render.cpp
+  world/simulated_detector.cpp
+  world/sensor_noise.cpp
 )
 target_include_directories(intentnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The sim shares the core's vocabulary types (poses, intrinsics) but not its internals.
 target_include_directories(intentnav_sim PUBLIC ${PROJECT_SOURCE_DIR}/sdk/include)
 target_link_libraries(intentnav_sim PUBLIC Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)
 
-# Tasks on top of the world: the agent's grid, agents, ObjectNav episodes, the episode
-# runner. They use the SDK's eval module (geodesic fields, metrics), so they link the static
-# core; the mapping sample links only intentnav_sim and the shared C API library.
+# episodes/: tasks on top of the world: the agent's grid, agents, ObjectNav episodes, the
+# episode metrics (SR, SPL, ..., scored only here), the episode runner. They use the SDK's
+# geodesic fields, so they link the static core; the mapping sample links only intentnav_sim
+# and the shared C API library.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(intentnav_sim_tasks STATIC
-  tasks/world_grid.cpp
-  tasks/agent.cpp
-  tasks/episode_generator.cpp
-  tasks/episode_io.cpp
-  tasks/episode_runner.cpp
+  episodes/world_grid.cpp
+  episodes/agent.cpp
+  episodes/episode_generator.cpp
+  episodes/episode_io.cpp
+  episodes/episode_metrics.cpp
+  episodes/episode_runner.cpp
 )
 target_link_libraries(intentnav_sim_tasks PUBLIC intentnav_sim intentnav_static
   PRIVATE nlohmann_json::nlohmann_json)
 
-# The closed-loop benchmark: the SDK's Navigator and WaypointFollower driven through
-# episodes in the houses (one navigator per worker thread), scored with the eval metrics,
-# with final-map PNGs and RGB | BEV videos (OpenCV videoio, MJPG in .avi).
+# The closed loop and what is built on it, with the SDK's Navigator and WaypointFollower
+# driven through episodes in the houses:
+#   closed_loop/: one episode (sensor feed, discrete and velocity loops, how it ended);
+#   benchmark/:   episodes on worker threads (one navigator each), scored, reported, with
+#                 final-map PNGs and RGB | BEV videos (OpenCV videoio, MJPG in .avi); the soak;
+#   training/:    the human-like demonstrator, intent labelling and the training corpus.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(intentnav_sim_bench STATIC
-  tasks/house_world.cpp
-  tasks/closed_loop.cpp
-  tasks/sensor_feed.cpp
-  tasks/velocity_loop.cpp
-  tasks/benchmark.cpp
-  tasks/episode_outcome.cpp
-  tasks/benchmark_report.cpp
-  tasks/episode_media.cpp
-  tasks/demonstrator.cpp
-  tasks/intent_labeling.cpp
-  tasks/training_corpus.cpp
-  tasks/soak.cpp
+  closed_loop/house_world.cpp
+  closed_loop/sensor_feed.cpp
+  closed_loop/closed_loop.cpp
+  closed_loop/velocity_loop.cpp
+  closed_loop/episode_outcome.cpp
+  benchmark/benchmark.cpp
+  benchmark/benchmark_report.cpp
+  benchmark/episode_media.cpp
+  benchmark/soak.cpp
+  training/demonstrator.cpp
+  training/intent_labeling.cpp
+  training/training_corpus.cpp
 )
 target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core opencv_videoio
   Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -19,7 +19,6 @@ add_executable(intentnav_unit_tests
   config/test_yaml_config.cpp
   config/test_config_hardening.cpp
   eval/test_geodesic_field.cpp
-  eval/test_episode_metrics.cpp
   sim/test_house_generator.cpp
   sim/test_scene_renderer.cpp
   sim/test_agent_episodes.cpp
@@ -30,6 +29,7 @@ add_executable(intentnav_unit_tests
   sim/test_velocity_loop.cpp
   sim/test_intent_labeling.cpp
   sim/test_soak.cpp
+  sim/test_episode_metrics.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "intentnav/config/yaml_config.h"
-#include "intentnav/sim/episode_media.h"
+#include "intentnav/sim/benchmark/episode_media.h"
 
 namespace intentnav::samples {
 
@@ -43,7 +43,7 @@ Status WriteEpisodeMapPng(const runtime::Navigator& nav, const sim::HouseWorld& 
                           const sim::Episode& e, const sim::VelocityLoopResult& r,
                           const std::string& path) {
   sim::ClosedLoopResult view;
-  for (const eval::TrajectoryStep& ts : r.trajectory.steps) {
+  for (const sim::TrajectoryStep& ts : r.trajectory.steps) {
     view.recorded.steps.push_back({ts.action, sim::AgentState{{ts.x, ts.y}, ts.yaw}});
   }
   view.metrics = r.metrics;

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "intentnav/runtime/navigator.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house_world.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/closed_loop/house_world.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
+#include "intentnav/sim/episodes/episode.h"
 
 namespace intentnav::samples {
 

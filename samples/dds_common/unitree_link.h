@@ -14,7 +14,7 @@
 #include "intentnav/dds/participant.h"
 #include "intentnav/dds/simulated_unitree_robot.h"
 #include "intentnav/runtime/waypoint_follower.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
 
 namespace intentnav::samples {
 

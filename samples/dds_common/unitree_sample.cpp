@@ -12,8 +12,8 @@
 
 #include "dds_support.h"
 #include "intentnav/dds/participant.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/world/house.h"
 #include "unitree_link.h"
 
 namespace intentnav::samples {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "intentnav/dds/simulated_unitree_robot.h"
-#include "intentnav/sim/agent.h"
-#include "intentnav/sim/world_grid.h"
+#include "intentnav/sim/episodes/agent.h"
+#include "intentnav/sim/episodes/world_grid.h"
 
 namespace intentnav::samples {
 

@@ -4,7 +4,7 @@
 // SetVelocity from a 0.3 s watchdog) over loopback DDS -> SimulatedUnitreeRobot (G1) on a
 // second participant -> the twist it executed moves the robot in the world. With
 // --network-interface it runs the real-robot bring-up instead (see README.md).
-#include "intentnav/sim/agent.h"
+#include "intentnav/sim/episodes/agent.h"
 #include "unitree_sample.h"
 
 int main(int argc, char** argv) {

@@ -15,7 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "intentnav/intentnav.h"
-#include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/world/box_scene.h"
 
 namespace {
 

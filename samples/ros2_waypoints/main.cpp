@@ -20,8 +20,8 @@
 #include "intentnav/dds/participant.h"
 #include "intentnav/dds/ros2_odometry_subscriber.h"
 #include "intentnav/dds/ros2_waypoint_publisher.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/world/house.h"
 #include "point_reader.h"
 #include "ros2_waypoint_link.h"
 

@@ -14,9 +14,9 @@
 #include <memory>
 
 #include "intentnav/dds/domain_options.h"
-#include "intentnav/sim/agent.h"
-#include "intentnav/sim/house_world.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/closed_loop/house_world.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
+#include "intentnav/sim/episodes/agent.h"
 
 namespace intentnav::samples {
 

@@ -11,7 +11,7 @@
 #include "intentnav/can/base_config.h"
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/frame_transport.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
 
 namespace intentnav::samples {
 

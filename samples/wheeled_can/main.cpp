@@ -19,10 +19,10 @@
 #include "intentnav/can/base_config.h"
 #include "intentnav/can/command_rate_meter.h"
 #include "intentnav/config/yaml_config.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/episode_media.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/benchmark/episode_media.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/world/house.h"
 #include "sample_support.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "intentnav/core/status.h"
-#include "intentnav/sim/demonstrator.h"
+#include "intentnav/sim/training/demonstrator.h"
 
 namespace intentnav::sim::tools {
 

@@ -7,10 +7,10 @@
 #include <opencv2/core/utility.hpp>
 
 #include "commands.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/benchmark_report.h"
-#include "intentnav/sim/demonstrator.h"
-#include "intentnav/sim/episode_runner.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/benchmark/benchmark_report.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/training/demonstrator.h"
 
 namespace intentnav::sim::tools {
 

@@ -26,15 +26,15 @@
 #include "commands.h"
 #include "intentnav/core/log.h"
 #include "intentnav/policy/selector.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/benchmark_report.h"
-#include "intentnav/sim/episode_runner.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/house_appearance.h"
-#include "intentnav/sim/house_render.h"
-#include "intentnav/sim/scene_renderer.h"
-#include "intentnav/sim/sensor_noise.h"
-#include "intentnav/sim/simulated_detector.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/benchmark/benchmark_report.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/house_appearance.h"
+#include "intentnav/sim/world/house_render.h"
+#include "intentnav/sim/world/scene_renderer.h"
+#include "intentnav/sim/world/sensor_noise.h"
+#include "intentnav/sim/world/simulated_detector.h"
 
 namespace intentnav::sim::tools {
 
@@ -213,9 +213,9 @@ int EpisodesCommand(const std::string& split, int houses, int per_house, const s
   return 0;
 }
 
-void PrintAggregate(const std::vector<eval::EpisodeMetrics>& metrics) {
-  eval::AggregateMetrics a;
-  if (!eval::Aggregate(metrics, &a).ok()) return;
+void PrintAggregate(const std::vector<EpisodeMetrics>& metrics) {
+  AggregateMetrics a;
+  if (!Aggregate(metrics, &a).ok()) return;
   std::printf(
       "%d episodes: SR %.1f  SPL %.1f  SoftSPL %.1f  DTG %.2f m (%d unreachable)  LSR %.3f  PMR "
       "%.3f\n",
@@ -228,7 +228,7 @@ int RunCommand(const std::string& episodes_path, const std::string& policy, cons
   if (const Status s = LoadEpisodes(episodes_path, &episodes); !s.ok()) return Fail(s);
   if (limit > 0 && static_cast<std::size_t>(limit) < episodes.size()) episodes.resize(limit);
   std::vector<RecordedEpisode> recorded;
-  std::vector<eval::EpisodeMetrics> metrics;
+  std::vector<EpisodeMetrics> metrics;
   std::map<uint32_t, std::pair<House, WorldGrid>> houses;
   std::mt19937 rng(1);
   for (std::size_t i = 0; i < episodes.size(); ++i) {
@@ -275,7 +275,7 @@ int RunCommand(const std::string& episodes_path, const std::string& policy, cons
       return Fail(Status(StatusCode::kInvalidArgument, "mode must be discrete or continuous"));
     }
     if (!s.ok()) return Fail(s);
-    eval::EpisodeMetrics m;
+    EpisodeMetrics m;
     if (const Status ss = ScoreEpisode(grid, e, rec, &m); !ss.ok()) return Fail(ss);
     std::printf("  [%3zu/%zu] %-32s %-10s steps %4zu  %s  SPL %.2f  DTG %.2f\n", i + 1,
                 episodes.size(), e.episode_id.c_str(), e.object_category.c_str(),
@@ -298,7 +298,7 @@ int ScoreCommand(const std::string& episodes_path, const std::string& replay_pat
   if (const Status s = LoadReferenceReplay(replay_path, &replays); !s.ok()) return Fail(s);
   std::map<std::string, const Episode*> by_id;
   for (const Episode& e : episodes) by_id[e.episode_id] = &e;
-  std::vector<eval::EpisodeMetrics> metrics;
+  std::vector<EpisodeMetrics> metrics;
   for (const RecordedEpisode& r : replays) {
     const auto it = by_id.find(r.episode_id);
     if (it == by_id.end())
@@ -309,7 +309,7 @@ int ScoreCommand(const std::string& episodes_path, const std::string& replay_pat
     if (const Status s = BuildWorldGrid(h.scene, h.bounds_min, h.bounds_max, AgentBody{}, &g);
         !s.ok())
       return Fail(s);
-    eval::EpisodeMetrics m;
+    EpisodeMetrics m;
     if (const Status s = ScoreEpisode(g, *it->second, r, &m); !s.ok()) return Fail(s);
     metrics.push_back(m);
   }

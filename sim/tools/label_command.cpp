@@ -13,8 +13,8 @@
 
 #include "commands.h"
 #include "intentnav/config/yaml_config.h"
-#include "intentnav/sim/intent_labeling.h"
-#include "intentnav/sim/training_corpus.h"
+#include "intentnav/sim/training/intent_labeling.h"
+#include "intentnav/sim/training/training_corpus.h"
 
 namespace intentnav::sim::tools {
 namespace {

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "commands.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/soak.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/benchmark/soak.h"
 
 namespace intentnav::sim::tools {
 

@@ -11,12 +11,12 @@
 
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/runtime/navigator.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/closed_loop.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/house_world.h"
-#include "intentnav/sim/simulated_detector.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/closed_loop/closed_loop.h"
+#include "intentnav/sim/closed_loop/house_world.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/simulated_detector.h"
 #include "reliability/reliability_rig.h"
 
 namespace intentnav::reliability {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "intentnav/runtime/navigator.h"
-#include "intentnav/sim/scene_renderer.h"
+#include "intentnav/sim/world/scene_renderer.h"
 #include "support/test_scenes.h"
 
 namespace intentnav::runtime {

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "intentnav/sim/agent.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/world_grid.h"
+#include "intentnav/sim/episodes/agent.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/episodes/world_grid.h"
+#include "intentnav/sim/world/house.h"
 #include "support/test_scenes.h"
 
 namespace intentnav::sim {

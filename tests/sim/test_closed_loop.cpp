@@ -20,12 +20,12 @@
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/policy/selector.h"
 #include "intentnav/runtime/navigator.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/benchmark_report.h"
-#include "intentnav/sim/closed_loop.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/episode_runner.h"
-#include "intentnav/sim/house.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/benchmark/benchmark_report.h"
+#include "intentnav/sim/closed_loop/closed_loop.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
 namespace {
@@ -81,7 +81,7 @@ TEST(ClosedLoop, NearestAgentReachesANearbyGoal) {
   for (int i = 1; i <= 6; ++i) EXPECT_EQ(r.recorded.steps[i].action, Action::kTurnLeft) << i;
 
   // Scored by the sim's own ScoreEpisode on the recorded trajectory ...
-  eval::EpisodeMetrics m;
+  EpisodeMetrics m;
   ASSERT_TRUE(ScoreEpisode(world->grid(), e, r.recorded, &m).ok());
   EXPECT_TRUE(m.called_stop);
   EXPECT_TRUE(m.success) << "ended " << m.final_view_point_distance << " m from a view point";
@@ -102,7 +102,7 @@ TEST(ClosedLoop, NearestAgentReachesANearbyGoal) {
     EXPECT_EQ(g.category, "plant");
     for (const Eigen::Vector2d& v : g.view_points) best = std::min(best, (v - end).norm());
   }
-  EXPECT_LE(best, eval::EpisodeMetricsOptions{}.success_distance);
+  EXPECT_LE(best, EpisodeMetricsOptions{}.success_distance);
   EXPECT_TRUE(world->grid().Navigable(end.x(), end.y()));
 }
 
@@ -191,7 +191,7 @@ TEST(Benchmark, AggregateIsTheMeanOfItsEpisodes) {
     ecr += e.metrics.ecr.value;
     actions += e.actions;
   }
-  const eval::AggregateMetrics& a = r.aggregate;
+  const AggregateMetrics& a = r.aggregate;
   EXPECT_EQ(a.episodes, 2);
   EXPECT_NEAR(a.success_rate, 100.0 * sr / 2, 1e-9);
   EXPECT_NEAR(a.spl, 100.0 * spl / 2, 1e-9);

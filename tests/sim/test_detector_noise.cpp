@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/house_appearance.h"
-#include "intentnav/sim/sensor_noise.h"
-#include "intentnav/sim/simulated_detector.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/house_appearance.h"
+#include "intentnav/sim/world/sensor_noise.h"
+#include "intentnav/sim/world/simulated_detector.h"
 
 namespace intentnav::sim {
 namespace {

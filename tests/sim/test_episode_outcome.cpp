@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "intentnav/sim/benchmark_report.h"
-#include "intentnav/sim/episode_outcome.h"
+#include "intentnav/sim/benchmark/benchmark_report.h"
+#include "intentnav/sim/closed_loop/episode_outcome.h"
 
 namespace intentnav::sim {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "intentnav/sim/episode_runner.h"
-#include "intentnav/sim/house.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
 namespace {
@@ -25,7 +25,7 @@ Fixture Make(uint32_t seed, int n) {
 }
 
 TEST(EpisodeRunner, OracleReachesEveryGoalWithHighSpl) {
-  std::vector<eval::EpisodeMetrics> all;
+  std::vector<EpisodeMetrics> all;
   for (uint32_t seed = 100010; seed < 100016; ++seed) {
     const Fixture f = Make(seed, 4);
     for (const Episode& e : f.episodes) {
@@ -36,15 +36,15 @@ TEST(EpisodeRunner, OracleReachesEveryGoalWithHighSpl) {
           RunDiscreteEpisode(f.grid, e, MakeOracleDiscretePolicy(f.grid, field), &rec).ok());
       EXPECT_EQ(rec.steps.front().action, Action::kStop);  // the dummy start
       EXPECT_LE(static_cast<int>(rec.steps.size()), e.max_actions + 1);
-      eval::EpisodeMetrics m;
+      EpisodeMetrics m;
       ASSERT_TRUE(ScoreEpisode(f.grid, e, rec, &m).ok());
       EXPECT_TRUE(m.success) << e.episode_id << " dtg " << m.dtg;
       all.push_back(m);
     }
   }
   ASSERT_GE(all.size(), 15u);
-  eval::AggregateMetrics agg;
-  ASSERT_TRUE(eval::Aggregate(all, &agg).ok());
+  AggregateMetrics agg;
+  ASSERT_TRUE(Aggregate(all, &agg).ok());
   std::printf("oracle: %d episodes, SR %.1f, SPL %.1f\n", agg.episodes, agg.success_rate, agg.spl);
   EXPECT_GE(agg.success_rate, 100.0);
   // 0.25 m steps on 30 deg headings cannot follow the 8-connected geodesic exactly, but the
@@ -62,7 +62,7 @@ TEST(EpisodeRunner, StandingStillFailsAndScoresZero) {
                   f.grid, e, [](const AgentState&, int32_t, bool) { return Action::kStop; }, &rec)
                   .ok());
   ASSERT_EQ(rec.steps.size(), 2u);
-  eval::EpisodeMetrics m;
+  EpisodeMetrics m;
   ASSERT_TRUE(ScoreEpisode(f.grid, e, rec, &m).ok());
   EXPECT_FALSE(m.success);
   EXPECT_EQ(m.spl, 0.0);

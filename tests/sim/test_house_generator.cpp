@@ -9,8 +9,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/house_render.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/house_render.h"
 
 namespace intentnav::sim {
 namespace {

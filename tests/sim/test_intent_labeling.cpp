@@ -14,12 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "intentnav/config/yaml_config.h"
-#include "intentnav/sim/benchmark.h"
-#include "intentnav/sim/demonstrator.h"
-#include "intentnav/sim/episode_runner.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/intent_labeling.h"
-#include "intentnav/sim/training_corpus.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/training/demonstrator.h"
+#include "intentnav/sim/training/intent_labeling.h"
+#include "intentnav/sim/training/training_corpus.h"
+#include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
 namespace {
@@ -197,7 +197,7 @@ TEST(Demonstrator, FindsANearbyGoalDeterministicallyWithActionsOnly) {
   for (std::size_t i = 1; i < r.steps.size(); ++i) EXPECT_NE(r.steps[i].action, Action::kOther);
   std::unique_ptr<HouseWorld> world;
   ASSERT_TRUE(HouseWorld::Create(100003, AgentBody{}, &world).ok());
-  eval::EpisodeMetrics m;
+  EpisodeMetrics m;
   ASSERT_TRUE(ScoreEpisode(world->grid(), a.episode, r, &m).ok());
   EXPECT_TRUE(m.success);
   EXPECT_NEAR(m.spl, e.metrics.spl, 1e-9);

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/scene_renderer.h"
+#include "intentnav/sim/world/house.h"
+#include "intentnav/sim/world/scene_renderer.h"
 #include "support/test_scenes.h"
 
 namespace intentnav::sim {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "intentnav/config/yaml_config.h"
-#include "intentnav/sim/episode_runner.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/soak.h"
+#include "intentnav/sim/benchmark/soak.h"
+#include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
 namespace {

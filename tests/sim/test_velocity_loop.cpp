@@ -8,9 +8,9 @@
 
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/runtime/waypoint_follower.h"
-#include "intentnav/sim/episode.h"
-#include "intentnav/sim/house.h"
-#include "intentnav/sim/velocity_loop.h"
+#include "intentnav/sim/closed_loop/velocity_loop.h"
+#include "intentnav/sim/episodes/episode.h"
+#include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
 namespace {
@@ -98,14 +98,14 @@ TEST(VelocityLoop, IdealRobotReachesTheNearbyPlant) {
   // Control ran every tick between frames: 10 per 0.2 s frame at 50 Hz.
   EXPECT_GE(link.controls, (r.frames - 1) * 10);
   // Ground truth: the true end point is within the success distance of a plant's view point.
-  const eval::TrajectoryStep& end = r.trajectory.steps.back();
+  const TrajectoryStep& end = r.trajectory.steps.back();
   double best = std::numeric_limits<double>::infinity();
   for (const GoalInstance& g : e.goals) {
     EXPECT_EQ(g.category, "plant");
     for (const Eigen::Vector2d& v : g.view_points)
       best = std::min(best, (v - Eigen::Vector2d(end.x, end.y)).norm());
   }
-  EXPECT_LE(best, eval::EpisodeMetricsOptions{}.success_distance);
+  EXPECT_LE(best, EpisodeMetricsOptions{}.success_distance);
   EXPECT_NEAR(r.path_length, r.metrics.path_length, 0.2);
 }
 

@@ -6,7 +6,7 @@
 
 #include "intentnav/map/bev_map.h"
 #include "intentnav/map/depth_integrator.h"
-#include "intentnav/sim/box_scene.h"
+#include "intentnav/sim/world/box_scene.h"
 
 namespace intentnav::testing {
 

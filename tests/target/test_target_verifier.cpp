@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "intentnav/sim/scene_renderer.h"
+#include "intentnav/sim/world/scene_renderer.h"
 #include "intentnav/target/target_verifier.h"
 #include "support/test_scenes.h"
 
