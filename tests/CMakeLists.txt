@@ -39,6 +39,7 @@ add_executable(intentnav_unit_tests
   planning/test_path_follower.cpp
   planning/test_footprint_checker.cpp
   target/test_target_verifier.cpp
+  target/test_objectnav_categories.cpp
   target/test_lidar_target_locator.cpp
   platform_adapters/can/test_loopback_transport.cpp
   platform_adapters/can/test_slcan.cpp

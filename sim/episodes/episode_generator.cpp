@@ -5,6 +5,7 @@
 #include "intentnav/eval/geodesic_field.h"
 #include "intentnav/sim/episodes/episode.h"
 #include "intentnav/sim/episodes/episode_runner.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::sim {
 namespace {
@@ -23,8 +24,8 @@ Eigen::Vector2d NearestOnBox(const Eigen::Vector2d& p, const Eigen::Vector2d& lo
 }  // namespace
 
 const std::vector<std::string>& ObjectNavGoalCategories() {
-  static const std::vector<std::string> kCategories = {"chair",  "bed",        "plant",
-                                                       "toilet", "tv_monitor", "sofa"};
+  static const std::vector<std::string> kCategories(target::kHm3dGoalCategories.begin(),
+                                                    target::kHm3dGoalCategories.end());
   return kCategories;
 }
 

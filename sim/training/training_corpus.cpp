@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "intentnav/sim/world/house.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::sim {
 namespace {
@@ -40,13 +41,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(CorpusStats, episodes, kept, dro
                                                 intent_agree_2, samples_per_goal)
 
 const std::vector<std::string>& CorpusCategories() {
-  static const std::vector<std::string> kCategories = {
-      "chair",   "table",      "picture",       "cabinet",
-      "cushion", "sofa",       "bed",           "chest_of_drawers",
-      "plant",   "sink",       "toilet",        "stool",
-      "towel",   "tv_monitor", "shower",        "bathtub",
-      "counter", "fireplace",  "gym_equipment", "seating",
-      "clothes"};
+  static const std::vector<std::string> kCategories = target::ObjectNavCategoryNames();
   return kCategories;
 }
 

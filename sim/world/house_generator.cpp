@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "intentnav/sim/world/house.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::sim {
 namespace {
@@ -714,13 +715,12 @@ int32_t House::RoomAt(const Eigen::Vector2d& p) const {
 }
 
 const std::vector<std::string>& HouseObjectCategories() {
-  static const std::vector<std::string> kCategories{
-      "chair",   "table",      "picture",       "cabinet",
-      "cushion", "sofa",       "bed",           "chest_of_drawers",
-      "plant",   "sink",       "toilet",        "stool",
-      "towel",   "tv_monitor", "shower",        "bathtub",
-      "counter", "fireplace",  "gym_equipment", "seating",
-      "clothes", "fridge",     "desk"};
+  // The ObjectNav goals, then the furniture only the houses have (semantic ids follow this).
+  static const std::vector<std::string> kCategories = [] {
+    std::vector<std::string> c = target::ObjectNavCategoryNames();
+    c.insert(c.end(), {"fridge", "desk"});
+    return c;
+  }();
   return kCategories;
 }
 

@@ -17,19 +17,16 @@
 #include "intentnav/policy/learned_inputs.h"
 #include "intentnav/policy/learned_selector.h"
 #include "intentnav/runtime/navigator.h"
+#include "intentnav/target/objectnav_categories.h"
 #include "support/test_scenes.h"
 
 namespace intentnav::policy {
 namespace {
 
 constexpr double kA = 8.0, kB = 4.0, kC = 50.0, kD = 0.5, kP = 4.0, kV = 4.0;
-const char* const kCategories[] = {"chair",   "table",      "picture",       "cabinet",
-                                   "cushion", "sofa",       "bed",           "chest_of_drawers",
-                                   "plant",   "sink",       "toilet",        "stool",
-                                   "towel",   "tv_monitor", "shower",        "bathtub",
-                                   "counter", "fireplace",  "gym_equipment", "seating",
-                                   "clothes"};
-constexpr int kK = 21;
+// make_reference_model.py writes its categories in the same order.
+const auto& kCategories = target::kObjectNavCategories;
+constexpr int kK = static_cast<int>(target::kObjectNavCategories.size());
 
 std::string RefDir() { return INTENTNAV_REFERENCE_MODEL_DIR; }
 

@@ -11,6 +11,7 @@
 
 #include "intentnav/sim/world/house.h"
 #include "intentnav/sim/world/house_render.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::sim {
 namespace {
@@ -254,10 +255,19 @@ TEST(HouseGenerator, ObjectsFollowRoomPriorsAndCoverHm3dCategories) {
       seen.insert(o.category);
     }
   }
-  for (const char* c : {"chair", "bed", "plant", "toilet", "tv_monitor", "sofa"}) {
+  for (const char* c : target::kHm3dGoalCategories) {
     EXPECT_TRUE(seen.count(c)) << c;
   }
   EXPECT_GE(seen.size(), 15u);
+}
+
+// Semantic category ids are indices into this list: the ObjectNav goals in the table's order,
+// then the two categories only the houses have.
+TEST(HouseGenerator, CategoriesAreTheObjectNavTableThenFridgeAndDesk) {
+  std::vector<std::string> want = target::ObjectNavCategoryNames();
+  want.push_back("fridge");
+  want.push_back("desk");
+  EXPECT_EQ(HouseObjectCategories(), want);
 }
 
 TEST(HouseGenerator, SeedSplitsAreDisjoint) {

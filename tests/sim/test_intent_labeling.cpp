@@ -20,6 +20,7 @@
 #include "intentnav/sim/training/intent_labeling.h"
 #include "intentnav/sim/training/training_corpus.h"
 #include "intentnav/sim/world/house.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::sim {
 namespace {
@@ -505,5 +506,11 @@ TEST(IntentLabeling, SamplesDoNotDependOnHowFastTheSelectorAnswers) {
   bad.recorder_delay = -1.0;
   EXPECT_EQ(ValidateIntentLabelingOptions(bad).code(), StatusCode::kInvalidArgument);
 }
+// A corpus goal id is an index into this list; the trainer and the learned model read the ids
+// with the same table.
+TEST(TrainingCorpus, CategoriesAreTheObjectNavTable) {
+  EXPECT_EQ(CorpusCategories(), target::ObjectNavCategoryNames());
+}
+
 }  // namespace
 }  // namespace intentnav::sim

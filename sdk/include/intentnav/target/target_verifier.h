@@ -18,6 +18,7 @@
 #include "intentnav/core/pose.h"
 #include "intentnav/core/status.h"
 #include "intentnav/map/depth_image.h"
+#include "intentnav/target/objectnav_categories.h"
 
 namespace intentnav::target {
 
@@ -31,13 +32,7 @@ struct Detection {
 struct TargetOptions {
   // Goals a navigator accepts (HM3D's 6 and MP3D's 21 ObjectNav categories); anything else
   // is kUnknownCategory.
-  std::vector<std::string> categories = {
-      "chair",   "table",      "picture",       "cabinet",
-      "cushion", "sofa",       "bed",           "chest_of_drawers",
-      "plant",   "sink",       "toilet",        "stool",
-      "towel",   "tv_monitor", "shower",        "bathtub",
-      "counter", "fireplace",  "gym_equipment", "seating",
-      "clothes"};
+  std::vector<std::string> categories = ObjectNavCategoryNames();
   double detection_threshold = 0.3;   // proposals below are ignored
   double acceptance_threshold = 0.4;  // a positive frame needs one matching proposal above
   // Detector labels accepted for a goal category (the goal's own name always is).
