@@ -13,6 +13,8 @@ add_library(intentnav_sim STATIC
   world/box_scene.cpp
   world/scene_renderer.cpp
   world/house_appearance.cpp
+  world/house_layout.cpp
+  world/house_furnishing.cpp
   world/house_generator.cpp
   world/house_render.cpp
   world/simulated_detector.cpp
