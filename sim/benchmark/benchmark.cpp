@@ -161,6 +161,127 @@ runtime::LatencySummary PoolLatency(const std::vector<runtime::LatencySummary>& 
   return out;
 }
 
+namespace {
+
+// The name results and videos show for the selector.
+std::string PolicyName(const BenchmarkOptions& options) {
+  return options.policy_name.empty() ? options.navigator.selection.selector : options.policy_name;
+}
+
+// An episode's entry in the results, from its closed-loop run (the recording moved out when
+// kept).
+BenchmarkEpisode ToBenchmarkEpisode(const Episode& e, bool keep_recordings, ClosedLoopResult* r) {
+  BenchmarkEpisode be;
+  be.episode_id = e.episode_id;
+  be.scene_id = e.scene_id;
+  be.house_seed = e.house_seed;
+  be.object_category = e.object_category;
+  be.geodesic_distance = e.geodesic_distance;
+  be.metrics = r->metrics;
+  be.actions = r->actions;
+  be.decisions = r->decisions;
+  be.collisions = r->collisions;
+  be.forced_decisions = r->forced_decisions;
+  be.decision_timeouts = r->decision_timeouts;
+  be.final_state = r->final_state;
+  be.target_accepted = r->target_accepted;
+  be.outcome = r->outcome;
+  be.wall_seconds = r->wall_seconds;
+  if (keep_recordings) be.recorded = std::move(r->recorded);
+  if (!r->navigator_error.ok())
+    be.error = std::string(StatusCodeName(r->navigator_error.code())) + ": " +
+               r->navigator_error.message();
+  double sum = 0.0;
+  for (double x : r->render_ms) sum += x;
+  be.render_ms_mean = r->render_ms.empty() ? 0.0 : sum / static_cast<double>(r->render_ms.size());
+  return be;
+}
+
+// Runs episode `index` of the benchmark in `world` (its house) with a fresh Navigator: the
+// video when it is among the first video_episodes, the final-map PNG, the entry in the results,
+// the navigator's latency and the episode's render times (appended to *render_ms).
+Status RunBenchmarkEpisode(std::size_t index, const Episode& e, const BenchmarkOptions& options,
+                           HouseWorld* world, BenchmarkEpisode* out,
+                           runtime::LatencyReport* latency, std::vector<double>* render_ms) {
+  const std::string stem =
+      options.out_dir.empty()
+          ? std::string()
+          : (std::filesystem::path(options.out_dir) / FileStem(index, e.episode_id)).string();
+  EpisodeVideo video;
+  ClosedLoopObserver observer;
+  std::string video_path;
+  if (!stem.empty() && static_cast<int32_t>(index) < options.video_episodes) {
+    video_path = stem + ".avi";
+    INTENTNAV_RETURN_IF_ERROR(video.Open(
+        video_path, options.video_fps, options.closed_loop.camera.width,
+        options.closed_loop.camera.height,
+        e.episode_id + "  goal: " + e.object_category + "  (" + PolicyName(options) + ")"));
+    observer = [&video](const ClosedLoopStepView& v) { (void)video.Add(v); };
+  }
+  std::unique_ptr<runtime::Navigator> navigator;
+  INTENTNAV_RETURN_IF_ERROR(runtime::Navigator::Create(options.navigator, &navigator));
+  runtime::Navigator* nav = navigator.get();
+  ClosedLoopOptions closed_loop = options.closed_loop;
+  if (options.hooks) {
+    EpisodeHooks hooks;
+    INTENTNAV_RETURN_IF_ERROR(options.hooks(e, world, &hooks));
+    if (hooks.selector) INTENTNAV_RETURN_IF_ERROR(nav->SetSelector(std::move(hooks.selector)));
+    if (hooks.action_filter) closed_loop.action_filter = std::move(hooks.action_filter);
+  }
+  ClosedLoopResult r;
+  INTENTNAV_RETURN_IF_ERROR(RunClosedLoopEpisode(nav, world, e, closed_loop, &r, observer));
+  std::string map_png;
+  if (!video_path.empty()) INTENTNAV_RETURN_IF_ERROR(video.Close());
+  if (!stem.empty() && options.write_maps) {
+    map_png = stem + "_map.png";
+    INTENTNAV_RETURN_IF_ERROR(WriteEpisodeMap(*nav, world->house(), e, r, map_png));
+  }
+  BenchmarkEpisode be = ToBenchmarkEpisode(e, options.keep_recordings, &r);
+  be.video = video_path;
+  be.map_png = map_png;
+  render_ms->insert(render_ms->end(), r.render_ms.begin(), r.render_ms.end());
+  *latency = nav->Latency();
+  *out = std::move(be);
+  return Status::Ok();
+}
+
+// The aggregate over the episodes (metrics, ends, means), the navigators' latency pooled and
+// the sim's render times summarised.
+Status SummariseBenchmark(const BenchmarkOptions& options, int32_t jobs,
+                          std::vector<BenchmarkEpisode> results,
+                          const std::vector<runtime::LatencyReport>& latency,
+                          const std::vector<std::vector<double>>& render_ms, BenchmarkResult* out) {
+  BenchmarkResult res;
+  res.selector = PolicyName(options);
+  res.jobs = jobs;
+  std::vector<EpisodeMetrics> metrics;
+  double actions = 0.0, blocked = 0.0;
+  for (const BenchmarkEpisode& be : results) {
+    metrics.push_back(be.metrics);
+    actions += be.actions;
+    blocked += be.collisions;
+    res.errored_episodes += be.error.empty() ? 0 : 1;
+    res.decision_timeouts += be.decision_timeouts;
+    AddToFailureTable(be.object_category, be.outcome, &res.ends);
+  }
+  INTENTNAV_RETURN_IF_ERROR(Aggregate(metrics, &res.aggregate));
+  res.mean_actions = actions / static_cast<double>(results.size());
+  res.blocked_rate = actions > 0 ? blocked / actions : 0.0;
+  for (int m = 0; m < static_cast<int>(runtime::LatencyModule::kCount); ++m) {
+    std::vector<runtime::LatencySummary> parts;
+    for (const runtime::LatencyReport& l : latency) parts.push_back(l.modules[m]);
+    res.latency.modules[m] = PoolLatency(parts);
+  }
+  std::vector<double> all_render;
+  for (const auto& v : render_ms) all_render.insert(all_render.end(), v.begin(), v.end());
+  res.sim_render = SummariseSamples(std::move(all_render));
+  res.episodes = std::move(results);
+  *out = std::move(res);
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions& options,
                     BenchmarkResult* out, const BenchmarkProgressCallback& progress) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "result output is NULL");
@@ -190,6 +311,8 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
   BenchmarkProgress prog;
   prog.total = static_cast<int32_t>(episodes.size());
 
+  // Each worker takes the next episode until none is left or one has failed; the world is
+  // kept while consecutive episodes share a house.
   const auto worker = [&](int32_t j) {
     std::unique_ptr<HouseWorld> world;
     const auto fail = [&](const Status& s, const std::string& where) {
@@ -206,82 +329,16 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
             !s.ok())
           return fail(s, "house " + std::to_string(e.house_seed));
       }
-      const std::string stem =
-          options.out_dir.empty()
-              ? std::string()
-              : (std::filesystem::path(options.out_dir) / FileStem(i, e.episode_id)).string();
-      EpisodeVideo video;
-      ClosedLoopObserver observer;
-      std::string video_path;
-      if (!stem.empty() && static_cast<int32_t>(i) < options.video_episodes) {
-        video_path = stem + ".avi";
-        const Status s =
-            video.Open(video_path, options.video_fps, options.closed_loop.camera.width,
-                       options.closed_loop.camera.height,
-                       e.episode_id + "  goal: " + e.object_category + "  (" +
-                           (options.policy_name.empty() ? options.navigator.selection.selector
-                                                        : options.policy_name) +
-                           ")");
-        if (!s.ok()) return fail(s, e.episode_id);
-        observer = [&video](const ClosedLoopStepView& v) { (void)video.Add(v); };
-      }
-      std::unique_ptr<runtime::Navigator> navigator;
-      if (const Status s = runtime::Navigator::Create(options.navigator, &navigator); !s.ok())
-        return fail(s, e.episode_id);
-      runtime::Navigator* nav = navigator.get();
-      ClosedLoopOptions closed_loop = options.closed_loop;
-      if (options.hooks) {
-        EpisodeHooks hooks;
-        if (const Status s = options.hooks(e, world.get(), &hooks); !s.ok())
-          return fail(s, e.episode_id);
-        if (hooks.selector) {
-          if (const Status s = nav->SetSelector(std::move(hooks.selector)); !s.ok())
-            return fail(s, e.episode_id);
-        }
-        if (hooks.action_filter) closed_loop.action_filter = std::move(hooks.action_filter);
-      }
-      ClosedLoopResult r;
-      if (const Status s = RunClosedLoopEpisode(nav, world.get(), e, closed_loop, &r, observer);
+      BenchmarkEpisode be;
+      if (const Status s =
+              RunBenchmarkEpisode(i, e, options, world.get(), &be, &latency[i], &render_ms[j]);
           !s.ok())
         return fail(s, e.episode_id);
-      BenchmarkEpisode be;
-      if (!video_path.empty()) {
-        if (const Status s = video.Close(); !s.ok()) return fail(s, e.episode_id);
-        be.video = video_path;
-      }
-      if (!stem.empty() && options.write_maps) {
-        be.map_png = stem + "_map.png";
-        if (const Status s = WriteEpisodeMap(*nav, world->house(), e, r, be.map_png); !s.ok())
-          return fail(s, e.episode_id);
-      }
-      be.episode_id = e.episode_id;
-      be.scene_id = e.scene_id;
-      be.house_seed = e.house_seed;
-      be.object_category = e.object_category;
-      be.geodesic_distance = e.geodesic_distance;
-      be.metrics = r.metrics;
-      be.actions = r.actions;
-      be.decisions = r.decisions;
-      be.collisions = r.collisions;
-      be.forced_decisions = r.forced_decisions;
-      be.decision_timeouts = r.decision_timeouts;
-      be.final_state = r.final_state;
-      be.target_accepted = r.target_accepted;
-      be.outcome = r.outcome;
-      be.wall_seconds = r.wall_seconds;
-      if (options.keep_recordings) be.recorded = std::move(r.recorded);
-      if (!r.navigator_error.ok())
-        be.error = std::string(StatusCodeName(r.navigator_error.code())) + ": " +
-                   r.navigator_error.message();
-      double sum = 0.0;
-      for (double x : r.render_ms) sum += x;
-      be.render_ms_mean = r.render_ms.empty() ? 0.0 : sum / static_cast<double>(r.render_ms.size());
-      render_ms[j].insert(render_ms[j].end(), r.render_ms.begin(), r.render_ms.end());
-      latency[i] = nav->Latency();
+      const bool success = be.metrics.success;
       std::lock_guard<std::mutex> lock(mu);
       results[i] = std::move(be);
       ++prog.done;
-      prog.successes += r.metrics.success ? 1 : 0;
+      prog.successes += success ? 1 : 0;
       prog.elapsed_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
       if (progress) progress(prog);
     }
@@ -297,31 +354,8 @@ Status RunBenchmark(const std::vector<Episode>& episodes, const BenchmarkOptions
   if (failed.load()) return first_error;
 
   BenchmarkResult res;
-  res.selector =
-      options.policy_name.empty() ? options.navigator.selection.selector : options.policy_name;
-  res.jobs = jobs;
-  std::vector<EpisodeMetrics> metrics;
-  double actions = 0.0, blocked = 0.0;
-  for (const BenchmarkEpisode& be : results) {
-    metrics.push_back(be.metrics);
-    actions += be.actions;
-    blocked += be.collisions;
-    res.errored_episodes += be.error.empty() ? 0 : 1;
-    res.decision_timeouts += be.decision_timeouts;
-    AddToFailureTable(be.object_category, be.outcome, &res.ends);
-  }
-  INTENTNAV_RETURN_IF_ERROR(Aggregate(metrics, &res.aggregate));
-  res.mean_actions = actions / static_cast<double>(results.size());
-  res.blocked_rate = actions > 0 ? blocked / actions : 0.0;
-  for (int m = 0; m < static_cast<int>(runtime::LatencyModule::kCount); ++m) {
-    std::vector<runtime::LatencySummary> parts;
-    for (const runtime::LatencyReport& l : latency) parts.push_back(l.modules[m]);
-    res.latency.modules[m] = PoolLatency(parts);
-  }
-  std::vector<double> all_render;
-  for (const auto& v : render_ms) all_render.insert(all_render.end(), v.begin(), v.end());
-  res.sim_render = SummariseSamples(std::move(all_render));
-  res.episodes = std::move(results);
+  INTENTNAV_RETURN_IF_ERROR(
+      SummariseBenchmark(options, jobs, std::move(results), latency, render_ms, &res));
   res.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   *out = std::move(res);
   return Status::Ok();

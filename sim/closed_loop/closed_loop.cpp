@@ -126,6 +126,162 @@ Status ScoreClosedLoopEpisode(const WorldGrid& grid, const Episode& episode,
                          explored != nullptr ? &coverage : nullptr);
 }
 
+namespace {
+
+// What the loop carries from one action to the next besides the agent's state.
+struct LoopState {
+  uint64_t last_decision = 0;
+  bool target_available = false;  // the last applied decision offered the target
+  bool target_chosen = false;     // and chose it
+  EpisodeEndFacts end;            // what the failure taxonomy needs, as of the last action
+};
+
+// The start state as the first step of the recording and the trajectory (Habitat's dummy
+// STOP).
+void RecordStart(const Episode& episode, const AgentState& state, ClosedLoopResult* res) {
+  res->recorded.episode_id = episode.episode_id;
+  res->recorded.scene_id = episode.scene_id;
+  res->recorded.object_category = episode.object_category;
+  res->recorded.steps.push_back({Action::kStop, state, std::nullopt});
+  TrajectoryStep first;
+  first.x = state.position.x();
+  first.y = state.position.y();
+  first.yaw = state.yaw;
+  first.action = Action::kStop;
+  first.target_available = false;
+  res->trajectory.steps.push_back(first);
+}
+
+// Renders the frame at the true state and feeds it to the navigator at sim time t; *believed
+// is the pose the navigator was given. With track_explored_area, the explored area after the
+// frame goes on the trajectory's last step.
+Status Observe(runtime::Navigator* nav, HouseWorld* world, const ClosedLoopOptions& o,
+               const map::PinholeIntrinsics& k, const AgentState& truth, double t, SensorFeed* feed,
+               AgentState* believed, ClosedLoopResult* res) {
+  double ms = 0.0;
+  INTENTNAV_RETURN_IF_ERROR(FeedSensors(nav, world, o.camera, k, o.detector, o.depth_noise,
+                                        o.pose_noise, truth, std::nullopt, t, feed, believed, &ms));
+  res->render_ms.push_back(ms);
+  if (o.track_explored_area) {
+    double area = 0.0;
+    INTENTNAV_RETURN_IF_ERROR(ExploredArea(*nav, &feed->scratch, &area));
+    res->trajectory.steps.back().explored_area = area;
+  }
+  return Status::Ok();
+}
+
+// Update(); WaitForDecision(); Update() again, so runs are deterministic. A newly applied
+// decision is counted, with whether it offered and chose the target.
+Status Decide(runtime::Navigator* nav, double decision_timeout, double t, runtime::UpdateResult* u,
+              LoopState* loop, ClosedLoopResult* res) {
+  INTENTNAV_RETURN_IF_ERROR(nav->Update(t, u));
+  const Status w = nav->WaitForDecision(decision_timeout);
+  if (w.code() == StatusCode::kTimeout) {
+    ++res->decision_timeouts;
+  } else {
+    INTENTNAV_RETURN_IF_ERROR(w);
+  }
+  INTENTNAV_RETURN_IF_ERROR(nav->Update(t, u));
+  if (u->decision != loop->last_decision) {
+    loop->last_decision = u->decision;
+    ++res->decisions;
+    runtime::DecisionRecord rec;
+    if (nav->LastDecision(&rec).ok()) {
+      loop->target_available = false;
+      loop->target_chosen = false;
+      for (std::size_t c = 0; c < rec.candidates.size(); ++c) {
+        if (rec.candidates[c].type != policy::CandidateType::kTarget) continue;
+        loop->target_available = true;
+        loop->target_chosen = rec.chosen == static_cast<int32_t>(c);
+      }
+    }
+  }
+  if (nav->target().has_value()) res->target_accepted = true;
+  return Status::Ok();
+}
+
+// The action of step i: STOP once the navigator has stopped, else the action filter's, else the
+// follower's (which may ask the navigator for a new decision), from the believed pose.
+Status ChooseAction(runtime::Navigator* nav, runtime::WaypointFollower* follower,
+                    const ClosedLoopOptions& o, const runtime::UpdateResult& u,
+                    const AgentState& truth, const AgentState& believed, int32_t i,
+                    ClosedLoopResult* res, Action* action) {
+  const bool stopped =
+      u.state == runtime::NavState::kStop || u.state == runtime::NavState::kExhausted;
+  std::optional<Action> taken;
+  if (!stopped && o.action_filter) taken = o.action_filter(truth, i);
+  Action a = Action::kStop;
+  if (taken.has_value()) {
+    a = *taken;
+  } else {
+    planning::DiscreteAction da = planning::DiscreteAction::kStop;
+    runtime::FollowOutcome outcome = runtime::FollowOutcome::kMoving;
+    INTENTNAV_RETURN_IF_ERROR(
+        follower->NextAction(u, believed.position, believed.yaw, &da, &outcome));
+    if (follower->wants_new_decision()) {
+      INTENTNAV_RETURN_IF_ERROR(nav->RequestDecision(true));
+      ++res->forced_decisions;
+    }
+    a = ToSimAction(da);
+  }
+  if (stopped) a = Action::kStop;
+  *action = a;
+  return Status::Ok();
+}
+
+// Applies the action to the sim agent and records the step, with the waypoint followed as the
+// intent and the last decision's target flags.
+Status TakeAction(const Agent& agent, Action a, const runtime::UpdateResult& u,
+                  const LoopState& loop, AgentState* state, ClosedLoopResult* res) {
+  bool collided = false;
+  INTENTNAV_RETURN_IF_ERROR(agent.Step(a, state, &collided));
+  res->collisions += collided ? 1 : 0;
+  std::optional<Eigen::Vector2d> intent;
+  if (u.has_waypoint) intent = u.waypoint.position;
+  res->recorded.steps.push_back({a, *state, intent});
+  TrajectoryStep ts;
+  ts.x = state->position.x();
+  ts.y = state->position.y();
+  ts.yaw = state->yaw;
+  ts.action = a;
+  ts.target_available = loop.target_available;
+  ts.target_chosen = loop.target_available && loop.target_chosen;
+  res->trajectory.steps.push_back(ts);
+  ++res->actions;
+  return Status::Ok();
+}
+
+// Every state needs its explored area (RRR); a state left unobserved by an error or by the
+// loop's end inherits the last measurement.
+void FillExploredArea(Trajectory* trajectory) {
+  std::optional<double> last;
+  for (TrajectoryStep& ts : trajectory->steps) {
+    if (ts.explored_area.has_value()) {
+      last = ts.explored_area;
+    } else {
+      ts.explored_area = last.value_or(0.0);
+    }
+  }
+}
+
+// Scores the episode against the world's ground truth and classifies how it ended.
+Status ScoreAndClassify(runtime::Navigator* nav, const WorldGrid& grid, const Episode& episode,
+                        EpisodeEndFacts end, ClosedLoopResult* res) {
+  eval::GridMask explored;
+  INTENTNAV_RETURN_IF_ERROR(ExploredMask(*nav, &explored));
+  INTENTNAV_RETURN_IF_ERROR(
+      ScoreClosedLoopEpisode(grid, episode, res->trajectory, &explored, &res->metrics));
+  end.success = res->metrics.success;
+  end.navigator_error = !res->navigator_error.ok();
+  end.final_view_point_distance = res->metrics.final_view_point_distance;
+  // A diagnosis that fails (no pose yet) leaves the counts at zero; it never fails the run.
+  (void)nav->Diagnose(&end.search);
+  res->outcome = ClassifyEpisodeEnd(end);
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Episode& episode,
                             const ClosedLoopOptions& o, ClosedLoopResult* out,
                             const ClosedLoopObserver& observer) {
@@ -148,41 +304,10 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   runtime::WaypointFollower follower(nav, o.follower);
 
   ClosedLoopResult res;
-  res.recorded.episode_id = episode.episode_id;
-  res.recorded.scene_id = episode.scene_id;
-  res.recorded.object_category = episode.object_category;
   AgentState state{episode.start_position, episode.start_yaw};
-  res.recorded.steps.push_back({Action::kStop, state, std::nullopt});
-  TrajectoryStep first;
-  first.x = state.position.x();
-  first.y = state.position.y();
-  first.yaw = state.yaw;
-  first.action = Action::kStop;
-  first.target_available = false;
-  res.trajectory.steps.push_back(first);
-
-  uint64_t last_decision = 0;
-  bool target_available = false, target_chosen = false;
-  EpisodeEndFacts end;  // what the failure taxonomy needs, as of the last action
-
+  RecordStart(episode, state, &res);
+  LoopState loop;
   SensorFeed feed{RenderedFrame{}, {}, std::mt19937(seed), std::mt19937(seed ^ 0x5bd1e995u)};
-  // Renders the frame at `s` and feeds it to the navigator at sim time t.
-  const auto observe = [&](const AgentState& s, double t, Eigen::Vector2d* believed_position,
-                           double* believed_yaw) -> Status {
-    AgentState believed;
-    double ms = 0.0;
-    INTENTNAV_RETURN_IF_ERROR(FeedSensors(nav, world, o.camera, k, o.detector, o.depth_noise,
-                                          o.pose_noise, s, std::nullopt, t, &feed, &believed, &ms));
-    res.render_ms.push_back(ms);
-    *believed_position = believed.position;
-    *believed_yaw = believed.yaw;
-    if (o.track_explored_area) {
-      double area = 0.0;
-      INTENTNAV_RETURN_IF_ERROR(ExploredArea(*nav, &feed.scratch, &area));
-      res.trajectory.steps.back().explored_area = area;
-    }
-    return Status::Ok();
-  };
 
   // A navigator error ends the episode where it happened (the robot stops; scored as is).
 #define INTENTNAV_NAV_CALL(expr)         \
@@ -192,77 +317,22 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
   }
   for (int32_t i = 0;; ++i) {
     const double t = i * o.step_seconds;
-    Eigen::Vector2d position;
-    double yaw = 0.0;
-    INTENTNAV_NAV_CALL(observe(state, t, &position, &yaw));
+    AgentState believed;
+    INTENTNAV_NAV_CALL(Observe(nav, world, o, k, state, t, &feed, &believed, &res));
     if (i >= episode.max_actions) {  // the last observation only measures explored area
-      end.budget_spent = true;
+      loop.end.budget_spent = true;
       break;
     }
-
     runtime::UpdateResult u;
-    INTENTNAV_NAV_CALL(nav->Update(t, &u));
-    Status w = nav->WaitForDecision(o.decision_timeout);
-    if (w.code() == StatusCode::kTimeout) {
-      ++res.decision_timeouts;
-    } else {
-      INTENTNAV_NAV_CALL(std::move(w));
-    }
-    INTENTNAV_NAV_CALL(nav->Update(t, &u));
-    if (u.decision != last_decision) {
-      last_decision = u.decision;
-      ++res.decisions;
-      runtime::DecisionRecord rec;
-      if (nav->LastDecision(&rec).ok()) {
-        target_available = false;
-        target_chosen = false;
-        for (std::size_t c = 0; c < rec.candidates.size(); ++c) {
-          if (rec.candidates[c].type != policy::CandidateType::kTarget) continue;
-          target_available = true;
-          target_chosen = rec.chosen == static_cast<int32_t>(c);
-        }
-      }
-    }
-    if (nav->target().has_value()) res.target_accepted = true;
-
-    const bool stopped =
-        u.state == runtime::NavState::kStop || u.state == runtime::NavState::kExhausted;
-    std::optional<Action> taken;
-    if (!stopped && o.action_filter) taken = o.action_filter(state, i);
+    INTENTNAV_NAV_CALL(Decide(nav, o.decision_timeout, t, &u, &loop, &res));
     Action a = Action::kStop;
-    if (taken.has_value()) {
-      a = *taken;
-    } else {
-      planning::DiscreteAction da = planning::DiscreteAction::kStop;
-      runtime::FollowOutcome outcome = runtime::FollowOutcome::kMoving;
-      INTENTNAV_NAV_CALL(follower.NextAction(u, position, yaw, &da, &outcome));
-      if (follower.wants_new_decision()) {
-        INTENTNAV_NAV_CALL(nav->RequestDecision(true));
-        ++res.forced_decisions;
-      }
-      a = ToSimAction(da);
-    }
-    if (stopped) a = Action::kStop;
+    INTENTNAV_NAV_CALL(ChooseAction(nav, &follower, o, u, state, believed, i, &res, &a));
     res.final_state = u.state;
-    end.final_state = u.state;
-    end.following_target = u.has_waypoint && u.waypoint.is_target;
+    loop.end.final_state = u.state;
+    loop.end.following_target = u.has_waypoint && u.waypoint.is_target;
 
     const AgentState before = state;
-    bool collided = false;
-    INTENTNAV_RETURN_IF_ERROR(agent.Step(a, &state, &collided));
-    res.collisions += collided ? 1 : 0;
-    std::optional<Eigen::Vector2d> intent;
-    if (u.has_waypoint) intent = u.waypoint.position;
-    res.recorded.steps.push_back({a, state, intent});
-    TrajectoryStep ts;
-    ts.x = state.position.x();
-    ts.y = state.position.y();
-    ts.yaw = state.yaw;
-    ts.action = a;
-    ts.target_available = target_available;
-    ts.target_chosen = target_available && target_chosen;
-    res.trajectory.steps.push_back(ts);
-    ++res.actions;
+    INTENTNAV_RETURN_IF_ERROR(TakeAction(agent, a, u, loop, &state, &res));
     if (observer) {
       ClosedLoopStepView v{i, t, &feed.frame, &before, &state, a, &u, nav};
       observer(v);
@@ -270,29 +340,8 @@ Status RunClosedLoopEpisode(runtime::Navigator* nav, HouseWorld* world, const Ep
     if (a == Action::kStop) break;  // STOP does not move: the last measurement holds
   }
 #undef INTENTNAV_NAV_CALL
-  // Every state needs its explored area (RRR); a state left unobserved by an error or by the
-  // loop's end inherits the last measurement.
-  if (o.track_explored_area) {
-    std::optional<double> last;
-    for (TrajectoryStep& ts : res.trajectory.steps) {
-      if (ts.explored_area.has_value()) {
-        last = ts.explored_area;
-      } else {
-        ts.explored_area = last.value_or(0.0);
-      }
-    }
-  }
-
-  eval::GridMask explored;
-  INTENTNAV_RETURN_IF_ERROR(ExploredMask(*nav, &explored));
-  INTENTNAV_RETURN_IF_ERROR(
-      ScoreClosedLoopEpisode(grid, episode, res.trajectory, &explored, &res.metrics));
-  end.success = res.metrics.success;
-  end.navigator_error = !res.navigator_error.ok();
-  end.final_view_point_distance = res.metrics.final_view_point_distance;
-  // A diagnosis that fails (no pose yet) leaves the counts at zero; it never fails the run.
-  (void)nav->Diagnose(&end.search);
-  res.outcome = ClassifyEpisodeEnd(end);
+  if (o.track_explored_area) FillExploredArea(&res.trajectory);
+  INTENTNAV_RETURN_IF_ERROR(ScoreAndClassify(nav, grid, episode, loop.end, &res));
   res.wall_seconds = MsSince(wall0) / 1000.0;
   *out = std::move(res);
   return Status::Ok();
