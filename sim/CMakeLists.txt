@@ -3,7 +3,7 @@
 #   world/                            intentnav_sim
 #   episodes/                         intentnav_sim_tasks
 #   closed_loop/ benchmark/ training/ intentnav_sim_bench
-#   tools/                            the intentnav-sim CLI
+#   tools/                            the intentnav-sim CLI (one *_command.cpp per subcommand)
 # None of the headers is installed: only the intentnav-sim tool is.
 
 # world/: the analytic box scene used by tests and the mapping sample, seeded procedural
@@ -66,8 +66,19 @@ target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core
   Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 find_package(CLI11 REQUIRED)
-add_executable(intentnav-sim tools/intentnav_sim_main.cpp tools/demos_command.cpp
-  tools/label_command.cpp tools/soak_command.cpp)
+add_executable(intentnav-sim
+  tools/intentnav_sim_main.cpp
+  tools/command_support.cpp
+  tools/house_command.cpp
+  tools/render_command.cpp
+  tools/episodes_command.cpp
+  tools/run_command.cpp
+  tools/score_command.cpp
+  tools/bench_command.cpp
+  tools/demos_command.cpp
+  tools/label_command.cpp
+  tools/soak_command.cpp
+)
 target_link_libraries(intentnav-sim PRIVATE intentnav_sim_bench intentnav_sim_tasks opencv_imgcodecs
   opencv_imgproc CLI11::CLI11)
 include(GNUInstallDirs)

@@ -1,10 +1,14 @@
-// Subcommands of intentnav-sim that live in their own files (one concept per file).
+// The subcommands of intentnav-sim, one *_command.cpp each, and what they share
+// (command_support.cpp); intentnav_sim_main.cpp parses the command line.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "intentnav/core/status.h"
+#include "intentnav/sim/benchmark/benchmark.h"
+#include "intentnav/sim/episodes/episode_metrics.h"
 #include "intentnav/sim/training/demonstrator.h"
 
 namespace intentnav::sim::tools {
@@ -14,6 +18,30 @@ int Fail(const Status& s);
 
 // configs/habitat_sim.yaml near the working directory or the binary; empty when none.
 std::string FindDefaultConfig(const char* argv0);
+
+// Prints "N episodes: SR .. SPL .. ..." for the episodes' aggregate (nothing when empty).
+void PrintAggregate(const std::vector<EpisodeMetrics>& metrics);
+
+// Summary and top-down PNG of the house of a seed (mpp: metres per pixel).
+int HouseCommand(uint32_t seed, const std::string& out, double mpp);
+
+// RGB, depth, instance and detection PNGs at out-prefix; x, y, yaw NaN: a default viewpoint.
+int RenderCommand(uint32_t seed, const std::string& prefix, double x, double y, double yaw,
+                  bool noise);
+
+// Episodes of the first `houses` houses of a split (0: all) as episode JSON.
+int EpisodesCommand(const std::string& split, int houses, int per_house, const std::string& out);
+
+// Steps the oracle or random policy (discrete or continuous mode) through the episodes, scores
+// them and, when out is not empty, writes the trajectories as reference_replay JSON.
+int RunCommand(const std::string& episodes_path, const std::string& policy, const std::string& mode,
+               int limit, const std::string& out);
+
+// Scores reference_replay trajectories against their episodes.
+int ScoreCommand(const std::string& episodes_path, const std::string& replay_path);
+
+// The closed-loop benchmark: progress on stderr, the tables on stdout, results.json in out_dir.
+int BenchCommand(BenchmarkRequest request);
 
 struct DemosRequest {
   std::string episodes;  // episode JSON; empty: generated from split / houses / per_house
