@@ -21,7 +21,6 @@ add_executable(intentnav_unit_tests
   config/test_yaml_config.cpp
   config/test_config_hardening.cpp
   eval/test_geodesic_field.cpp
-  eval/test_episode_metrics.cpp
   sim/test_house_generator.cpp
   sim/test_scene_renderer.cpp
   sim/test_agent_episodes.cpp
@@ -32,6 +31,7 @@ add_executable(intentnav_unit_tests
   sim/test_velocity_loop.cpp
   sim/test_intent_labeling.cpp
   sim/test_soak.cpp
+  sim/test_episode_metrics.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -41,6 +41,7 @@ add_executable(intentnav_unit_tests
   planning/test_path_follower.cpp
   planning/test_footprint_checker.cpp
   target/test_target_verifier.cpp
+  target/test_objectnav_categories.cpp
   target/test_lidar_target_locator.cpp
   platform_adapters/can/test_loopback_transport.cpp
   platform_adapters/can/test_slcan.cpp
