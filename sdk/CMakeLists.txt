@@ -23,7 +23,7 @@ add_library(intentnav_core OBJECT
   src/runtime/panorama_reprojection.cpp
   src/runtime/latency_stats.cpp
   src/runtime/waypoint_follower.cpp
-  src/eval/geodesic_field.cpp
+  src/planning/geodesic_field.cpp
   src/candidates/geometry_feature.cpp
   src/candidates/visual_memory.cpp
   src/candidates/candidate_set.cpp

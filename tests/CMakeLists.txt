@@ -20,7 +20,7 @@ add_executable(intentnav_unit_tests
   runtime/test_panorama_reprojection.cpp
   config/test_yaml_config.cpp
   config/test_config_hardening.cpp
-  eval/test_geodesic_field.cpp
+  planning/test_geodesic_field.cpp
   sim/test_house_generator.cpp
   sim/test_scene_renderer.cpp
   sim/test_agent_episodes.cpp

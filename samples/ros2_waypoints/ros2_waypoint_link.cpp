@@ -10,7 +10,7 @@
 #include "intentnav/dds/ros2_odometry_subscriber.h"
 #include "intentnav/dds/ros2_waypoint_publisher.h"
 #include "intentnav/dds/ros_conversions.h"
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 #include "point_reader.h"
 
 namespace intentnav::samples {
@@ -76,7 +76,7 @@ class SimLocalPlanner {
     has_goal_ = false;
     had_goal_ = true;
     if (!found) return false;
-    eval::GeodesicField f(eval::NoCornerCutting());
+    planning::GeodesicField f(planning::NoCornerCutting());
     if (!f.ComputeFromWorld(g.navigable, {snapped}).ok()) return false;
     field_ = std::move(f);
     goal_ = g.Navigable(w.x(), w.y()) ? w : snapped;
@@ -157,7 +157,7 @@ class SimLocalPlanner {
   sim::AgentState pose_;
   bool has_goal_ = false, had_goal_ = false;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
-  eval::GeodesicField field_{eval::NoCornerCutting()};
+  planning::GeodesicField field_{planning::NoCornerCutting()};
 };
 
 struct Ros2WaypointLink::Impl {

@@ -33,8 +33,8 @@ Action ToSimAction(planning::DiscreteAction a) {
 }
 
 // Copies `src` (any window) into a mask over `window`; cells outside `src` are 0.
-eval::GridMask Resample(const eval::GridMask& src, const map::CellRect& window) {
-  eval::GridMask out;
+planning::GridMask Resample(const planning::GridMask& src, const map::CellRect& window) {
+  planning::GridMask out;
   out.window = window;
   out.resolution = src.resolution;
   out.cells.assign(window.area(), 0);
@@ -87,11 +87,11 @@ uint32_t EpisodeSeed(uint32_t seed, const std::string& episode_id) {
   return x;
 }
 
-Status ExploredMask(const runtime::Navigator& navigator, eval::GridMask* out) {
+Status ExploredMask(const runtime::Navigator& navigator, planning::GridMask* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "mask output is NULL");
   map::CellRect rect;
   INTENTNAV_RETURN_IF_ERROR(navigator.Window(runtime::MapWindow::kGlobal, &rect));
-  eval::GridMask m;
+  planning::GridMask m;
   m.window = rect;
   m.resolution = navigator.resolution();
   m.cells.resize(rect.area());
@@ -103,18 +103,18 @@ Status ExploredMask(const runtime::Navigator& navigator, eval::GridMask* out) {
 }
 
 Status ScoreClosedLoopEpisode(const WorldGrid& grid, const Episode& episode,
-                              const Trajectory& trajectory, const eval::GridMask* explored,
+                              const Trajectory& trajectory, const planning::GridMask* explored,
                               EpisodeMetrics* metrics) {
   if (metrics == nullptr) return Status(StatusCode::kNullArgument, "metrics output is NULL");
-  eval::GeodesicField field;
+  planning::GeodesicField field;
   INTENTNAV_RETURN_IF_ERROR(GoalField(grid, episode, &field));
   std::vector<Eigen::Vector2d> vps;
   for (const GoalInstance& g : episode.goals)
     vps.insert(vps.end(), g.view_points.begin(), g.view_points.end());
-  eval::GridMask reachable, explored_here;
+  planning::GridMask reachable, explored_here;
   CoverageMasks coverage;
   if (explored != nullptr) {
-    eval::GeodesicField from_start(eval::NoCornerCutting());
+    planning::GeodesicField from_start(planning::NoCornerCutting());
     INTENTNAV_RETURN_IF_ERROR(
         from_start.ComputeFromWorld(grid.navigable, {episode.start_position}));
     reachable = from_start.ReachableMask();
@@ -267,7 +267,7 @@ void FillExploredArea(Trajectory* trajectory) {
 // Scores the episode against the world's ground truth and classifies how it ended.
 Status ScoreAndClassify(runtime::Navigator* nav, const WorldGrid& grid, const Episode& episode,
                         EpisodeEndFacts end, ClosedLoopResult* res) {
-  eval::GridMask explored;
+  planning::GridMask explored;
   INTENTNAV_RETURN_IF_ERROR(ExploredMask(*nav, &explored));
   INTENTNAV_RETURN_IF_ERROR(
       ScoreClosedLoopEpisode(grid, episode, res->trajectory, &explored, &res->metrics));

@@ -141,7 +141,7 @@ Status RunVelocityEpisode(runtime::Navigator* nav, HouseWorld* world, const Epis
     }
   }
   res.sim_seconds = static_cast<double>(res.frames) * o.sensor_period;
-  eval::GridMask explored;
+  planning::GridMask explored;
   INTENTNAV_RETURN_IF_ERROR(ExploredMask(*nav, &explored));
   INTENTNAV_RETURN_IF_ERROR(
       ScoreClosedLoopEpisode(world->grid(), episode, res.trajectory, &explored, &res.metrics));

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <random>
 
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 #include "intentnav/sim/episodes/episode.h"
 #include "intentnav/sim/episodes/episode_runner.h"
 #include "intentnav/target/objectnav_categories.h"
@@ -33,7 +33,7 @@ std::vector<Eigen::Vector2d> ComputeViewPoints(const House& house, const WorldGr
                                                const PlacedObject& object,
                                                const EpisodeOptions& o) {
   std::vector<Eigen::Vector2d> points;
-  const eval::GridMask& nav = grid.navigable;
+  const planning::GridMask& nav = grid.navigable;
   const map::GridGeometry g(nav.resolution);
   const double reach = o.view_distance;
   const map::CellIndex a = g.WorldToCell(object.min.x() - reach, object.max.y() + reach);
@@ -76,7 +76,7 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
   struct Candidate {
     std::string category;
     std::vector<GoalInstance> goals;
-    eval::GeodesicField field;
+    planning::GeodesicField field;
   };
   std::vector<Candidate> candidates;
   for (const std::string& cat : ObjectNavGoalCategories()) {
@@ -97,7 +97,7 @@ Status GenerateEpisodes(const House& house, int32_t count, uint32_t episode_seed
       cand.goals.push_back(std::move(gi));
     }
     if (cand.goals.empty()) continue;
-    cand.field = eval::GeodesicField(eval::NoCornerCutting());
+    cand.field = planning::GeodesicField(planning::NoCornerCutting());
     INTENTNAV_RETURN_IF_ERROR(cand.field.ComputeFromWorld(grid.navigable, all));
     candidates.push_back(std::move(cand));
   }

@@ -111,7 +111,7 @@ Status PathLength(const Trajectory& trajectory, double* out) {
   return Status::Ok();
 }
 
-Status ExplorationCoverage(const eval::GridMask& reachable, const eval::GridMask& explored,
+Status ExplorationCoverage(const planning::GridMask& reachable, const planning::GridMask& explored,
                            Ratio* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "ExplorationCoverage: out is null");
   const map::CellRect& a = reachable.window;
@@ -221,8 +221,9 @@ Status TargetCommitRate(const Trajectory& trajectory, Ratio* out) {
 
 Status EvaluateEpisode(const Trajectory& trajectory,
                        const std::vector<Eigen::Vector2d>& view_points,
-                       const eval::GeodesicField& goal_field, const EpisodeMetricsOptions& options,
-                       EpisodeMetrics* out, const CoverageMasks* coverage) {
+                       const planning::GeodesicField& goal_field,
+                       const EpisodeMetricsOptions& options, EpisodeMetrics* out,
+                       const CoverageMasks* coverage) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "EvaluateEpisode: out is null");
   INTENTNAV_RETURN_IF_ERROR(ValidateTrajectory(trajectory));
   INTENTNAV_RETURN_IF_ERROR(ValidateOptions(options));

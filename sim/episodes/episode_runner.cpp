@@ -55,14 +55,14 @@ RecordedEpisode Start(const Episode& e) {
 
 }  // namespace
 
-Status GoalField(const WorldGrid& grid, const Episode& episode, eval::GeodesicField* field) {
+Status GoalField(const WorldGrid& grid, const Episode& episode, planning::GeodesicField* field) {
   std::vector<Eigen::Vector2d> sources;
   for (const GoalInstance& g : episode.goals)
     sources.insert(sources.end(), g.view_points.begin(), g.view_points.end());
   if (sources.empty())
     return Status(StatusCode::kInvalidArgument,
                   "episode " + episode.episode_id + " has no view points");
-  eval::GeodesicField computed(eval::NoCornerCutting());
+  planning::GeodesicField computed(planning::NoCornerCutting());
   INTENTNAV_RETURN_IF_ERROR(computed.ComputeFromWorld(grid.navigable, sources));
   *field = std::move(computed);
   return Status::Ok();
@@ -109,12 +109,12 @@ Status RunContinuousEpisode(const WorldGrid& grid, const Episode& episode,
   return Status::Ok();
 }
 
-Status PlanDiscreteActions(const WorldGrid& grid, const eval::GeodesicField& field,
+Status PlanDiscreteActions(const WorldGrid& grid, const planning::GeodesicField& field,
                            const AgentState& start, const DiscreteActionSpace& actions,
                            std::vector<Action>* plan) {
   // Hybrid A*: continuous positions, closed set on (cell, heading index); heuristic = the
   // goal field in forward steps. Goal: a view-point cell (field distance 0).
-  const eval::GridMask& nav = grid.navigable;
+  const planning::GridMask& nav = grid.navigable;
   const map::GridGeometry g(nav.resolution);
   const int n_yaw = static_cast<int>(std::lround(2.0 * M_PI / actions.turn_angle));
   struct Node {
@@ -186,7 +186,7 @@ Status PlanDiscreteActions(const WorldGrid& grid, const eval::GeodesicField& fie
   return Status(StatusCode::kNotReady, "no action sequence reaches a view point");
 }
 
-DiscretePolicy MakeOracleDiscretePolicy(const WorldGrid& grid, const eval::GeodesicField& field,
+DiscretePolicy MakeOracleDiscretePolicy(const WorldGrid& grid, const planning::GeodesicField& field,
                                         const DiscreteActionSpace& actions) {
   struct State {
     std::vector<Action> plan;
@@ -220,7 +220,7 @@ Trajectory ToTrajectory(const RecordedEpisode& e) {
 
 Status ScoreEpisode(const WorldGrid& grid, const Episode& episode, const RecordedEpisode& recorded,
                     EpisodeMetrics* metrics) {
-  eval::GeodesicField field;
+  planning::GeodesicField field;
   INTENTNAV_RETURN_IF_ERROR(GoalField(grid, episode, &field));
   std::vector<Eigen::Vector2d> vps;
   for (const GoalInstance& g : episode.goals)

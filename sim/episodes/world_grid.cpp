@@ -23,7 +23,7 @@ Status BuildWorldGrid(const BoxScene& scene, const Eigen::Vector2d& min, const E
   const map::GridGeometry g(res);
   const map::CellIndex lo = g.WorldToCell(min.x() - rim, max.y() + rim);
   const map::CellIndex hi = g.WorldToCell(max.x() + rim, min.y() - rim);
-  eval::GridMask occ;
+  planning::GridMask occ;
   occ.resolution = res;
   occ.window = map::CellRect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
   occ.cells.assign(occ.window.area(), 0);
@@ -64,7 +64,7 @@ Status BuildWorldGrid(const BoxScene& scene, const Eigen::Vector2d& min, const E
     }
   }
   out->occupancy = occ;
-  return eval::NavigableFromOccupancy(occ, body.radius, &out->navigable);
+  return planning::NavigableFromOccupancy(occ, body.radius, &out->navigable);
 }
 
 }  // namespace intentnav::sim

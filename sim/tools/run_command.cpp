@@ -36,7 +36,7 @@ int RunCommand(const std::string& episodes_path, const std::string& policy, cons
       it = houses.emplace(e.house_seed, std::make_pair(std::move(h), std::move(g))).first;
     }
     const WorldGrid& grid = it->second.second;
-    eval::GeodesicField field;
+    planning::GeodesicField field;
     if (const Status s = GoalField(grid, e, &field); !s.ok()) return Fail(s);
     RecordedEpisode rec;
     Status s;

@@ -26,7 +26,8 @@ double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 // Distance of world point p in `field`, p snapped: a frontier sits at the edge of unknown
 // space, often on a cell the agent disc does not fit, so the smallest distance over the cells
 // within `radius` plus the offset to that cell is used.
-double SnappedDistance(const eval::GeodesicField& field, const Eigen::Vector2d& p, double radius) {
+double SnappedDistance(const planning::GeodesicField& field, const Eigen::Vector2d& p,
+                       double radius) {
   const double r = field.resolution();
   const int k = static_cast<int>(std::ceil(radius / r));
   double best = field.DistanceAt(p.x(), p.y());
@@ -49,14 +50,14 @@ class FieldCache {
 
   // Field from `sources` (an empty set gives an all-inf field); `key` identifies the set.
   Status Get(int64_t key, const std::vector<Eigen::Vector2d>& sources,
-             const eval::GeodesicField** out) {
+             const planning::GeodesicField** out) {
     for (auto it = entries_.begin(); it != entries_.end(); ++it) {
       if (it->first != key) continue;
       entries_.splice(entries_.begin(), entries_, it);
       *out = entries_.front().second.get();
       return Status::Ok();
     }
-    auto field = std::make_unique<eval::GeodesicField>(eval::NoCornerCutting());
+    auto field = std::make_unique<planning::GeodesicField>(planning::NoCornerCutting());
     std::vector<map::CellIndex> cells;
     const map::CellRect& w = grid_->navigable.window;
     const double r = grid_->navigable.resolution;
@@ -102,10 +103,11 @@ class FieldCache {
   const WorldGrid* grid_;
   std::size_t capacity_;
   double snap_radius_ = 0.5;
-  std::list<std::pair<int64_t, std::unique_ptr<eval::GeodesicField>>> entries_;
+  std::list<std::pair<int64_t, std::unique_ptr<planning::GeodesicField>>> entries_;
 };
 
-double FieldDistance(const eval::GeodesicField* field, const Eigen::Vector2d& p, double radius) {
+double FieldDistance(const planning::GeodesicField* field, const Eigen::Vector2d& p,
+                     double radius) {
   return field == nullptr ? kInf : SnappedDistance(*field, p, radius);
 }
 
@@ -126,8 +128,8 @@ int32_t FrontierCount(const std::vector<candidates::Candidate>& c) {
 }
 
 // Path from the agent to p: steepest descent on the agent's field from p's snapped cell.
-std::vector<Eigen::Vector2d> DescendPath(const eval::GeodesicField& field, const Eigen::Vector2d& p,
-                                         double radius) {
+std::vector<Eigen::Vector2d> DescendPath(const planning::GeodesicField& field,
+                                         const Eigen::Vector2d& p, double radius) {
   std::vector<Eigen::Vector2d> path;
   const double r = field.resolution();
   const map::CellRect& w = field.window();
@@ -182,7 +184,7 @@ std::vector<Eigen::Vector2d> DescendPath(const eval::GeodesicField& field, const
 Status FutureTrajectoryImpl(const WorldGrid& grid, const LabelingStep& s,
                             const IntentLabelingOptions& o, int32_t* label) {
   const int32_t n = FrontierCount(s.candidates);
-  eval::GeodesicField from_agent(eval::NoCornerCutting());
+  planning::GeodesicField from_agent(planning::NoCornerCutting());
   INTENTNAV_RETURN_IF_ERROR(from_agent.ComputeFromWorld(grid.navigable, {s.agent}));
   double best = kInf;
   int32_t pick = -1;
@@ -218,7 +220,7 @@ Status FrontierCollapseImpl(const WorldGrid& grid, const LabelingStep& s,
   }
   const std::vector<Eigen::Vector2d>& now = s.future_frontiers[0];
   const auto changed = [&](int32_t k, bool* out) -> Status {
-    const eval::GeodesicField* f = nullptr;
+    const planning::GeodesicField* f = nullptr;
     INTENTNAV_RETURN_IF_ERROR(cache->Get(key_base + k, s.future_frontiers[k], &f));
     *out = false;
     for (const Eigen::Vector2d& p : now) {
@@ -236,7 +238,7 @@ Status FrontierCollapseImpl(const WorldGrid& grid, const LabelingStep& s,
     ++t;
   }
   if (pivot) *pivot = t;
-  const eval::GeodesicField* f = nullptr;
+  const planning::GeodesicField* f = nullptr;
   INTENTNAV_RETURN_IF_ERROR(cache->Get(key_base + t, s.future_frontiers[t], &f));
   const int32_t n = FrontierCount(s.candidates);
   double best = -1.0;

@@ -68,14 +68,14 @@ TEST(CandidateSet, CapAndCropBorder) {
 }
 
 // Distances from the origin on a 10 m x 10 m explored map split by a wall at x = 2.
-eval::GeodesicField SplitMapField() {
+planning::GeodesicField SplitMapField() {
   const map::CellRect w{-100, -100, 200, 200};
   std::vector<uint8_t> flags(w.area(), map::kExplored);
   const map::GridGeometry g(0.05);
   const int wall_col = g.WorldToCell(2.0, 0.0).col - w.col0;
   for (int r = 0; r < w.rows; ++r) flags[r * w.cols + wall_col] |= map::kOccupied;
   planning::GridPlanner planner;
-  eval::GeodesicField field;
+  planning::GeodesicField field;
   if (!planner.SetMap(flags.data(), w, 0.05).ok()) return field;
   (void)planner.DistanceField(g.WorldToCell(0, 0), &field);
   return field;
@@ -83,7 +83,7 @@ eval::GeodesicField SplitMapField() {
 
 TEST(CandidateSet, UnreachableFrontiersAreDropped) {
   // A 10 m x 10 m explored map split by a wall at x = 2: the frontier beyond it is dropped.
-  const eval::GeodesicField field = SplitMapField();
+  const planning::GeodesicField field = SplitMapField();
   ASSERT_FALSE(field.empty());
   const std::vector<frontier::Frontier> fs = {At(4.0, 0.0), At(-3.0, 0.0)};
   CandidateSetInput in = Input(&fs);
@@ -98,7 +98,7 @@ TEST(CandidateSet, UnreachableFrontiersAreDropped) {
 TEST(CandidateSet, UnreachableTargetStaysOfferedWithUnknownDistance) {
   // Same split map: a verified target beyond the wall is kept (last) with a NaN distance, so
   // selectors that validate their input still accept the set.
-  const eval::GeodesicField field = SplitMapField();
+  const planning::GeodesicField field = SplitMapField();
   ASSERT_FALSE(field.empty());
   const std::vector<frontier::Frontier> fs = {At(-3.0, 0.0)};
   CandidateSetInput in = Input(&fs);

@@ -57,7 +57,7 @@ TEST(GridPlanner, DetoursAroundInflatedWallsAndMatchesTheDistanceField) {
   bool below = false;
   for (const CellIndex& c : path) below |= c.col == 50 && c.row >= 84;
   EXPECT_TRUE(below);  // went through the gap, clear of the wall's end by the radius
-  eval::GeodesicField field;
+  planning::GeodesicField field;
   ASSERT_TRUE(p.DistanceField({20, 20}, &field).ok());
   EXPECT_NEAR(field.DistanceAtCell({20, 80}), len, 1e-9);
 }

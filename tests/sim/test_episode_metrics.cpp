@@ -67,9 +67,9 @@ class EpisodeMetricsTest : public ::testing::Test {
   // Start 1.0 m (20 cells) west of the goal, facing east.
   Builder Start() const { return Builder(0.275, 0.525, 0.0); }
 
-  eval::GridMask nav_;
+  planning::GridMask nav_;
   std::vector<Eigen::Vector2d> view_points_{Eigen::Vector2d(1.275, 0.525)};
-  eval::GeodesicField field_;
+  planning::GeodesicField field_;
   EpisodeMetricsOptions options_;
 };
 
@@ -146,7 +146,7 @@ TEST_F(EpisodeMetricsTest, SuccessUsesEuclideanDistanceToNearestViewPoint) {
   // (row -13, col 15): geodesic start distance octile(2, 10) from the start cell (-11, 5).
   const std::vector<Eigen::Vector2d> vps{Eigen::Vector2d(1.275, 0.525),
                                          Eigen::Vector2d(0.775, 0.605)};
-  eval::GeodesicField field;
+  planning::GeodesicField field;
   ASSERT_TRUE(field.ComputeFromWorld(nav_, vps).ok());
   const Trajectory t = Start().Do(Action::kMoveForward, 2).Do(Action::kStop).Build();
   EpisodeMetrics m;
@@ -323,7 +323,7 @@ TEST(RedundantRevisitRatio, BackAndForthWithNoNewArea) {
 }
 
 TEST(ExplorationCoverage, HalfObservedGridIsHalf) {
-  eval::GridMask reach, seen;
+  planning::GridMask reach, seen;
   reach.window = seen.window = map::CellRect{5, -3, 10, 10};
   reach.cells.assign(100, 1);
   seen.cells.assign(100, 0);
@@ -340,7 +340,7 @@ TEST(ExplorationCoverage, HalfObservedGridIsHalf) {
   EXPECT_EQ(e.numerator, 40);
   EXPECT_EQ(e.denominator, 90);
 
-  eval::GridMask other = seen;
+  planning::GridMask other = seen;
   other.window.col0 = 0;
   EXPECT_EQ(ExplorationCoverage(reach, other, &e).code(), StatusCode::kSizeMismatch);
   other = seen;
@@ -375,9 +375,9 @@ TEST_F(EpisodeMetricsTest, FullEpisodeAndAggregate) {
   Trajectory t = Start().Sweep().Do(Action::kMoveForward, 4).Do(Action::kStop).Build();
   for (std::size_t i = 0; i < t.steps.size(); ++i) t.steps[i].explored_area = 0.5 * i;
   t.steps[14].target_available = true;
-  eval::GridMask seen = nav_;
+  planning::GridMask seen = nav_;
   for (std::size_t i = 0; i < seen.cells.size() / 4; ++i) seen.cells[i] = 0;
-  const eval::GridMask reach = field_.ReachableMask();
+  const planning::GridMask reach = field_.ReachableMask();
   const CoverageMasks cov{&reach, &seen};
   EpisodeMetrics a, b;
   ASSERT_TRUE(EvaluateEpisode(t, view_points_, field_, options_, &a, &cov).ok());
@@ -442,7 +442,7 @@ TEST_F(EpisodeMetricsTest, BadInputStatuses) {
   EXPECT_EQ(EvaluateEpisode(good, {}, field_, options_, &m).code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(EvaluateEpisode(good, {Eigen::Vector2d(std::nan(""), 0)}, field_, options_, &m).code(),
             StatusCode::kNonFinite);
-  EXPECT_EQ(EvaluateEpisode(good, view_points_, eval::GeodesicField(), options_, &m).code(),
+  EXPECT_EQ(EvaluateEpisode(good, view_points_, planning::GeodesicField(), options_, &m).code(),
             StatusCode::kNotReady);
   EXPECT_EQ(EvaluateEpisode(good, view_points_, field_, options_, nullptr).code(),
             StatusCode::kNullArgument);
@@ -462,10 +462,10 @@ TEST_F(EpisodeMetricsTest, BadInputStatuses) {
   bad.lsr_window = 1;
   EXPECT_EQ(LocalScanningRatio(good, bad, &m.lsr).code(), StatusCode::kInvalidArgument);
   // Coverage masks of different windows.
-  eval::GridMask small = nav_;
+  planning::GridMask small = nav_;
   small.window.rows = 10;
   small.cells.resize(small.window.area());
-  const eval::GridMask reach = field_.ReachableMask();
+  const planning::GridMask reach = field_.ReachableMask();
   const CoverageMasks cov{&reach, &small};
   EXPECT_EQ(EvaluateEpisode(good, view_points_, field_, options_, &m, &cov).code(),
             StatusCode::kSizeMismatch);

@@ -29,7 +29,7 @@ TEST(EpisodeRunner, OracleReachesEveryGoalWithHighSpl) {
   for (uint32_t seed = 100010; seed < 100016; ++seed) {
     const Fixture f = Make(seed, 4);
     for (const Episode& e : f.episodes) {
-      eval::GeodesicField field;
+      planning::GeodesicField field;
       ASSERT_TRUE(GoalField(f.grid, e, &field).ok());
       RecordedEpisode rec;
       ASSERT_TRUE(

@@ -31,7 +31,7 @@ namespace {
 
 // Geodesic distance of `cell`, or of the best cell within `radius` cells plus the straight
 // offset to it (inf when none is reachable).
-double DistanceNear(const eval::GeodesicField& field, const map::CellIndex& cell, int radius,
+double DistanceNear(const planning::GeodesicField& field, const map::CellIndex& cell, int radius,
                     double resolution) {
   double best = field.DistanceAtCell(cell);
   for (int dr = -radius; dr <= radius; ++dr) {

@@ -18,14 +18,15 @@ Status GridPlanner::SetMap(const uint8_t* flags, const map::CellRect& window, do
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
     return Status(StatusCode::kInvalidArgument, "planner resolution must be positive");
   }
-  eval::GridMask occupancy;
+  planning::GridMask occupancy;
   occupancy.window = window;
   occupancy.resolution = resolution;
   occupancy.cells.resize(window.area());
   for (std::size_t i = 0; i < occupancy.cells.size(); ++i)
     occupancy.cells[i] = (flags[i] & map::kOccupied) ? 255 : 0;
-  eval::GridMask clear;
-  INTENTNAV_RETURN_IF_ERROR(eval::NavigableFromOccupancy(occupancy, options_.robot_radius, &clear));
+  planning::GridMask clear;
+  INTENTNAV_RETURN_IF_ERROR(
+      planning::NavigableFromOccupancy(occupancy, options_.robot_radius, &clear));
   if (!options_.unknown_traversable) {
     // Far floor is sampled sparser than the grid (one image row spans > 1 cell beyond ~4 m),
     // leaving one-cell unexplored stripes across corridors: a 3x3 closing of the explored
@@ -177,11 +178,11 @@ Status GridPlanner::PlanPath(map::CellIndex start, map::CellIndex goal,
   return Status::Ok();
 }
 
-Status GridPlanner::DistanceField(map::CellIndex source, eval::GeodesicField* field) const {
+Status GridPlanner::DistanceField(map::CellIndex source, planning::GeodesicField* field) const {
   if (field == nullptr) return Status(StatusCode::kNullArgument, "field output is NULL");
   map::CellIndex s;
   INTENTNAV_RETURN_IF_ERROR(Snap(source, &s));
-  eval::GeodesicField computed(eval::NoCornerCutting());
+  planning::GeodesicField computed(planning::NoCornerCutting());
   INTENTNAV_RETURN_IF_ERROR(computed.Compute(traversable_, {s}));
   *field = std::move(computed);
   return Status::Ok();

@@ -142,7 +142,7 @@ Status SearchSpace::ReachableCandidates(const map::BevMap& map,
   if (target_point) points.push_back(*target_point);
   std::vector<uint8_t> flags;
   INTENTNAV_RETURN_IF_ERROR(LoadPlanner(map, FieldWindow(map, points), &flags));
-  eval::GeodesicField field(eval::NoCornerCutting());
+  planning::GeodesicField field(planning::NoCornerCutting());
   *has_field = planner_.DistanceField(map.agent_cell(), &field).ok();
   candidates::CandidateSetInput in;
   in.frontiers = &frontier_set;
@@ -161,7 +161,7 @@ Status SearchSpace::ReachableCandidates(const map::BevMap& map,
 bool SearchSpace::TargetReachable(const map::BevMap& map, double x, double y, TargetReach* r) {
   if (!r->field) {
     const map::CellRect rect = FieldWindow(map, {Eigen::Vector2d(x, y)});
-    r->field.emplace(eval::NoCornerCutting());
+    r->field.emplace(planning::NoCornerCutting());
     r->status = LoadPlanner(map, rect, &r->flags);
     if (r->status.ok()) r->status = planner_.DistanceField(map.agent_cell(), &*r->field);
     if (r->status.ok())

@@ -12,8 +12,8 @@
 
 #include "intentnav/candidates/geometry_feature.h"
 #include "intentnav/core/status.h"
-#include "intentnav/eval/geodesic_field.h"
 #include "intentnav/frontier/frontier_extractor.h"
+#include "intentnav/planning/geodesic_field.h"
 #include "intentnav/policy/prompt.h"
 
 namespace intentnav::candidates {
@@ -41,9 +41,9 @@ struct CandidateSetInput {
   std::optional<Eigen::Vector2d> target;  // the verified target's navigable point (m)
   map::CellRect crop;                     // the local window (448^2)
   double resolution = 0.05;
-  Eigen::Vector2d agent = Eigen::Vector2d::Zero();   // m
-  double agent_yaw = 0.0;                            // rad
-  const eval::GeodesicField* agent_field = nullptr;  // distances from the agent (optional)
+  Eigen::Vector2d agent = Eigen::Vector2d::Zero();       // m
+  double agent_yaw = 0.0;                                // rad
+  const planning::GeodesicField* agent_field = nullptr;  // distances from the agent (optional)
   // A frontier cell borders unknown space and is often inside the obstacle inflation: its
   // distance is the smallest over the cells within this radius (m) plus the offset to it.
   double reach_radius = 0.0;

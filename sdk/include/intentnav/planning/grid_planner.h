@@ -1,14 +1,14 @@
 // Grid planning on the BEV map: traversable cells are explored free cells farther than the
 // robot radius from any occupied cell (unknown space is not traversable unless enabled), A*
 // paths (8-connected, no corner cutting, octile heuristic) and geodesic distance fields
-// (the eval module's Dijkstra on the same mask).
+// (GeodesicField's Dijkstra on the same mask, planning/geodesic_field.h).
 #pragma once
 
 #include <vector>
 
 #include "intentnav/core/status.h"
-#include "intentnav/eval/geodesic_field.h"
 #include "intentnav/map/grid_geometry.h"
+#include "intentnav/planning/geodesic_field.h"
 
 namespace intentnav::planning {
 
@@ -41,9 +41,9 @@ class GridPlanner {
                   double* length) const;
 
   // Geodesic distances from `source` (snapped) to every cell of the window.
-  Status DistanceField(map::CellIndex source, eval::GeodesicField* field) const;
+  Status DistanceField(map::CellIndex source, planning::GeodesicField* field) const;
 
-  const eval::GridMask& traversable() const { return traversable_; }
+  const planning::GridMask& traversable() const { return traversable_; }
 
  private:
   // True when the region of `cell` holds fewer than `min_cells` cells; marks what it
@@ -51,7 +51,7 @@ class GridPlanner {
   bool InPocket(map::CellIndex cell, std::size_t min_cells, std::vector<uint8_t>* pocket) const;
 
   PlannerOptions options_;
-  eval::GridMask traversable_;
+  planning::GridMask traversable_;
 };
 
 }  // namespace intentnav::planning

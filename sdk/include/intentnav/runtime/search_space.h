@@ -80,7 +80,7 @@ class SearchSpace {
   // in `status`.
   struct TargetReach {
     std::vector<uint8_t> flags;
-    std::optional<eval::GeodesicField> field;
+    std::optional<planning::GeodesicField> field;
     Status status;
   };
   bool TargetReachable(const map::BevMap& map, double x, double y, TargetReach* reach);

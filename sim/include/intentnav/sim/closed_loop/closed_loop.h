@@ -120,10 +120,10 @@ Status RunClosedLoopEpisode(runtime::Navigator* navigator, HouseWorld* world,
 // the cells reachable from the start on the world grid), RRR (needs explored_area on every
 // step) and the commit rate (target flags).
 Status ScoreClosedLoopEpisode(const WorldGrid& grid, const Episode& episode,
-                              const Trajectory& trajectory, const eval::GridMask* explored,
+                              const Trajectory& trajectory, const planning::GridMask* explored,
                               EpisodeMetrics* metrics);
 
 // The navigator's explored layer of its global window as a GridMask (global cells).
-Status ExploredMask(const runtime::Navigator& navigator, eval::GridMask* out);
+Status ExploredMask(const runtime::Navigator& navigator, planning::GridMask* out);
 
 }  // namespace intentnav::sim

@@ -39,7 +39,7 @@
 #include <Eigen/Core>
 
 #include "intentnav/core/status.h"
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 
 namespace intentnav::sim {
 
@@ -98,11 +98,11 @@ struct EpisodeMetrics {
   Ratio ecr, lsr, pmr, rrr, commit_rate;
 };
 
-// Optional ECR input: reachable free cells (e.g. eval::GeodesicField::ReachableMask() of a field
-// from the start cell) and the explored cells at termination, on the same window.
+// Optional ECR input: reachable free cells (e.g. planning::GeodesicField::ReachableMask() of a
+// field from the start cell) and the explored cells at termination, on the same window.
 struct CoverageMasks {
-  const eval::GridMask* reachable = nullptr;
-  const eval::GridMask* explored = nullptr;
+  const planning::GridMask* reachable = nullptr;
+  const planning::GridMask* explored = nullptr;
 };
 
 // Scalar pieces (distances in m). NaN is kNonFinite; negative values, or an infinite
@@ -112,7 +112,7 @@ Status SoftSpl(double geodesic_start, double final_distance, double path_length,
 
 // Sum of Euclidean displacements between consecutive states.
 Status PathLength(const Trajectory& trajectory, double* out);
-Status ExplorationCoverage(const eval::GridMask& reachable, const eval::GridMask& explored,
+Status ExplorationCoverage(const planning::GridMask& reachable, const planning::GridMask& explored,
                            Ratio* out);
 Status LocalScanningRatio(const Trajectory& trajectory, const EpisodeMetricsOptions& options,
                           Ratio* out);
@@ -128,8 +128,9 @@ Status TargetCommitRate(const Trajectory& trajectory, Ratio* out);
 // trajectory has no explored_area. On error *out is unchanged.
 Status EvaluateEpisode(const Trajectory& trajectory,
                        const std::vector<Eigen::Vector2d>& view_points,
-                       const eval::GeodesicField& goal_field, const EpisodeMetricsOptions& options,
-                       EpisodeMetrics* out, const CoverageMasks* coverage = nullptr);
+                       const planning::GeodesicField& goal_field,
+                       const EpisodeMetricsOptions& options, EpisodeMetrics* out,
+                       const CoverageMasks* coverage = nullptr);
 
 struct AggregateMetrics {
   int32_t episodes = 0;

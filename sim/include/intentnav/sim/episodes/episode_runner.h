@@ -1,6 +1,7 @@
 // Running and recording episodes: an agent steps through a house under a policy, every step
 // is recorded in the Habitat-Web reference_replay shape (action + agent state; a dummy STOP
-// holds the start state), and any recorded trajectory is scored with the SDK's eval metrics.
+// holds the start state), and any recorded trajectory is scored with the simulator's episode
+// metrics (episode_metrics.h).
 #pragma once
 
 #include <functional>
@@ -37,7 +38,7 @@ using VelocityPolicy =
     std::function<Eigen::Vector3d(const AgentState&, int32_t step, bool collided)>;
 
 // The goals' geodesic field on the world grid (sources: every view point).
-Status GoalField(const WorldGrid& grid, const Episode& episode, eval::GeodesicField* field);
+Status GoalField(const WorldGrid& grid, const Episode& episode, planning::GeodesicField* field);
 
 // Runs until STOP or episode.max_actions actions.
 Status RunDiscreteEpisode(const WorldGrid& grid, const Episode& episode,
@@ -50,14 +51,14 @@ Status RunContinuousEpisode(const WorldGrid& grid, const Episode& episode,
 
 // Shortest action sequence (hybrid A* over positions and the 12 headings, guided by the goal
 // field) from `start` to a view-point cell, ending with STOP; kNotReady when none exists.
-Status PlanDiscreteActions(const WorldGrid& grid, const eval::GeodesicField& field,
+Status PlanDiscreteActions(const WorldGrid& grid, const planning::GeodesicField& field,
                            const AgentState& start, const DiscreteActionSpace& actions,
                            std::vector<Action>* plan);
 
 // A privileged policy that plans once with PlanDiscreteActions and replays the plan: the
 // reference for "every goal is reachable with the real action space" and a metric sanity
 // check. `grid` and `field` must outlive the policy.
-DiscretePolicy MakeOracleDiscretePolicy(const WorldGrid& grid, const eval::GeodesicField& field,
+DiscretePolicy MakeOracleDiscretePolicy(const WorldGrid& grid, const planning::GeodesicField& field,
                                         const DiscreteActionSpace& actions = {});
 
 Trajectory ToTrajectory(const RecordedEpisode& episode);

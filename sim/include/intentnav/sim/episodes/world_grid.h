@@ -4,7 +4,7 @@
 #pragma once
 
 #include "intentnav/core/status.h"
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 #include "intentnav/sim/world/box_scene.h"
 
 namespace intentnav::sim {
@@ -15,8 +15,8 @@ struct AgentBody {
 };
 
 struct WorldGrid {
-  eval::GridMask occupancy;  // 255 where a blocking box covers the cell
-  eval::GridMask navigable;  // 255 where the agent's disc fits
+  planning::GridMask occupancy;  // 255 where a blocking box covers the cell
+  planning::GridMask navigable;  // 255 where the agent's disc fits
   bool Navigable(double x, double y) const;
 };
 

@@ -1,4 +1,4 @@
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 
 #include <cmath>
 #include <functional>
@@ -8,7 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace intentnav::eval {
+namespace intentnav::planning {
 namespace {
 
 Status ValidateMask(const GridMask& m, const char* what) {
@@ -172,4 +172,4 @@ GridMask GeodesicField::ReachableMask() const {
   return m;
 }
 
-}  // namespace intentnav::eval
+}  // namespace intentnav::planning

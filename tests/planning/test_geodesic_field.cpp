@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "intentnav/eval/geodesic_field.h"
+#include "intentnav/planning/geodesic_field.h"
 
-namespace intentnav::eval {
+namespace intentnav::planning {
 namespace {
 
 using map::CellIndex;
@@ -217,4 +217,4 @@ TEST(NavigableFromOccupancy, BadInput) {
 }
 
 }  // namespace
-}  // namespace intentnav::eval
+}  // namespace intentnav::planning

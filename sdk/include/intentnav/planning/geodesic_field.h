@@ -13,7 +13,7 @@
 #include "intentnav/core/status.h"
 #include "intentnav/map/grid_geometry.h"
 
-namespace intentnav::eval {
+namespace intentnav::planning {
 
 // A row-major uint8 mask (non-zero = set) over a window of global cells.
 // mask.size() must equal window.rows * window.cols.
@@ -81,4 +81,4 @@ class GeodesicField {
   int32_t sources_used_ = 0;
 };
 
-}  // namespace intentnav::eval
+}  // namespace intentnav::planning
