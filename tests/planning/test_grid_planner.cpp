@@ -42,6 +42,44 @@ TEST(GridPlanner, StraightAndDiagonalPathsHaveOctileLength) {
   }
 }
 
+// A wall along row 0: a path between two points 0.25 m from it hugs the wall when only
+// length counts, and keeps clear of it (most of the way) with a clearance cost.
+TEST(GridPlanner, ClearanceKeepsPathsOffWallsWhereThereIsRoom) {
+  Map m;
+  m.Wall(0, 0, 0, 99);
+  const auto farthest_from_wall = [](const std::vector<CellIndex>& path) {
+    int far = 0;
+    for (const CellIndex& c : path) far = std::max(far, c.row);
+    return far * 0.05;  // m from the wall's row
+  };
+  std::vector<CellIndex> path;
+  double len = 0;
+  GridPlanner shortest;
+  ASSERT_TRUE(shortest.SetMap(m.flags.data(), m.window, 0.05).ok());
+  ASSERT_TRUE(shortest.PlanPath({5, 10}, {5, 90}, &path, &len).ok());
+  EXPECT_LE(farthest_from_wall(path), 0.25 + 1e-9);
+  EXPECT_NEAR(len, 80 * 0.05, 1e-9);
+  PlannerOptions o;
+  o.clearance = 0.3;  // room up to 0.48 m from the wall
+  o.clearance_weight = 4.0;
+  GridPlanner clear(o);
+  ASSERT_TRUE(clear.SetMap(m.flags.data(), m.window, 0.05).ok());
+  ASSERT_TRUE(clear.PlanPath({5, 10}, {5, 90}, &path, &len).ok());
+  EXPECT_GE(farthest_from_wall(path), 0.45);
+  // The reported length is metres along the path, not its cost.
+  double metres = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool diagonal = path[i].row != path[i - 1].row && path[i].col != path[i - 1].col;
+    metres += diagonal ? 0.05 * std::sqrt(2.0) : 0.05;
+  }
+  EXPECT_NEAR(len, metres, 1e-9);
+  EXPECT_GT(len, 80 * 0.05);
+  EXPECT_LT(len, 80 * 0.05 + 1.0);
+  // Start and goal stay where they were asked.
+  EXPECT_EQ(path.front(), (CellIndex{5, 10}));
+  EXPECT_EQ(path.back(), (CellIndex{5, 90}));
+}
+
 TEST(GridPlanner, DetoursAroundInflatedWallsAndMatchesTheDistanceField) {
   Map m;
   m.Wall(0, 50, 79, 50);  // wall from the top down to row 79; the gap is rows 80..99

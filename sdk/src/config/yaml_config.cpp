@@ -168,6 +168,8 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(pl.Get("close_explored", &o->planner.close_explored));
   INTENTNAV_RETURN_IF_ERROR(pl.Get("snap_radius", &o->planner.snap_radius));
   INTENTNAV_RETURN_IF_ERROR(pl.Get("min_region_area", &o->planner.min_region_area));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("clearance", &o->planner.clearance));
+  INTENTNAV_RETURN_IF_ERROR(pl.Get("clearance_weight", &o->planner.clearance_weight));
   Section fp = pl.Sub("footprint");
   INTENTNAV_RETURN_IF_ERROR(fp.Check());
   std::string shape = o->footprint.shape == planning::FootprintShape::kBox ? "box" : "cylinder";
@@ -414,6 +416,10 @@ Status ValidatePlanner(const NavigatorOptions& o) {
       Require(Between(pl.snap_radius, 0.0, 5.0), "planner.snap_radius", "in [0, 5] m"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(pl.min_region_area, 0.0, 100.0),
                                     "planner.min_region_area", "in [0, 100] m^2"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(pl.clearance, 0.0, 2.0), "planner.clearance", "in [0, 2] m"));
+  INTENTNAV_RETURN_IF_ERROR(Require(Between(pl.clearance_weight, 0.0, 100.0),
+                                    "planner.clearance_weight", "in [0, 100]"));
   const auto& fp = o.footprint;
   for (double v : {fp.length, fp.width, fp.radius, fp.height}) {
     INTENTNAV_RETURN_IF_ERROR(

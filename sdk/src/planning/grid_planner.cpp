@@ -43,6 +43,21 @@ Status GridPlanner::SetMap(const uint8_t* flags, const map::CellRect& window, do
     }
   }
   traversable_ = std::move(clear);
+  step_factor_.clear();
+  if (options_.clearance > 0.0 && options_.clearance_weight > 0.0) {
+    // Distance (cells) from each cell to the nearest occupied one.
+    cv::Mat free_space(window.rows, window.cols, CV_8UC1), distance;
+    for (std::size_t i = 0; i < occupancy.cells.size(); ++i)
+      free_space.data[i] = occupancy.cells[i] ? 0 : 255;
+    cv::distanceTransform(free_space, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const double inner = options_.robot_radius, outer = inner + options_.clearance;
+    step_factor_.resize(window.area());
+    for (std::size_t i = 0; i < step_factor_.size(); ++i) {
+      const double d = distance.ptr<float>()[i] * resolution;
+      const double x = std::clamp((outer - d) / (outer - inner), 0.0, 1.0);
+      step_factor_[i] = static_cast<float>(1.0 + options_.clearance_weight * x);
+    }
+  }
   return Status::Ok();
 }
 
@@ -158,6 +173,7 @@ Status GridPlanner::PlanPath(map::CellIndex start, map::CellIndex goal,
         step = diag;
       }
       const std::size_t j = index(n);
+      if (!step_factor_.empty()) step *= step_factor_[j];
       if (cost[i] + step < cost[j]) {
         cost[j] = cost[i] + step;
         parent[j] = static_cast<int64_t>(i);
@@ -173,8 +189,14 @@ Status GridPlanner::PlanPath(map::CellIndex start, map::CellIndex goal,
         {static_cast<int32_t>(i / w.cols) + w.row0, static_cast<int32_t>(i % w.cols) + w.col0});
   }
   std::reverse(out.begin(), out.end());
+  if (length) {
+    // Metres along the path (the cost is more where the path passes near obstacles).
+    double metres = 0.0;
+    for (std::size_t k = 1; k < out.size(); ++k)
+      metres += out[k].row != out[k - 1].row && out[k].col != out[k - 1].col ? diag : res;
+    *length = metres;
+  }
   *path = std::move(out);
-  if (length) *length = cost[goal_index];
   return Status::Ok();
 }
 

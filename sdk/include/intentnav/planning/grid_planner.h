@@ -20,6 +20,13 @@ struct PlannerOptions {
   // A traversable region smaller than this is a pocket (inflation slivers between nearby
   // obstacles): snapping skips it when a larger region lies within snap_radius.
   double min_region_area = 0.5;  // m^2
+  // Paths keep clear of obstacles where there is room: a step onto a cell less than
+  // robot_radius + clearance from an obstacle costs up to (1 + clearance_weight) times its
+  // length, the extra falling linearly to 0 at that distance (the decay of ROS nav2's
+  // inflation layer, linear). A path that hugs a wall at exactly the robot radius collides as
+  // soon as the map or the motion is a few centimetres off. 0 (either): shortest paths.
+  double clearance = 0.0;         // m beyond robot_radius
+  double clearance_weight = 0.0;  // extra cost factor at the inflation edge
 };
 
 class GridPlanner {
@@ -35,8 +42,9 @@ class GridPlanner {
   // when there is no traversable cell.
   Status Snap(map::CellIndex cell, map::CellIndex* out) const;
 
-  // Shortest path (cells, start and goal included) and its length in metres; start and goal
-  // are snapped first. kNotReady when the goal cannot be reached.
+  // Cheapest path (cells, start and goal included: the shortest one unless clearance is set)
+  // and its length in metres; start and goal are snapped first. kNotReady when the goal
+  // cannot be reached.
   Status PlanPath(map::CellIndex start, map::CellIndex goal, std::vector<map::CellIndex>* path,
                   double* length) const;
 
@@ -52,6 +60,7 @@ class GridPlanner {
 
   PlannerOptions options_;
   planning::GridMask traversable_;
+  std::vector<float> step_factor_;  // per cell of the window; empty: every step costs its length
 };
 
 }  // namespace intentnav::planning
