@@ -418,8 +418,8 @@ Status ValidatePlanner(const NavigatorOptions& o) {
                                     "planner.min_region_area", "in [0, 100] m^2"));
   INTENTNAV_RETURN_IF_ERROR(
       Require(Between(pl.clearance, 0.0, 2.0), "planner.clearance", "in [0, 2] m"));
-  INTENTNAV_RETURN_IF_ERROR(Require(Between(pl.clearance_weight, 0.0, 100.0),
-                                    "planner.clearance_weight", "in [0, 100]"));
+  INTENTNAV_RETURN_IF_ERROR(
+      Require(Between(pl.clearance_weight, 0.0, 100.0), "planner.clearance_weight", "in [0, 100]"));
   const auto& fp = o.footprint;
   for (double v : {fp.length, fp.width, fp.radius, fp.height}) {
     INTENTNAV_RETURN_IF_ERROR(
