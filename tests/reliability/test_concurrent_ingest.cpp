@@ -332,7 +332,11 @@ TEST(ConcurrentIngest, CApiSensorThreadsAndACSelectorPluginRaceFree) {
   });
   const auto start = std::chrono::steady_clock::now();
   std::set<uint64_t> decisions;
-  while (KeepRunning(start, decisions.size())) {
+  // A requested decision is answered by a new waypoint or, once the room is fully seen (when
+  // the first decision came late, under TSan and load), by EXHAUSTED: either completes the
+  // request cycle this test drives.
+  bool exhausted = false;
+  while (KeepRunning(start, decisions.size() + (exhausted ? 1 : 0))) {
     const int64_t t = published.load();
     if (t >= 0) {
       intentnav_update_result r{};
@@ -340,6 +344,8 @@ TEST(ConcurrentIngest, CApiSensorThreadsAndACSelectorPluginRaceFree) {
       const intentnav_status s = intentnav_navigator_update(nav, t * kTick, &r);
       check(s);
       if (s == INTENTNAV_OK && r.decision != 0) decisions.insert(r.decision);
+      if (s == INTENTNAV_OK && !decisions.empty() && r.state == INTENTNAV_STATE_EXHAUSTED)
+        exhausted = true;
       if (decisions.size() % 2 == 1) check(intentnav_navigator_request_decision(nav, 0));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
@@ -350,8 +356,9 @@ TEST(ConcurrentIngest, CApiSensorThreadsAndACSelectorPluginRaceFree) {
   query.join();
   intentnav_navigator_destroy(nav);
   EXPECT_EQ(unexpected.load(), 0);
-  EXPECT_GE(decisions.size(), 2u);
-  EXPECT_GE(state.calls.load(), 2);
+  EXPECT_GE(decisions.size() + (exhausted ? 1 : 0), 2u);
+  EXPECT_GE(state.calls.load(), 1);
+  EXPECT_TRUE(exhausted || state.calls.load() >= 2);
 }
 
 }  // namespace
