@@ -1,6 +1,5 @@
 #include "intentnav/runtime/decision_request.h"
 
-#include <chrono>
 #include <cmath>
 
 #include "intentnav/core/pose.h"
@@ -83,12 +82,10 @@ Status BuildSelectorInput(const DecisionContext& ctx, std::vector<candidates::Ca
     pc.image = c.id;
     pin.candidates.push_back(pc);
   }
-  const auto tr = std::chrono::steady_clock::now();
+  const auto tr = LatencyClock::now();
   INTENTNAV_RETURN_IF_ERROR(
       RenderSearchBev(*ctx.options, map, *ctx.trajectory, cands, false, &si.bev));
-  latency->Add(
-      LatencyModule::kRender,
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tr).count());
+  latency->Add(LatencyModule::kRender, MsSince(tr));
   policy::Prompt prompt;
   INTENTNAV_RETURN_IF_ERROR(policy::BuildPrompt(pin, &prompt));
   si.prompt = prompt.text;

@@ -13,16 +13,11 @@ namespace intentnav::runtime {
 
 namespace {
 
-// Cell indices are int32; 1e6 m keeps every window computation far from overflow.
-constexpr double kMaxAbsPosition = 1e6;
 // A camera is mounted on the robot: farther than this from the body is a caller error.
 constexpr double kMaxCameraOffset = 50.0;
 constexpr int32_t kMaxImageSide = 16384;
 
-using Clock = std::chrono::steady_clock;
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = LatencyClock;
 
 Status CheckPosition(const Pose3& pose, const char* what) {
   if (pose.translation().cwiseAbs().maxCoeff() > kMaxAbsPosition) {

@@ -14,13 +14,7 @@ namespace intentnav::runtime {
 
 namespace {
 
-// Cell indices are int32; 1e6 m keeps every window computation far from overflow.
-constexpr double kMaxAbsPosition = 1e6;
-
-using Clock = std::chrono::steady_clock;
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = LatencyClock;
 
 }  // namespace
 

@@ -19,7 +19,7 @@ constexpr std::size_t kMaxBumpCells = 1u << 16;
 // Planned poses this close to the agent are not footprint-checked (it already stands there).
 constexpr double kStartSlack = 0.3;  // m
 
-using Clock = std::chrono::steady_clock;
+using Clock = LatencyClock;
 
 // Smallest rectangle holding both, in cells.
 map::CellRect Union(const map::CellRect& a, const map::CellRect& b) {
@@ -93,8 +93,7 @@ Status SearchSpace::Refresh(const map::BevMap& map, const cv::Mat* birth_frame, 
   }
   frontiers_ = std::move(f);
   dirty_ = false;
-  latency->Add(LatencyModule::kFrontiers,
-               std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  latency->Add(LatencyModule::kFrontiers, MsSince(t0));
   return Status::Ok();
 }
 

@@ -14,7 +14,7 @@ namespace intentnav::runtime {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = LatencyClock;
 
 // One selection handed to the thread. The input is shared (read-only) with the worker, which
 // keeps it for the fallback.
@@ -103,7 +103,7 @@ void ThreadLoop(const std::shared_ptr<SelectionWorker::Waiter::Channel>& ch,
     } catch (...) {
       res.status = Status(StatusCode::kSelectorFailed, "selector threw an unknown exception");
     }
-    res.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    res.ms = MsSince(t0);
     req = SelectionRequest{};  // drop the selector and input outside the lock
     lock.lock();
     ch->busy = false;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,12 @@ struct LatencyReport {
   std::array<LatencySummary, static_cast<int>(LatencyModule::kCount)> modules;
   const LatencySummary& operator[](LatencyModule m) const { return modules[static_cast<int>(m)]; }
 };
+
+// Wall milliseconds since `t0` on the monotonic clock every module's latency is measured on.
+using LatencyClock = std::chrono::steady_clock;
+inline double MsSince(LatencyClock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(LatencyClock::now() - t0).count();
+}
 
 class LatencyStats {
  public:

@@ -24,6 +24,10 @@
 
 namespace intentnav::runtime {
 
+// Cell indices are int32; positions farther than this (m) from the origin are refused, which
+// keeps every window computation far from overflow.
+inline constexpr double kMaxAbsPosition = 1e6;
+
 class MapIngest {
  public:
   explicit MapIngest(const NavigatorOptions& options);
