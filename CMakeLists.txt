@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(IntentNav VERSION 0.5.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
+project(IntentNav VERSION 0.6.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
 
 option(INTENTNAV_WITH_DDS "Build the ROS 2 / Unitree DDS adapters (Cyclone DDS 0.10 from Debian)" ON)
 option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (Debian libtorch-dev)" ON)
@@ -60,16 +60,27 @@ if(INTENTNAV_WITH_TORCH)
       "Run packaging/install-deps.sh (Debian libtorch-dev), point CMAKE_PREFIX_PATH at a "
       "libtorch install, or configure with -DINTENTNAV_WITH_TORCH=OFF (no 'learned' selector).")
   endif()
-  message(STATUS "IntentNav: learned selector with libtorch ${Torch_VERSION}")
-  # model.json; found here so the core's link interface names a target every directory sees.
-  find_package(nlohmann_json 3 REQUIRED)
+  message(STATUS "IntentNav: learned selector module with libtorch ${Torch_VERSION}")
+  find_package(nlohmann_json 3 REQUIRED)  # model.json
 endif()
 if(INTENTNAV_WITH_DDS)
   find_package(CycloneDDS 0.10 REQUIRED)
 endif()
 
+include(GNUInstallDirs)
+# Where the shipped model and the selector modules live, installed and in this build tree.
+# Modules are built into lib/intentnav/modules, which the build tree's binaries (one folder
+# down) find as ../lib/intentnav/modules, as installed ones do (intentnav_selector_module.h).
+set(INTENTNAV_INSTALLED_MODEL_DIR
+    "${CMAKE_INSTALL_FULL_DATADIR}/intentnav/models/intentnav_selector")
+set(INTENTNAV_SOURCE_MODEL_DIR "${PROJECT_SOURCE_DIR}/models/intentnav_selector")
+set(INTENTNAV_MODULE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/intentnav/modules")
+set(INTENTNAV_INSTALLED_MODULE_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/intentnav/modules")
+set(INTENTNAV_BUILD_MODULE_DIR "${PROJECT_BINARY_DIR}/lib/intentnav/modules")
+
 add_subdirectory(sdk)
 add_subdirectory(capi)
+add_subdirectory(modules)
 add_subdirectory(sim)
 add_subdirectory(platform_adapters)
 if(INTENTNAV_BUILD_SAMPLES)

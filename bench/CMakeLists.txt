@@ -12,7 +12,8 @@ target_link_libraries(intentnav_bench_base_controller PRIVATE intentnav_can benc
 
 if(INTENTNAV_WITH_TORCH)
   add_executable(intentnav_bench_selector bench_selector.cpp)
-  target_link_libraries(intentnav_bench_selector PRIVATE intentnav_static benchmark::benchmark)
+  target_link_libraries(intentnav_bench_selector PRIVATE intentnav_static intentnav_learned_objects
+    benchmark::benchmark)
   if(NOT INTENTNAV_REFERENCE_MODEL_DIR)
     set(INTENTNAV_REFERENCE_MODEL_DIR ${PROJECT_BINARY_DIR}/tests/reference_model)
   endif()

@@ -20,7 +20,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "intentnav/policy/learned_selector.h"
+#include "intentnav/learned/learned_selector.h"
 
 namespace {
 

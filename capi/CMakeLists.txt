@@ -14,7 +14,7 @@ add_library(intentnav_capi_objects OBJECT
   src/intentnav_decision_record_capi.cpp # last decision, candidates and their images, prompt
   src/intentnav_bev_capi.cpp             # BEV render and PNG
   src/intentnav_diagnostics_capi.cpp     # selector stats, latency
-  src/intentnav_selector_capi.cpp        # the C selector plug-in
+  src/intentnav_selector_capi.cpp        # the C selector plug-in, selector modules by name
   src/intentnav_follower_capi.cpp        # the waypoint follower
   src/intentnav_base_capi.cpp            # the CAN base controller
   src/input_extent.cpp src/output_buffer.cpp)
@@ -42,10 +42,6 @@ target_link_libraries(intentnav_static PUBLIC $<BUILD_INTERFACE:intentnav_core>
   INTERFACE $<INSTALL_INTERFACE:opencv_imgcodecs> $<INSTALL_INTERFACE:opencv_imgproc>
   $<INSTALL_INTERFACE:opencv_core> $<INSTALL_INTERFACE:yaml-cpp> $<INSTALL_INTERFACE:fcl>
   $<INSTALL_INTERFACE:Threads::Threads>)
-if(INTENTNAV_WITH_TORCH)
-  # The learned selector's libtorch (IntentNavConfig.cmake finds Torch for it).
-  target_link_libraries(intentnav_static INTERFACE $<INSTALL_INTERFACE:torch>)
-endif()
 target_link_options(intentnav PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/intentnav.map")
 if(NOT INTENTNAV_SANITIZE)
   # Sanitizer runtimes are linked into executables only, so this check needs a plain build.
@@ -67,16 +63,9 @@ install(TARGETS intentnav EXPORT IntentNavTargets
 install(TARGETS intentnav_static EXPORT IntentNavTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(FILES include/intentnav/intentnav.h include/intentnav/intentnav_export.h
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT dev)
+  include/intentnav/intentnav_selector_module.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT dev)
 set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav)
 install(EXPORT IntentNavTargets NAMESPACE IntentNav:: DESTINATION ${_cmake_dir} COMPONENT dev)
-if(INTENTNAV_WITH_TORCH)
-  set(INTENTNAV_FIND_TORCH "find_dependency(Torch)")
-  set(INTENTNAV_PC_TORCH_LIBS "-ltorch -ltorch_cpu -lc10")
-else()
-  set(INTENTNAV_FIND_TORCH "")
-  set(INTENTNAV_PC_TORCH_LIBS "")
-endif()
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/IntentNavConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake INSTALL_DESTINATION ${_cmake_dir})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfigVersion.cmake

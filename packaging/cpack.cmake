@@ -1,7 +1,9 @@
 # Debian packages (cpack -G DEB from the build directory):
-#   libintentnav0     the shared library (component runtime)
-#   libintentnav-dev  headers, libintentnav.a, the CMake package and intentnav.pc (dev)
-#   intentnav-tools   the intentnav-sim CLI (tools)
+#   libintentnav0      the core shared library (component runtime): no libtorch, no DDS
+#   libintentnav-dev   headers (the C API, the selector-module ABI), libintentnav.a, the
+#                      CMake package and intentnav.pc (dev)
+#   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
+#   intentnav-tools    the intentnav-sim CLI (tools)
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
 # static library and the CMake package's find_dependency calls need.
 set(CPACK_GENERATOR DEB)
@@ -13,6 +15,9 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime dev tools)
+if(TARGET intentnav-learned)
+  list(APPEND CPACK_COMPONENTS_ALL learned)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
@@ -21,10 +26,14 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
   "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
-if(INTENTNAV_WITH_TORCH)
-  # The static library's learned selector (find_dependency(Torch) in IntentNavConfig.cmake).
-  string(APPEND CPACK_DEBIAN_DEV_PACKAGE_DEPENDS ", libtorch-dev")
-endif()
+# The learned module: libtorch comes from dpkg-shlibdeps; the core it plugs into by version.
+set(CPACK_DEBIAN_LEARNED_PACKAGE_NAME intentnav-learned)
+set(CPACK_DEBIAN_LEARNED_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_LEARNED_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_LEARNED_DESCRIPTION
+  "IntentNav SDK: the learned selector module (libtorch) and the shipped model")
+# The simulator benchmarks the learned selector by default when it is installed.
+set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "IntentNav object-navigation SDK: the C API shared library")

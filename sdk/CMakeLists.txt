@@ -30,6 +30,10 @@ add_library(intentnav_core OBJECT
   src/policy/prompt.cpp
   src/policy/learned_inputs.cpp
   src/policy/selector.cpp
+  src/policy/selector_input.cpp
+  src/policy/selector_request.cpp
+  src/policy/selector_module.cpp
+  src/policy/default_model_dir.cpp
   src/render/bev_renderer.cpp
   src/planning/grid_planner.cpp
   src/planning/path_follower.cpp
@@ -37,8 +41,10 @@ add_library(intentnav_core OBJECT
   src/target/target_verifier.cpp
   src/target/lidar_target_locator.cpp
 )
+# capi/include: the C structs that selectors behind the C boundary (plug-ins, modules) see.
 target_include_directories(intentnav_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include>)
 target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)
 
 # FCL 0.7 (Debian libfcl-dev) for footprint collision checks. Its CMake config exports the
@@ -56,26 +62,11 @@ endif()
 # PRIVATE: no public header includes FCL; the link dependency still reaches both libraries.
 target_link_libraries(intentnav_core PRIVATE fcl)
 
-# The learned selector (policy/learned_selector.cpp) runs an exported TorchScript model with
-# Debian's libtorch. PRIVATE like FCL: no public header includes torch, and the library's
-# exports stay the C API (hidden visibility, capi/src/intentnav.map).
-include(GNUInstallDirs)
-set(INTENTNAV_INSTALLED_MODEL_DIR
-    "${CMAKE_INSTALL_FULL_DATADIR}/intentnav/models/intentnav_selector")
-set(INTENTNAV_SOURCE_MODEL_DIR "${PROJECT_SOURCE_DIR}/models/intentnav_selector")
-# The default `selection.model`: the installed model when present at run time, else the one
-# in the source tree (see policy::DefaultModelDir).
+# Selector modules are loaded with dlopen (policy/selector_module.cpp); the core links none
+# of their dependencies. The default `selection.model` is the installed model when present
+# at run time, else the one in the source tree (policy::DefaultModelDir).
+target_link_libraries(intentnav_core PUBLIC ${CMAKE_DL_LIBS})
 target_compile_definitions(intentnav_core PRIVATE
   INTENTNAV_INSTALLED_MODEL_DIR="${INTENTNAV_INSTALLED_MODEL_DIR}"
-  INTENTNAV_SOURCE_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}")
-if(INTENTNAV_WITH_TORCH)
-  target_sources(intentnav_core PRIVATE src/policy/learned_selector.cpp)
-  target_compile_definitions(intentnav_core PUBLIC INTENTNAV_HAVE_TORCH=1)
-  target_link_libraries(intentnav_core PRIVATE torch)
-  target_link_libraries(intentnav_core PRIVATE nlohmann_json::nlohmann_json)  # model.json
-endif()
-if(EXISTS "${INTENTNAV_SOURCE_MODEL_DIR}")
-  install(DIRECTORY "${INTENTNAV_SOURCE_MODEL_DIR}/"
-          DESTINATION "${CMAKE_INSTALL_DATADIR}/intentnav/models/intentnav_selector"
-          COMPONENT runtime)
-endif()
+  INTENTNAV_SOURCE_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}"
+  INTENTNAV_INSTALLED_MODULE_DIR="${INTENTNAV_INSTALLED_MODULE_DIR}")

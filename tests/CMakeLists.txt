@@ -1,3 +1,21 @@
+# Selector modules for the module loader's tests, written in C99 against the installed
+# header alone (tests/policy/test_modules), plus a file that is not a library. They live in
+# their own directory, reached through INTENTNAV_MODULE_PATH, never the build's module one.
+set(INTENTNAV_TEST_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_modules)
+set(INTENTNAV_TEST_MODULES)
+foreach(_m uniform wrong_abi no_entry)
+  string(REPLACE "_" "" _name ${_m})
+  add_library(intentnav_test_module_${_name} MODULE policy/test_modules/${_m}_module.c)
+  target_include_directories(intentnav_test_module_${_name} PRIVATE
+    ${PROJECT_SOURCE_DIR}/capi/include)
+  set_target_properties(intentnav_test_module_${_name} PROPERTIES
+    PREFIX "lib" OUTPUT_NAME "intentnav-${_name}" SUFFIX ".so.${PROJECT_VERSION_MAJOR}"
+    LIBRARY_OUTPUT_DIRECTORY ${INTENTNAV_TEST_MODULE_DIR})
+  list(APPEND INTENTNAV_TEST_MODULES intentnav_test_module_${_name})
+endforeach()
+file(WRITE ${INTENTNAV_TEST_MODULE_DIR}/libintentnav-garbage.so.${PROJECT_VERSION_MAJOR}
+  "not an ELF file\n")
+
 add_subdirectory(capi)
 
 # C++ unit tests against the static library (internals visible) and analytic scenes.
@@ -37,6 +55,7 @@ add_executable(intentnav_unit_tests
   candidates/test_visual_memory.cpp
   candidates/test_candidate_set.cpp
   policy/test_selector.cpp
+  policy/test_selector_module.cpp
   planning/test_grid_planner.cpp
   planning/test_path_follower.cpp
   planning/test_footprint_checker.cpp
@@ -61,7 +80,13 @@ target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_ca
   opencv_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
   INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
-  INTENTNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  INTENTNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  INTENTNAV_TEST_MODULE_DIR="${INTENTNAV_TEST_MODULE_DIR}"
+  INTENTNAV_INSTALLED_MODULE_DIR="${INTENTNAV_INSTALLED_MODULE_DIR}")
+add_dependencies(intentnav_unit_tests ${INTENTNAV_TEST_MODULES})
+if(TARGET intentnav-learned)
+  target_compile_definitions(intentnav_unit_tests PRIVATE INTENTNAV_HAVE_LEARNED_MODULE=1)
+endif()
 include(GoogleTest)
 gtest_discover_tests(intentnav_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -95,13 +120,15 @@ if(NOT INTENTNAV_SANITIZE)
   add_test(NAME install_and_consume
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume -DCC=${CMAKE_C_COMPILER}
-            -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
+            -DGENERATOR=${CMAKE_GENERATOR} -DWITH_LEARNED=$<TARGET_EXISTS:intentnav-learned>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
   # The Debian packages: built, inspected, unpacked into a staging root and consumed.
   add_test(NAME debian_packages
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_packages -DCC=${CMAKE_C_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION} -DPYTHON3=/usr/bin/python3
+            -DWITH_LEARNED=$<TARGET_EXISTS:intentnav-learned>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
 endif()
@@ -118,7 +145,7 @@ if(INTENTNAV_WITH_TORCH)
   set_tests_properties(learned_reference_model PROPERTIES FIXTURES_SETUP learned_reference_model)
   add_executable(intentnav_learned_tests policy/test_learned_selector.cpp)
   target_include_directories(intentnav_learned_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(intentnav_learned_tests PRIVATE intentnav_static intentnav_sim
+  target_link_libraries(intentnav_learned_tests PRIVATE intentnav_static intentnav_learned_objects intentnav_sim
     opencv_core GTest::gtest_main)
   target_compile_definitions(intentnav_learned_tests PRIVATE
     INTENTNAV_REFERENCE_MODEL_DIR="${INTENTNAV_REFERENCE_MODEL_DIR}")

@@ -27,7 +27,7 @@ struct intentnav_navigator {
 namespace intentnav::capi {
 
 // The highest pinned status value: anything above it is unmapped (INTERNAL / UNKNOWN_STATUS).
-constexpr int kLastPinnedStatus = INTENTNAV_ERROR_CONFIG_FILE_REJECTED;
+constexpr int kLastPinnedStatus = INTENTNAV_ERROR_MODULE_VERSION;
 
 // This thread's errors of calls without a handle, and the copy intentnav_last_error returns.
 extern thread_local std::string t_handleless_error;

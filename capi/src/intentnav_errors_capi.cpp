@@ -24,6 +24,10 @@ static_assert(static_cast<int>(StatusCode::kTimeJump) == INTENTNAV_ERROR_TIME_JU
 static_assert(static_cast<int>(StatusCode::kConfigFileRejected) ==
                   INTENTNAV_ERROR_CONFIG_FILE_REJECTED,
               "pinned");
+static_assert(static_cast<int>(StatusCode::kModuleNotFound) == INTENTNAV_ERROR_MODULE_NOT_FOUND,
+              "pinned");
+static_assert(static_cast<int>(StatusCode::kModuleVersion) == INTENTNAV_ERROR_MODULE_VERSION,
+              "pinned");
 static_assert(static_cast<int>(StatusCode::kUnknownCategory) == INTENTNAV_ERROR_UNKNOWN_CATEGORY,
               "pinned");
 static_assert(static_cast<int>(StatusCode::kTimeout) == INTENTNAV_ERROR_TIMEOUT, "pinned");

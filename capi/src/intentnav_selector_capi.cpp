@@ -12,6 +12,7 @@
 #include "capi_internal.h"
 #include "intentnav/config/echo.h"
 #include "intentnav/intentnav.h"
+#include "intentnav/policy/selector_request.h"
 #include "intentnav/runtime/navigator.h"
 
 using intentnav::Status;
@@ -21,17 +22,6 @@ using namespace intentnav::capi;
 namespace {
 
 namespace rt = intentnav::runtime;
-
-// A library image as the RGB8 view a callback sees (data stays owned by `rgb`).
-intentnav_image_view ToView(const cv::Mat& rgb) {
-  intentnav_image_view v{};
-  if (rgb.empty() || rgb.type() != CV_8UC3) return v;
-  v.data = rgb.data;
-  v.width = rgb.cols;
-  v.height = rgb.rows;
-  v.stride_bytes = rgb.step[0];
-  return v;
-}
 
 // The C selector plug-in behind the policy::Selector interface. Runs on the worker thread.
 class CSelector final : public intentnav::policy::Selector {
@@ -59,48 +49,22 @@ class CSelector final : public intentnav::policy::Selector {
     rt::DecisionRecord record;
     const bool has_record = navigator_->LastDecision(&record).ok() &&
                             record.candidates.size() == n && Matches(record, in);
-    std::vector<intentnav_candidate> cands(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (has_record) {
-        cands[i] = ToCandidate(record.candidates[i]);
-      } else {
-        const intentnav::policy::SelectorCandidate& c = in.candidates[i];
-        intentnav_candidate v{};
-        v.struct_size = sizeof(v);
-        v.id = static_cast<int32_t>(i);
-        v.type = c.type == intentnav::policy::CandidateType::kTarget ? INTENTNAV_CANDIDATE_TARGET
-                                                                     : INTENTNAV_CANDIDATE_FRONTIER;
-        v.x = c.world.x();
-        v.y = c.world.y();
-        v.pixel_row = v.pixel_col = std::numeric_limits<double>::quiet_NaN();
-        for (int k = 0; k < 3; ++k) v.feature[k] = c.feature[static_cast<std::size_t>(k)];
-        v.geodesic = c.geodesic;
-        cands[i] = v;
+    intentnav::policy::SelectorRequest request(in, wants_images_);
+    if (has_record) {
+      for (std::size_t i = 0; i < n; ++i) {
+        intentnav_candidate& c = request.candidates()[i];
+        const intentnav_candidate recorded = ToCandidate(record.candidates[i]);
+        // The record adds the cell, crop pixel and frontier size; the rest is the input's.
+        c.inside_crop = recorded.inside_crop;
+        c.row = recorded.row;
+        c.col = recorded.col;
+        c.pixel_row = recorded.pixel_row;
+        c.pixel_col = recorded.pixel_col;
+        c.frontier_size = recorded.frontier_size;
       }
-      cands[i].followed = in.candidates[i].followed ? 1 : 0;
-      cands[i].trajectory_distance = in.candidates[i].trajectory_distance;
     }
-    std::vector<intentnav_image_view> images;
-    if (wants_images_) {
-      images.resize(n);
-      for (std::size_t i = 0; i < n && i < in.images.size(); ++i) images[i] = ToView(in.images[i]);
-    }
-    intentnav_selector_request req{};
-    req.struct_size = sizeof(req);
-    req.goal = in.goal.c_str();
-    req.agent_x = in.agent.x();
-    req.agent_y = in.agent.y();
-    req.agent_yaw = in.agent_yaw;
-    req.candidate_count = n;
-    req.candidates = cands.data();
-    req.candidate_stride = sizeof(intentnav_candidate);
-    req.prompt = in.prompt.c_str();
-    req.prompt_length = in.prompt.size();
-    req.bev = ToView(in.bev);
-    req.images = wants_images_ ? images.data() : nullptr;
-
     std::vector<double> p(n, 0.0);
-    const intentnav_status st = select_(&req, p.data(), user_data_);
+    const intentnav_status st = select_(&request.request(), p.data(), user_data_);
     if (st != INTENTNAV_OK) {
       return Status(StatusCode::kSelectorFailed, "plug-in '" + name_ + "' returned " +
                                                      std::to_string(static_cast<int>(st)) + " (" +
@@ -150,6 +114,19 @@ intentnav_status intentnav_navigator_set_selector(intentnav_navigator* navigator
   }
   return Record(navigator, navigator->nav->SetSelector(
                                std::make_unique<CSelector>(*plugin, navigator->nav.get())));
+  INTENTNAV_CAPI_END(navigator)
+}
+
+intentnav_status intentnav_navigator_load_selector(intentnav_navigator* navigator,
+                                                   const char* selector) {
+  INTENTNAV_REQUIRE_HANDLE(navigator);
+  INTENTNAV_CAPI_BEGIN
+  if (selector == nullptr) return Fail(navigator, StatusCode::kNullArgument, "selector is NULL");
+  const auto& selection = navigator->nav->options().selection;
+  std::unique_ptr<intentnav::policy::Selector> made;
+  INTENTNAV_RECORD_IF_ERROR(
+      navigator, intentnav::policy::MakeSelector(selector, selection.seed, selection.model, &made));
+  return Record(navigator, navigator->nav->SetSelector(std::move(made)));
   INTENTNAV_CAPI_END(navigator)
 }
 

@@ -18,6 +18,7 @@
 #include "commands.h"
 #include "intentnav/core/log.h"
 #include "intentnav/policy/selector.h"
+#include "intentnav/policy/selector_module.h"
 #include "intentnav/sim/benchmark/benchmark.h"
 #include "intentnav/sim/training/demonstrator.h"
 
@@ -71,9 +72,10 @@ int main(int argc, char** argv) {
   score_cmd->add_option("--replay", replay, "reference_replay JSON")->required();
   BenchmarkRequest bench;
   bench.out_dir = "bench-out";
-  // The shipped learned model is the default policy; a library built without libtorch, or a
-  // tree without the model, falls back to the nearest-frontier baseline.
-  const bool learned_default = policy::LearnedSelectorAvailable() &&
+  // The shipped learned model is the default policy; without the learned module (a build
+  // without libtorch, an install without intentnav-learned) or the model, the
+  // nearest-frontier baseline. Found, not loaded: other subcommands never map libtorch.
+  const bool learned_default = policy::FindSelectorModule("learned", nullptr).ok() &&
                                std::filesystem::is_regular_file(
                                    std::filesystem::path(policy::DefaultModelDir()) / "model.json");
   bench.selector = learned_default ? "learned" : "nearest";

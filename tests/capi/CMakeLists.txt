@@ -25,6 +25,10 @@ intentnav_add_c_api_test(capi_loop_c intentnav_capi_loop_c_test test_capi_loop.c
 intentnav_add_c_api_test(capi_decision_c intentnav_capi_decision_c_test test_capi_decision.c)
 intentnav_add_c_api_test(capi_selector_c intentnav_capi_selector_c_test test_capi_selector.c)
 intentnav_add_c_api_test(capi_follower_c intentnav_capi_follower_c_test test_capi_follower.c)
+# Selectors by name reach the C99 test modules of tests/policy/test_modules.
+set_tests_properties(capi_selector_c PROPERTIES
+  ENVIRONMENT "INTENTNAV_MODULE_PATH=${INTENTNAV_TEST_MODULE_DIR}")
+add_dependencies(intentnav_capi_selector_c_test ${INTENTNAV_TEST_MODULES})
 foreach(_t loop decision selector follower)
   # Not every test uses every helper of the shared scene.
   target_compile_options(intentnav_capi_${_t}_c_test PRIVATE -Wno-unused-function)

@@ -274,10 +274,10 @@ static void test_version(void) {
   intentnav_navigator* nav = NOT_NULL_SENTINEL;
   printf("version and handshake\n");
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
-  CHECK(intentnav_version() == 500u);
+  CHECK(intentnav_version() == 600u);
   CHECK(INTENTNAV_API_VERSION == INTENTNAV_VERSION_NUMBER);
   CHECK(intentnav_version_string() != NULL);
-  CHECK(strcmp(intentnav_version_string(), "0.5.0") == 0);
+  CHECK(strcmp(intentnav_version_string(), "0.6.0") == 0);
   snprintf(expected, sizeof expected, "%d.%d.%d", INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR,
            INTENTNAV_VERSION_PATCH);
   CHECK(strcmp(intentnav_version_string(), expected) == 0);
@@ -324,7 +324,7 @@ static void test_version(void) {
 }
 
 static void test_status_names(void) {
-  static const char* const names[24] = {"OK",
+  static const char* const names[26] = {"OK",
                                         "NULL_ARGUMENT",
                                         "INVALID_ARGUMENT",
                                         "NON_FINITE",
@@ -347,10 +347,12 @@ static void test_status_names(void) {
                                         "TIMEOUT",
                                         "SELECTOR_FAILED",
                                         "TIME_JUMP",
-                                        "CONFIG_FILE_REJECTED"};
+                                        "CONFIG_FILE_REJECTED",
+                                        "MODULE_NOT_FOUND",
+                                        "MODULE_VERSION"};
   int i;
   printf("status names\n");
-  for (i = 0; i < 24; ++i) {
+  for (i = 0; i < 26; ++i) {
     const char* name = intentnav_status_name((intentnav_status)i);
     if (name == NULL || strcmp(name, names[i]) != 0) {
       fprintf(stderr, "  status %d: got \"%s\", expected \"%s\"\n", i, name ? name : "(null)",
@@ -364,10 +366,11 @@ static void test_status_names(void) {
         INTENTNAV_ERROR_STRUCT_SIZE == 13 && INTENTNAV_ERROR_NOT_READY == 18 &&
         INTENTNAV_ERROR_UNKNOWN_CATEGORY == 19 && INTENTNAV_ERROR_TIMEOUT == 20 &&
         INTENTNAV_ERROR_SELECTOR_FAILED == 21 && INTENTNAV_ERROR_TIME_JUMP == 22 &&
-        INTENTNAV_ERROR_CONFIG_FILE_REJECTED == 23);
+        INTENTNAV_ERROR_CONFIG_FILE_REJECTED == 23 && INTENTNAV_ERROR_MODULE_NOT_FOUND == 24 &&
+        INTENTNAV_ERROR_MODULE_VERSION == 25);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_TIME_BACKWARDS), "TIME_BACKWARDS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)-1), "UNKNOWN_STATUS") == 0);
-  CHECK(strcmp(intentnav_status_name((intentnav_status)24), "UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(intentnav_status_name((intentnav_status)26), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)99), "UNKNOWN_STATUS") == 0);
   CHECK(strcmp(intentnav_status_name((intentnav_status)INT32_MIN), "UNKNOWN_STATUS") == 0);
 }

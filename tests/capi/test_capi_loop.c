@@ -47,7 +47,7 @@ static void test_version_and_status(void) {
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_UNKNOWN_CATEGORY), "UNKNOWN_CATEGORY") == 0);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_TIMEOUT), "TIMEOUT") == 0);
   CHECK(strcmp(intentnav_status_name(INTENTNAV_ERROR_SELECTOR_FAILED), "SELECTOR_FAILED") == 0);
-  CHECK(strcmp(intentnav_status_name((intentnav_status)24), "UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(intentnav_status_name((intentnav_status)26), "UNKNOWN_STATUS") == 0);
   /* Pinned enum values (equal to the C++ ones). */
   CHECK(INTENTNAV_STATE_IDLE == 0 && INTENTNAV_STATE_SWEEPING == 1 &&
         INTENTNAV_STATE_DECIDING == 2 && INTENTNAV_STATE_NAVIGATING == 3 &&

@@ -5,7 +5,9 @@
  * installs C plug-ins: refused ones, one whose choice is honoured, ones answering garbage
  * (SELECTOR_FAILED and the selector health counters), a slow one (wait timeouts), one that
  * asks for memory images; NULL restoring the baseline, the waypoint callback removed with
- * the current frontier blacklisted, and the latency statistics of every module.
+ * the current frontier blacklisted, the latency statistics of every module, and selectors
+ * loaded by name (intentnav_navigator_load_selector): the C99 test modules reached through
+ * INTENTNAV_MODULE_PATH, which ctest sets.
  *
  * Set CAPI_TEST_VERBOSE=1 to print the message of every expected error.
  */
@@ -363,6 +365,37 @@ static void test_latency_of_every_module(void) {
   finish_first_decision(&fx);
 }
 
+/* Selectors by name: baselines, a module, and every refusal leaving the selector as it was. */
+static void test_load_selector_by_name(void) {
+  first_decision fx;
+  intentnav_navigator* nav;
+  intentnav_update_result r;
+  const char* msg;
+  nav = start_first_decision(&fx, "plug-ins: selectors loaded by name");
+  if (nav == NULL) return;
+  EXPECT_ERROR(nav, intentnav_navigator_load_selector(nav, NULL), INTENTNAV_ERROR_NULL_ARGUMENT);
+  EXPECT_ERROR(nav, intentnav_navigator_load_selector(nav, "../../x"),
+               INTENTNAV_ERROR_INVALID_ARGUMENT);
+  EXPECT_ERROR(nav, intentnav_navigator_load_selector(nav, "nosuchmodule"),
+               INTENTNAV_ERROR_MODULE_NOT_FOUND);
+  msg = intentnav_last_error(nav);
+  CHECK(strstr(msg, "libintentnav-nosuchmodule.so.") != NULL);
+  CHECK(strstr(msg, "INTENTNAV_MODULE_PATH") != NULL);
+  EXPECT_ERROR(nav, intentnav_navigator_load_selector(nav, "wrongabi"),
+               INTENTNAV_ERROR_MODULE_VERSION);
+  /* The refusals changed nothing: the baseline still decides. */
+  CHECK_OK(nav, intentnav_navigator_request_decision(nav, 0));
+  CHECK(decide(nav, 13.0, &r) == INTENTNAV_OK && r.new_decision == 1);
+  /* The uniform module decides; then the baseline again, by name. */
+  CHECK_OK(nav, intentnav_navigator_load_selector(nav, "uniform"));
+  CHECK_OK(nav, intentnav_navigator_request_decision(nav, 0));
+  CHECK(decide(nav, 14.0, &r) == INTENTNAV_OK && r.new_decision == 1);
+  CHECK_OK(nav, intentnav_navigator_load_selector(nav, "nearest"));
+  CHECK_OK(nav, intentnav_navigator_request_decision(nav, 0));
+  CHECK(decide(nav, 15.0, &r) == INTENTNAV_OK && r.new_decision == 1);
+  finish_first_decision(&fx);
+}
+
 int main(void) {
   scene_init();
 
@@ -374,6 +407,7 @@ int main(void) {
   test_null_selector_restores_baseline();
   test_callback_removed_and_blacklist();
   test_latency_of_every_module();
+  test_load_selector_by_name();
 
   printf("%d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;

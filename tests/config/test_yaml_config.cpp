@@ -124,7 +124,7 @@ TEST(YamlConfig, DecisionLoopErrorsNameTheKey) {
     NavigatorOptions o;
     return ParseNavigatorOptions(text, &o).message();
   };
-  EXPECT_NE(message("selection: {selector: greedy}").find("selection.selector"), std::string::npos);
+  EXPECT_NE(message("selection: {selector: Greedy}").find("selection.selector"), std::string::npos);
   EXPECT_NE(message("target: {categories: chair}").find("target.categories"), std::string::npos);
   EXPECT_NE(message("target: {aliases: {chair: 3}}").find("target.aliases.chair"),
             std::string::npos);

@@ -1,7 +1,10 @@
 # Installs the SDK into a staging prefix and builds samples/c_consumer against the installed
 # tree four ways: find_package(IntentNav) with the shared and with the static library, and
 # pkg-config with a C compiler, dynamic and --static. Each consumer must run and exit 0.
-# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -P consume.cmake
+# With WITH_LEARNED, a C program against the installed tree also loads the learned selector
+# module from that tree (beside the installed core), with no libtorch mapped before.
+# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= [-DWITH_LEARNED=ON]
+#              -P consume.cmake
 set(staging ${WORK_DIR}/staging)
 file(REMOVE_RECURSE ${WORK_DIR})
 
@@ -25,7 +28,8 @@ foreach(f include/intentnav/intentnav.h lib/libintentnav.a lib/cmake/IntentNav/I
 endforeach()
 # Only the C headers are public: no C++ header may be installed.
 file(GLOB_RECURSE headers RELATIVE ${staging}/include ${staging}/include/*)
-if(NOT headers STREQUAL "intentnav/intentnav.h;intentnav/intentnav_export.h")
+if(NOT headers STREQUAL
+   "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h")
   message(FATAL_ERROR "installed headers: ${headers}")
 endif()
 file(GLOB_RECURSE so ${staging}/*/libintentnav.so.0)
@@ -72,3 +76,19 @@ run("build pkg-config --static consumer" ${CC} -std=c99 -Wall -Werror
     ${SOURCE_DIR}/samples/c_consumer/main.c ${cflag_list} ${static_list}
     -o ${WORK_DIR}/c_consumer_pc_static)
 run("run pkg-config --static consumer" ${WORK_DIR}/c_consumer_pc_static)
+
+if(WITH_LEARNED)
+  execute_process(COMMAND ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/tests/install/module_probe.c
+                  -I${staging}/include -L${libdir} -lintentnav -o ${WORK_DIR}/module_probe
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "module_probe does not build against the installed tree")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/module_probe
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${out}" "${libdir}/intentnav/modules/libintentnav-learned.so" at)
+  if(NOT rc EQUAL 0 OR at LESS 0)
+    message(FATAL_ERROR "the learned module was not loaded from the install (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
+endif()

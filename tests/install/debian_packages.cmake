@@ -1,8 +1,11 @@
 # Builds the Debian packages with CPack, checks their names, dependencies and contents,
 # unpacks them into a staging root (dpkg-deb -x, as dpkg would lay them out under /) and
 # builds and runs samples/c_consumer against that root with find_package and pkg-config,
-# then runs the Python bindings' tests against the packaged library.
-# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION= -P debian_packages.cmake
+# then runs the Python bindings' tests against the packaged library. The core runtime package
+# must not depend on libtorch, Cyclone DDS or GDAL; the learned selector is its own package
+# (WITH_LEARNED), loaded from the packaged module directory on demand.
+# Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
+#              [-DWITH_LEARNED=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
 
@@ -17,7 +20,11 @@ endfunction()
 
 run("cpack" cpack -G DEB -B ${WORK_DIR}/debs --config ${BUILD_DIR}/CPackConfig.cmake)
 set(expect_runtime "usr/lib/libintentnav.so.0")
-foreach(pkg libintentnav0 libintentnav-dev intentnav-tools)
+set(packages libintentnav0 libintentnav-dev intentnav-tools)
+if(WITH_LEARNED)
+  list(APPEND packages intentnav-learned)
+endif()
+foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
   if(NOT EXISTS ${deb})
     file(GLOB debs ${WORK_DIR}/debs/*.deb)
@@ -29,21 +36,47 @@ foreach(pkg libintentnav0 libintentnav-dev intentnav-tools)
   set(contents_${pkg} "${last_output}")
   run("dpkg-deb -x ${pkg}" dpkg-deb -x ${deb} ${root})
 endforeach()
-foreach(check
+# Arguments in pairs: each needle must be found in the variable before it (a package's
+# Depends or contents).
+function(expect_all)
+  list(LENGTH ARGN n)
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE 0 ${last} 2)
+    math(EXPR j "${i} + 1")
+    list(GET ARGN ${i} var)
+    list(GET ARGN ${j} needle)
+    string(FIND "${${var}}" "${needle}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "${var} lacks '${needle}':\n${${var}}")
+    endif()
+  endforeach()
+endfunction()
+expect_all(
     "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
     "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
     "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
+    "contents_libintentnav-dev;./usr/include/intentnav/intentnav_selector_module.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
     "contents_libintentnav0;./usr/share/intentnav/configs/habitat_sim.yaml"
     "contents_libintentnav0;./usr/share/intentnav/configs/platform/agilex_scout.yaml")
-  list(GET check 0 var)
-  list(GET check 1 needle)
-  string(FIND "${${var}}" "${needle}" at)
-  if(at LESS 0)
-    message(FATAL_ERROR "${var} lacks '${needle}':\n${${var}}")
+# The core runtime package pulls in none of the heavy stacks.
+foreach(heavy libtorch cyclonedds libddsc gdal)
+  string(FIND "${depends_libintentnav0}" "${heavy}" at)
+  if(at GREATER_EQUAL 0)
+    message(FATAL_ERROR "libintentnav0 depends on ${heavy}:\n${depends_libintentnav0}")
   endif()
 endforeach()
+if(WITH_LEARNED)
+  expect_all(
+      "depends_intentnav-learned;libintentnav0 (= ${VERSION})" "depends_intentnav-learned;libtorch"
+      "contents_intentnav-learned;./usr/lib/intentnav/modules/libintentnav-learned.so.${VERSION}"
+      "contents_intentnav-learned;./usr/share/intentnav/models/intentnav_selector/model.json")
+  string(FIND "${contents_libintentnav0}" "intentnav_selector/" at)
+  if(at GREATER_EQUAL 0)
+    message(FATAL_ERROR "libintentnav0 carries the learned model")
+  endif()
+endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
   string(FIND "${contents_libintentnav0}" "${leak}" at)
@@ -65,6 +98,25 @@ run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/sampl
     ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
 run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/c_consumer_pc)
 run("packaged intentnav-sim" ${root}/usr/bin/intentnav-sim --help)
+
+# The learned selector from the packages: no libtorch until a navigator asks for it, then the
+# module of the staging root (found beside the packaged core, not the build tree's).
+run("build module probe" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/tests/install/module_probe.c
+    -I${root}/usr/include -L${libdir} -lintentnav -o ${WORK_DIR}/module_probe)
+if(WITH_LEARNED)
+  run("learned module from the packages" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir}
+      ${WORK_DIR}/module_probe)
+  string(FIND "${last_output}" "${root}/usr/lib/intentnav/modules/libintentnav-learned.so" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the learned module did not come from the packages: ${last_output}")
+  endif()
+endif()
+# The core package alone: asking for the learned selector is MODULE_NOT_FOUND naming the
+# package (an installed core never searches the build tree).
+run("dpkg-deb -x libintentnav0 alone" dpkg-deb -x ${WORK_DIR}/debs/libintentnav0_${VERSION}_amd64.deb
+    ${WORK_DIR}/core_only)
+run("no learned module installed" ${CMAKE_COMMAND} -E env
+    LD_LIBRARY_PATH=${WORK_DIR}/core_only/usr/lib ${WORK_DIR}/module_probe missing)
 
 # The Python bindings' tests against the packaged library (not the build tree's).
 if(PYTHON3 AND EXISTS ${PYTHON3})

@@ -14,8 +14,8 @@
 #include <opencv2/core.hpp>
 
 #include "intentnav/config/yaml_config.h"
+#include "intentnav/learned/learned_selector.h"
 #include "intentnav/policy/learned_inputs.h"
-#include "intentnav/policy/learned_selector.h"
 #include "intentnav/runtime/navigator.h"
 #include "intentnav/target/objectnav_categories.h"
 #include "support/test_scenes.h"
@@ -500,9 +500,12 @@ TEST(LearnedSelector, PathFeatureFallsBackToTheStraightLine) {
 
 TEST(LearnedSelector, MakeSelectorLoadsTheModel) {
   std::unique_ptr<Selector> s;
-  ASSERT_TRUE(MakeSelector("learned", 0, RefDir(), &s).ok());
+  const Status made = MakeSelector("learned", 0, RefDir(), &s);
+  ASSERT_TRUE(made.ok()) << made.message();
   EXPECT_STREQ(s->name(), "learned");
-  EXPECT_TRUE(LearnedSelectorAvailable());
+  // MakeSelector loads libintentnav-learned.so.0 (from the build tree), not this test's own
+  // copy of LearnedSelector.
+  EXPECT_EQ(dynamic_cast<LearnedSelector*>(s.get()), nullptr);
   EXPECT_EQ(MakeSelector("learned", 0, RefDir() + "/missing", &s).code(), StatusCode::kIo);
   // The default directory follows INTENTNAV_MODEL_DIR.
   ::setenv("INTENTNAV_MODEL_DIR", RefDir().c_str(), 1);
@@ -510,6 +513,34 @@ TEST(LearnedSelector, MakeSelectorLoadsTheModel) {
   EXPECT_TRUE(MakeSelector("learned", 0, &s).ok());
   ::unsetenv("INTENTNAV_MODEL_DIR");
   EXPECT_NE(DefaultModelDir(), RefDir());
+}
+
+TEST(LearnedSelector, TheModuleDecidesExactlyAsTheSelectorItWraps) {
+  std::unique_ptr<Selector> module;
+  ASSERT_TRUE(MakeSelector("learned", 0, RefDir(), &module).ok());
+  auto direct = LoadRef();
+  SelectorInput in = Input(4);
+  in.images = {Flat({0, 0, 255}), Flat({128, 128, 128}), Flat({255, 0, 0}), Flat({0, 255, 0})};
+  in.image_ids = {11, 12, 13, 14};
+  in.candidates[0] = Frontier(0.1, 0.0);
+  in.candidates[2] = Frontier(0.4, 0.0);
+  for (const char* goal : {"chair", "picture", "bed", "toilet"}) {
+    in.goal = goal;
+    std::vector<double> a, b;
+    ASSERT_TRUE(module->Select(in, &a).ok()) << goal;
+    ASSERT_TRUE(direct->Select(in, &b).ok()) << goal;
+    EXPECT_EQ(a, b) << goal;
+  }
+  // Frames seen once are cached inside the module: the host need not decode them again.
+  EXPECT_FALSE(module->NeedsImage(11));
+  EXPECT_TRUE(module->NeedsImage(99));
+  // The module's errors come back as statuses naming it.
+  in.goal = "spaceship";
+  std::vector<double> p;
+  const Status st = module->Select(in, &p);
+  EXPECT_EQ(st.code(), StatusCode::kSelectorFailed);
+  EXPECT_NE(st.message().find("learned"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("UNKNOWN_CATEGORY"), std::string::npos) << st.message();
 }
 
 // ---- The Navigator with selection.selector = learned on an analytic room.
@@ -584,7 +615,7 @@ TEST(LearnedSelector, YamlSelectsTheLearnedModel) {
   std::unique_ptr<runtime::Navigator> nav;
   st = runtime::Navigator::Create(o, &nav);
   EXPECT_TRUE(st.ok()) << st.message();
-  EXPECT_EQ(config::ParseNavigatorOptions("selection:\n  selector: vlm\n", &o).code(),
+  EXPECT_EQ(config::ParseNavigatorOptions("selection:\n  selector: Learned!\n", &o).code(),
             StatusCode::kConfigInvalidValue);
 }
 

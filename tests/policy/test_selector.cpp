@@ -67,7 +67,8 @@ TEST(Selector, DecideSamplesTheDistribution) {
 
 TEST(Selector, BadInput) {
   std::unique_ptr<Selector> s;
-  EXPECT_EQ(MakeSelector("vlm", 0, &s).code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(MakeSelector("Nearest", 0, &s).code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(MakeSelector("nosuchselector", 0, &s).code(), StatusCode::kModuleNotFound);
   ASSERT_TRUE(MakeSelector("nearest", 0, &s).ok());
   std::vector<double> p;
   SelectorInput in;
@@ -82,17 +83,20 @@ TEST(Selector, BadInput) {
   EXPECT_EQ(s->Select(in, &p).code(), StatusCode::kNonFinite);
 }
 
-#ifndef INTENTNAV_HAVE_TORCH
-TEST(Selector, LearnedNeedsATorchBuild) {
-  // Without INTENTNAV_WITH_TORCH "learned" is a known name the library cannot make.
+TEST(Selector, LearnedIsAModuleLoadedOnDemand) {
+  // "learned" is libintentnav-learned.so.0: in builds with libtorch the build tree has it
+  // (it loads, and then misses this model directory); otherwise the message names the
+  // package that provides it.
   std::unique_ptr<Selector> s;
-  EXPECT_FALSE(LearnedSelectorAvailable());
   const Status st = MakeSelector("learned", 0, "/any/model", &s);
-  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(st.message().find("INTENTNAV_WITH_TORCH"), std::string::npos) << st.message();
+#ifdef INTENTNAV_HAVE_LEARNED_MODULE
+  EXPECT_EQ(st.code(), StatusCode::kIo) << st.message();
+#else
+  EXPECT_EQ(st.code(), StatusCode::kModuleNotFound) << st.message();
+  EXPECT_NE(st.message().find("intentnav-learned"), std::string::npos) << st.message();
+#endif
   EXPECT_EQ(s, nullptr);
 }
-#endif
 
 }  // namespace
 }  // namespace intentnav::policy

@@ -324,10 +324,13 @@ TEST(Benchmark, BadInputsAreErrorsNotAborts) {
   req.episodes_per_house = 1;
 
   BenchmarkRequest bad = req;
-  bad.selector = "greedy";
+  bad.selector = "greedy";  // no such module
   Status s = PrepareBenchmark(bad, &options, &eps);
-  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.code(), StatusCode::kModuleNotFound);
   EXPECT_NE(s.message().find("greedy"), std::string::npos);
+  bad.selector = "Greedy!";  // not even a module name
+  s = PrepareBenchmark(bad, &options, &eps);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
 
   bad = req;
   bad.episodes_file = "/nonexistent/intentnav/episodes.json";

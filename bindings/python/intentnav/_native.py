@@ -33,7 +33,7 @@ from typing import Any, Optional
 #: The C API version (MAJOR*10000 + MINOR*100 + PATCH) this package was written against:
 #: INTENTNAV_API_VERSION of the header, passed to every create call.
 EXPECTED_MAJOR = 0
-EXPECTED_MINOR = 5
+EXPECTED_MINOR = 6
 EXPECTED_PATCH = 0
 API_VERSION = EXPECTED_MAJOR * 10000 + EXPECTED_MINOR * 100 + EXPECTED_PATCH
 
@@ -224,6 +224,7 @@ class SelectorRequest(Structure):
         ("prompt_length", c_size_t),
         ("bev", ImageView),
         ("images", POINTER(ImageView)),
+        ("image_ids", POINTER(c_uint64)),  # since 0.6
     ]
 
 
@@ -457,6 +458,7 @@ _decl("intentnav_navigator_render_bev", _status, _nav, c_int32, c_void_p, c_size
 _decl("intentnav_navigator_save_bev_png", _status, _nav, c_int32, c_char_p)
 _decl("intentnav_navigator_get_prompt", _status, _nav, c_char_p, c_size_t, P(c_size_t))
 _decl("intentnav_navigator_set_selector", _status, _nav, P(SelectorPlugin))
+_decl("intentnav_navigator_load_selector", _status, _nav, c_char_p)
 _decl("intentnav_navigator_set_waypoint_callback", _status, _nav, WAYPOINT_FN, c_void_p)
 _decl("intentnav_navigator_plan_path", _status, _nav, c_double, c_double, c_void_p, c_size_t, P(c_size_t))
 _decl("intentnav_navigator_get_latency", _status, _nav, c_int32, P(Latency))

@@ -63,6 +63,8 @@ _STATUSES = {
     21: "SelectorFailed",
     22: "TimeJump",  # since 0.5
     23: "ConfigFileRejected",  # since 0.5
+    24: "ModuleNotFound",  # since 0.6
+    25: "ModuleVersion",  # since 0.6
 }
 
 _CLASSES: Dict[int, Type[IntentNavError]] = {}
@@ -100,6 +102,8 @@ Timeout: Type[IntentNavError] = _CLASSES[20]
 SelectorFailed: Type[IntentNavError] = _CLASSES[21]
 TimeJump: Type[IntentNavError] = _CLASSES[22]
 ConfigFileRejected: Type[IntentNavError] = _CLASSES[23]
+ModuleNotFound: Type[IntentNavError] = _CLASSES[24]
+ModuleVersion: Type[IntentNavError] = _CLASSES[25]
 
 ERROR_CLASSES: Dict[int, Type[IntentNavError]] = dict(_CLASSES)
 

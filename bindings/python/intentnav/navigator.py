@@ -655,6 +655,14 @@ class Navigator(OwnedHandle):
         self._check(lib.intentnav_navigator_reset_latency(self._handle()), "reset_latency")
 
     # -- selector plug-in -------------------------------------------------------------
+    def load_selector(self, selector: str) -> None:
+        """Switches to a built-in baseline ("random", "nearest", "heading") or a selector
+        module by name ("learned": package intentnav-learned), loaded on first use.
+        Raises ModuleNotFound / ModuleVersion (the current selector stays)."""
+        name_b = _validate.text(selector, "selector")
+        self._check(lib.intentnav_navigator_load_selector(self._handle(), name_b),
+                    "load_selector")
+
     def set_selector(self, fn: Optional[Any], name: str = "python", wants_images: bool = False
                      ) -> None:
         """Replaces the selector with a Python function (None restores the configured one).

@@ -163,6 +163,7 @@ int main(void) {
   FIELD(intentnav_selector_request, prompt_length);
   FIELD(intentnav_selector_request, bev);
   FIELD(intentnav_selector_request, images);
+  FIELD(intentnav_selector_request, image_ids);
   END();
   BEGIN("SelectorPlugin", intentnav_selector_plugin);
   FIELD(intentnav_selector_plugin, struct_size);

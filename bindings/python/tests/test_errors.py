@@ -13,7 +13,7 @@ from intentnav import errors
 
 class ErrorsTest(unittest.TestCase):
     def test_classes_cover_every_status(self):
-        for code in range(1, 22):
+        for code in range(1, 26):
             cls = intentnav.ERROR_CLASSES[code]
             self.assertTrue(issubclass(cls, intentnav.IntentNavError))
             self.assertEqual(cls.status, code)
@@ -83,6 +83,19 @@ class ErrorsTest(unittest.TestCase):
             with self.assertRaises(intentnav.NotReady):
                 nav.get_decision()
             self.assertIsInstance(nav.update(2.0), intentnav.UpdateResult)
+
+    def test_selector_modules_by_name(self):
+        with intentnav.Navigator() as nav:
+            with self.assertRaises(intentnav.ModuleNotFound) as cm:
+                nav.load_selector("nosuchmodule")
+            self.assertIn("libintentnav-nosuchmodule.so.", cm.exception.message)
+            with self.assertRaises(intentnav.InvalidArgument):
+                nav.load_selector("../x")
+            with self.assertRaises(TypeError):
+                nav.load_selector(7)
+            nav.load_selector("heading")  # a baseline by name
+        with self.assertRaises(intentnav.ModuleNotFound):
+            intentnav.Navigator("selection:\n  selector: nosuchmodule\n")
 
     def test_python_side_validation(self):
         with intentnav.Navigator() as nav:

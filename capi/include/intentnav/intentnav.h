@@ -32,7 +32,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- versioning ---------- */
 #define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 5
+#define INTENTNAV_VERSION_MINOR 6
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -73,6 +73,11 @@ typedef enum intentnav_status {
   INTENTNAV_ERROR_TIME_JUMP = 22,
   /** a configuration path that is not a regular file, or one over 1 MiB (0.5) */
   INTENTNAV_ERROR_CONFIG_FILE_REJECTED = 23,
+  /** a selector module that is not installed or does not load; the message names the file
+   *  and the package that provides it (0.6) */
+  INTENTNAV_ERROR_MODULE_NOT_FOUND = 24,
+  /** a selector module built for another module ABI (intentnav_selector_module.h) (0.6) */
+  INTENTNAV_ERROR_MODULE_VERSION = 25,
   /* Reserved: make the enum a full signed 32-bit type, so any int is a valid value. */
   INTENTNAV_STATUS_RESERVED_MIN_ = -2147483647 - 1,
   INTENTNAV_STATUS_RESERVED_MAX_ = 2147483647
@@ -557,6 +562,10 @@ typedef struct intentnav_selector_request {
   /** With plugin.wants_images: candidate_count memory images (the <image_ego> of each
    *  candidate block; data NULL for a candidate without one). Otherwise NULL. */
   const intentnav_image_view* images;
+  /** candidate_count memory-frame identities (0: the candidate has none), unique for the
+   *  navigator's lifetime: a selector may cache per-frame work under them. Appended in 0.6:
+   *  read it only when struct_size covers it. */
+  const uint64_t* image_ids;
 } intentnav_selector_request;
 
 /** Selector callback. Runs on the navigator's worker thread, never on the caller's, while
@@ -594,6 +603,20 @@ typedef struct intentnav_selector_plugin {
  *  \return INTENTNAV_ERROR_NULL_ARGUMENT when plugin->select is NULL. */
 INTENTNAV_API intentnav_status intentnav_navigator_set_selector(
     intentnav_navigator* navigator, const intentnav_selector_plugin* plugin);
+
+/** Replaces the navigator's selector with a built-in baseline ("random", "nearest",
+ *  "heading") or a selector module ("learned", or a third party's NAME), as
+ *  selection.selector would at create; a module is loaded with dlopen the first time any
+ *  navigator asks for it (intentnav_selector_module.h: naming, search path, contract). The
+ *  module instance gets selection.model and selection.seed. In-flight decisions behave as
+ *  with intentnav_navigator_set_selector. On failure the current selector stays.
+ *  \return INTENTNAV_ERROR_INVALID_ARGUMENT for a malformed name,
+ *          INTENTNAV_ERROR_MODULE_NOT_FOUND when no loadable libintentnav-NAME.so.MAJOR is
+ *          found (the message names the package for the project's own modules),
+ *          INTENTNAV_ERROR_MODULE_VERSION for a module of another ABI, or the module's own
+ *          status (IO for a missing model, ...). (0.6) */
+INTENTNAV_API intentnav_status intentnav_navigator_load_selector(intentnav_navigator* navigator,
+                                                                 const char* selector);
 
 /* ---------------------------------------------------------------- waypoint events ----- */
 typedef enum intentnav_waypoint_event_kind {

@@ -10,6 +10,7 @@
 
 #include "intentnav/config/config_file.h"
 #include "intentnav/config/yaml_section.h"
+#include "intentnav/policy/selector_module.h"
 
 namespace intentnav::config {
 namespace {
@@ -333,9 +334,11 @@ Status ValidateCamera(const NavigatorOptions& o) {
 // Selector and fallback names are checked here, so a typo fails when the options are read.
 Status ValidateSelection(const NavigatorOptions& o) {
   const auto& se = o.selection;
-  INTENTNAV_RETURN_IF_ERROR(Require(se.selector == "random" || se.selector == "nearest" ||
-                                        se.selector == "heading" || se.selector == "learned",
-                                    "selection.selector", "random, nearest, heading or learned"));
+  // A name that is not a baseline is a selector module, found when the navigator is made.
+  INTENTNAV_RETURN_IF_ERROR(Require(
+      policy::IsBuiltinSelector(se.selector) || policy::IsSelectorModuleName(se.selector),
+      "selection.selector",
+      "random, nearest, heading, or a module name ([a-z][a-z0-9_]*, at most 32 characters)"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_angle, 0.0, 4.0 * M_PI),
                                     "selection.sweep_angle", "in [0, 4 pi] rad"));
   INTENTNAV_RETURN_IF_ERROR(Require(Between(se.sweep_tolerance, 0.0, M_PI),

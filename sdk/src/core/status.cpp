@@ -52,6 +52,10 @@ const char* StatusCodeName(StatusCode code) {
       return "TIME_JUMP";
     case StatusCode::kConfigFileRejected:
       return "CONFIG_FILE_REJECTED";
+    case StatusCode::kModuleNotFound:
+      return "MODULE_NOT_FOUND";
+    case StatusCode::kModuleVersion:
+      return "MODULE_VERSION";
   }
   return "UNKNOWN_STATUS";
 }

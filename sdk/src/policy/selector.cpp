@@ -1,14 +1,10 @@
 #include "intentnav/policy/selector.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#ifdef INTENTNAV_HAVE_TORCH
-#include "intentnav/policy/learned_selector.h"
-#endif
+#include "intentnav/policy/selector_module.h"
 
 namespace intentnav::policy {
 namespace {
@@ -96,47 +92,7 @@ class HeadingSelector final : public Selector {
 
 }  // namespace
 
-Status ValidateSelectorInput(const SelectorInput& in) {
-  if (in.candidates.empty())
-    return Status(StatusCode::kInvalidArgument, "no candidates to select from");
-  if (in.candidates.size() > static_cast<std::size_t>(kMaxCandidateIds)) {
-    return Status(StatusCode::kInvalidArgument, "more than 32 candidates");
-  }
-  if (!in.agent.allFinite() || !std::isfinite(in.agent_yaw)) {
-    return Status(StatusCode::kNonFinite, "agent pose is not finite");
-  }
-  for (std::size_t i = 0; i < in.candidates.size(); ++i) {
-    const SelectorCandidate& c = in.candidates[i];
-    if (!c.world.allFinite() || !std::isfinite(c.feature[0]) || !std::isfinite(c.feature[1]) ||
-        !std::isfinite(c.feature[2]) || std::isinf(c.geodesic)) {
-      return Status(StatusCode::kNonFinite, "candidate " + std::to_string(i) + " is not finite");
-    }
-    if (c.type == CandidateType::kTarget && i + 1 != in.candidates.size()) {
-      return Status(StatusCode::kInvalidArgument, "the target must be the last candidate");
-    }
-  }
-  return Status::Ok();
-}
-
-bool LearnedSelectorAvailable() {
-#ifdef INTENTNAV_HAVE_TORCH
-  return true;
-#else
-  return false;
-#endif
-}
-
-std::string DefaultModelDir() {
-  const char* env = std::getenv("INTENTNAV_MODEL_DIR");
-  if (env != nullptr && env[0] != '\0') return env;
-  struct stat st {};
-  if (::stat(INTENTNAV_INSTALLED_MODEL_DIR, &st) == 0 && S_ISDIR(st.st_mode)) {
-    return INTENTNAV_INSTALLED_MODEL_DIR;
-  }
-  return INTENTNAV_SOURCE_MODEL_DIR;
-}
-
-Status MakeSelector(const std::string& name, uint32_t /*seed*/, const std::string& model_dir,
+Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
                     std::unique_ptr<Selector>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
   if (name == "random") {
@@ -145,21 +101,10 @@ Status MakeSelector(const std::string& name, uint32_t /*seed*/, const std::strin
     *out = std::make_unique<NearestSelector>();
   } else if (name == "heading") {
     *out = std::make_unique<HeadingSelector>();
-  } else if (name == "learned") {
-#ifdef INTENTNAV_HAVE_TORCH
-    std::unique_ptr<LearnedSelector> learned;
-    INTENTNAV_RETURN_IF_ERROR(LearnedSelector::Load(
-        model_dir.empty() ? DefaultModelDir() : model_dir, LearnedSelectorOptions{}, &learned));
-    *out = std::move(learned);
-#else
-    (void)model_dir;
-    return Status(StatusCode::kInvalidArgument,
-                  "selector 'learned' is not available: this library was built without "
-                  "INTENTNAV_WITH_TORCH");
-#endif
   } else {
-    return Status(StatusCode::kInvalidArgument,
-                  "unknown selector '" + name + "' (random, nearest, heading, learned)");
+    // Everything else is a module (the learned selector, a VLM client, a vendor's own),
+    // loaded on first use.
+    return MakeModuleSelector(name, model_dir, seed, out);
   }
   return Status::Ok();
 }

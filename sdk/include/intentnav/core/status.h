@@ -32,6 +32,8 @@ enum class StatusCode : int {
   kSelectorFailed = 21,      // a selector returned an error or an invalid distribution
   kTimeJump = 22,            // a stamp too far ahead of the latest accepted one of its stream
   kConfigFileRejected = 23,  // a configuration path that is not a regular file of bounded size
+  kModuleNotFound = 24,      // a selector module that is not installed or does not load
+  kModuleVersion = 25,       // a selector module of another ABI version
 };
 
 // Stable, upper-case name of a code ("INVALID_ARGUMENT").

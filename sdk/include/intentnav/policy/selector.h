@@ -4,7 +4,7 @@
 //   random   a random frontier until a verified target exists, then the target
 //   nearest  the frontier with the smallest geodesic (else Euclidean) distance
 //   heading  the frontier needing the smallest turn
-// and the learned selector (learned_selector.h, built with INTENTNAV_WITH_TORCH).
+// and module selectors loaded on demand (selector_module.h), the learned one among them.
 // The three baselines commit to a verified target when one is offered.
 #pragma once
 
@@ -76,21 +76,21 @@ class Selector {
   virtual Status Select(const SelectorInput& input, std::vector<double>* probabilities) = 0;
 };
 
-// "random", "nearest", "heading" or "learned"; kInvalidArgument otherwise. `seed` drives
-// nothing in the deterministic baselines. "learned" loads the TorchScript model in
-// `model_dir` (learned_selector.h; empty: DefaultModelDir()) with one libtorch thread and the
-// default cache; a library built without INTENTNAV_WITH_TORCH answers kInvalidArgument.
+// "random", "nearest" or "heading" (built in; `seed` drives nothing in these deterministic
+// baselines), else a selector module of that name (selector_module.h: "learned" is
+// libintentnav-learned.so.0, which loads the TorchScript model in `model_dir`, empty:
+// DefaultModelDir()). kInvalidArgument for a malformed name, kModuleNotFound /
+// kModuleVersion when the module is missing or of another ABI.
 Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
                     std::unique_ptr<Selector>* out);
 // The same with the default model directory.
 Status MakeSelector(const std::string& name, uint32_t seed, std::unique_ptr<Selector>* out);
 
-// Whether this library was built with the learned selector (INTENTNAV_WITH_TORCH).
-bool LearnedSelectorAvailable();
-
 // The model directory used when `selection.model` is empty: $INTENTNAV_MODEL_DIR when set
-// and non-empty, else the installed <datadir>/intentnav/models/intentnav_selector when it
-// exists, else the source tree's models/intentnav_selector (which may not exist).
+// and non-empty, else the configured install's <datadir>/intentnav/models/intentnav_selector
+// when it exists, else share/intentnav/models/intentnav_selector of the install that holds
+// this binary (a relocated install or a package), else the source tree's (which may not
+// exist).
 std::string DefaultModelDir();
 
 // Index drawn from `probabilities` (validated: finite, >= 0, sum within 1e-6 of 1).

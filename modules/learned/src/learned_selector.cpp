@@ -1,4 +1,4 @@
-#include "intentnav/policy/learned_selector.h"
+#include "intentnav/learned/learned_selector.h"
 
 #include <sys/stat.h>
 
