@@ -2,6 +2,8 @@
 add_library(intentnav_core OBJECT
   src/core/status.cpp
   src/core/log.cpp
+  src/codec/png_codec.cpp
+  src/codec/jpeg_codec.cpp
   src/config/yaml_config.cpp
   src/config/config_file.cpp
   src/config/echo.cpp
@@ -40,6 +42,9 @@ add_library(intentnav_core OBJECT
 target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)
+# PNG and JPEG (codec/) with Debian's libpng and libjpeg-turbo. PRIVATE: no public header
+# includes png.h or jpeglib.h; the link dependency still reaches both libraries.
+target_link_libraries(intentnav_core PRIVATE PNG::PNG JPEG::JPEG)
 
 # FCL 0.7 (Debian libfcl-dev) for footprint collision checks. Its CMake config exports the
 # imported target `fcl` (dragging in ccd, octomap, Eigen); GLOBAL so capi/ and tests/ can link

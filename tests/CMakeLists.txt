@@ -79,6 +79,13 @@ target_link_libraries(intentnav_reliability_tests PRIVATE intentnav_static inten
 gtest_discover_tests(intentnav_reliability_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/reliability/tsan.supp")
 
+# The core's PNG and JPEG codecs against OpenCV's imgcodecs, linked here as the independent
+# peer only (the core itself does not link it).
+add_executable(intentnav_codec_tests codec/test_codec.cpp)
+target_link_libraries(intentnav_codec_tests PRIVATE intentnav_static opencv_imgcodecs
+  opencv_imgproc GTest::gtest_main)
+gtest_discover_tests(intentnav_codec_tests DISCOVERY_TIMEOUT 60)
+
 add_test(NAME capi_exports_match_header
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
           -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
