@@ -39,9 +39,9 @@ target_link_libraries(intentnav PRIVATE intentnav_core yaml-cpp)
 # headers and dependencies; installed, it is a C library whose static link needs the
 # core's dependencies (IntentNavConfig.cmake finds them).
 target_link_libraries(intentnav_static PUBLIC $<BUILD_INTERFACE:intentnav_core>
-  INTERFACE $<INSTALL_INTERFACE:opencv_imgcodecs> $<INSTALL_INTERFACE:opencv_imgproc>
-  $<INSTALL_INTERFACE:opencv_core> $<INSTALL_INTERFACE:yaml-cpp> $<INSTALL_INTERFACE:fcl>
-  $<INSTALL_INTERFACE:Threads::Threads>)
+  INTERFACE $<INSTALL_INTERFACE:opencv_imgproc> $<INSTALL_INTERFACE:opencv_core>
+  $<INSTALL_INTERFACE:PNG::PNG> $<INSTALL_INTERFACE:JPEG::JPEG> $<INSTALL_INTERFACE:yaml-cpp>
+  $<INSTALL_INTERFACE:fcl> $<INSTALL_INTERFACE:Threads::Threads>)
 if(INTENTNAV_WITH_TORCH)
   # The learned selector's libtorch (IntentNavConfig.cmake finds Torch for it).
   target_link_libraries(intentnav_static INTERFACE $<INSTALL_INTERFACE:torch>)

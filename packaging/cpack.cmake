@@ -20,7 +20,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME libintentnav0)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
+  "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libpng-dev, libjpeg-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
 if(INTENTNAV_WITH_TORCH)
   # The static library's learned selector (find_dependency(Torch) in IntentNavConfig.cmake).
   string(APPEND CPACK_DEBIAN_DEV_PACKAGE_DEPENDS ", libtorch-dev")

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libpng-dev libjpeg-dev       # the core's PNG and JPEG codecs (sdk/src/codec)
   libfcl-dev libccd-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-numpy python3-torch python3-matplotlib

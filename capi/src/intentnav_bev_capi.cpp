@@ -34,8 +34,8 @@ intentnav_status intentnav_navigator_save_bev_png(const intentnav_navigator* nav
   INTENTNAV_REQUIRE_HANDLE(navigator);
   INTENTNAV_CAPI_BEGIN
   if (path == nullptr) return Fail(navigator, StatusCode::kNullArgument, "path is NULL");
-  // OpenCV picks the format from the extension: without this check "bev.jpg" would be a
-  // JPEG and "bev.tiff" a TIFF from a function that promises PNG.
+  // The file is a PNG whatever its name (codec::WritePngFile): a name that says otherwise
+  // ("bev.jpg", as 0.4 wrote a JPEG for it) is refused, not written mislabelled.
   const std::string file(path);
   std::string ext = file.size() >= 4 ? file.substr(file.size() - 4) : std::string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "intentnav/candidates/visual_memory.h"
 #include "intentnav/codec/jpeg_codec.h"
 #include "intentnav/codec/png_codec.h"
 
@@ -285,6 +286,30 @@ TEST(JpegCodec, HeaderClaimingAHugeImageFailsBeforeAllocating) {
   zero[sof + 5] = 0;
   zero[sof + 6] = 0;
   EXPECT_EQ(DecodeJpeg(zero, ChannelOrder::kRgb, &img).code(), StatusCode::kUnsupportedEncoding);
+}
+
+// The visual memory end to end against its pipeline before the codec (resize INTER_AREA,
+// RGB -> BGR, imencode at the configured quality; imdecode, BGR -> RGB): the same number of
+// stored bytes and the same decoded pixels the learned selector sees.
+TEST(JpegCodec, VisualMemoryFramesAreWhatOpenCvMade) {
+  for (int quality : {60, 85, 95}) {
+    candidates::VisualMemoryOptions options;
+    options.jpeg_quality = quality;
+    candidates::VisualMemory memory(options);
+    const cv::Mat frame = Analytic(480, 640, 77u + quality);  // the simulator's frame size
+    ASSERT_TRUE(memory.RememberFrontier(1.0, 2.0, frame, 0.0).ok());
+    ASSERT_TRUE(memory.RememberTarget(Analytic(113, 151, 5), 0.0).ok());  // under stored_width
+    cv::Mat small;
+    cv::resize(frame, small, cv::Size(224, 168), 0, 0, cv::INTER_AREA);
+    const Bytes peer_frontier = OpenCvJpeg(ToBgr(small), quality);
+    const Bytes peer_target = OpenCvJpeg(ToBgr(Analytic(113, 151, 5)), quality);
+    EXPECT_EQ(memory.bytes(), peer_frontier.size() + peer_target.size());
+    cv::Mat ours;
+    ASSERT_TRUE(memory.FrontierImage(1.0, 2.0, &ours).ok());
+    EXPECT_TRUE(SamePixels(ours, ToBgr(cv::imdecode(peer_frontier, cv::IMREAD_COLOR))));
+    ASSERT_TRUE(memory.TargetImage(&ours).ok());
+    EXPECT_TRUE(SamePixels(ours, ToBgr(cv::imdecode(peer_target, cv::IMREAD_COLOR))));
+  }
 }
 
 // ---- PNG

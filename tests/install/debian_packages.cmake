@@ -31,7 +31,8 @@ foreach(pkg libintentnav0 libintentnav-dev intentnav-tools)
 endforeach()
 foreach(check
     "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
-    "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
+    "depends_libintentnav0;libfcl" "depends_libintentnav0;libpng16-16" "depends_libintentnav0;libjpeg62-turbo"
+    "depends_libintentnav-dev;libintentnav0 (= ${VERSION})" "depends_libintentnav-dev;libpng-dev"
     "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
@@ -44,6 +45,11 @@ foreach(check
     message(FATAL_ERROR "${var} lacks '${needle}':\n${${var}}")
   endif()
 endforeach()
+# The core encodes with libpng and libjpeg: opencv_imgcodecs (and its ~140 libraries) stays out.
+string(FIND "${depends_libintentnav0}" "libopencv-imgcodecs" at)
+if(at GREATER_EQUAL 0)
+  message(FATAL_ERROR "libintentnav0 depends on libopencv-imgcodecs:\n${depends_libintentnav0}")
+endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
   string(FIND "${contents_libintentnav0}" "${leak}" at)

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "intentnav/codec/jpeg_codec.h"
 
 namespace intentnav::candidates {
 
@@ -27,12 +28,8 @@ Status VisualMemory::Encode(const cv::Mat& rgb, std::vector<uint8_t>* jpeg) cons
   } else {
     small = rgb;
   }
-  cv::Mat bgr;
-  cv::cvtColor(small, bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imencode(".jpg", bgr, *jpeg, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality})) {
-    return Status(StatusCode::kInternal, "JPEG encoding failed");
-  }
-  return Status::Ok();
+  // The bytes of cv::imencode(".jpg") on the BGR frame at this quality (codec/jpeg_codec.h).
+  return codec::EncodeJpeg(small, codec::ChannelOrder::kRgb, options_.jpeg_quality, jpeg);
 }
 
 Status VisualMemory::RememberFrontier(double x, double y, const cv::Mat& rgb, double stamp,
@@ -84,11 +81,11 @@ void VisualMemory::Evict() {
   }
 }
 
+// A stored frame is this class's own encoding: one that does not decode is an internal error.
 static Status Decode(const std::vector<uint8_t>& jpeg, cv::Mat* rgb) {
-  const cv::Mat bgr = cv::imdecode(jpeg, cv::IMREAD_COLOR);
-  if (bgr.empty()) return Status(StatusCode::kInternal, "JPEG decoding failed");
-  cv::cvtColor(bgr, *rgb, cv::COLOR_BGR2RGB);
-  return Status::Ok();
+  const Status s = codec::DecodeJpeg(jpeg, codec::ChannelOrder::kRgb, rgb);
+  if (s.ok() || s.code() == StatusCode::kOutOfMemory) return s;
+  return Status(StatusCode::kInternal, "a stored memory frame does not decode: " + s.message());
 }
 
 Status VisualMemory::FrontierImage(double x, double y, cv::Mat* rgb) {

@@ -151,12 +151,11 @@ Status DecodeInto(Decoder* d, ChannelOrder order, int64_t max_pixels, cv::Mat* i
       break;
     case Step::kError:
       return LibraryError(d->err, StatusCode::kUnsupportedEncoding, "not a decodable JPEG");
-    case Step::kSuspended:
-      return Status(StatusCode::kUnsupportedEncoding, "JPEG stream ends inside its header");
     case Step::kRefused:
       return Status(StatusCode::kUnsupportedEncoding, "CMYK/YCCK JPEG is not supported");
-    case Step::kNoEnd:
-      break;  // not returned by HeaderStep
+    case Step::kSuspended:
+    case Step::kNoEnd:  // (not returned by HeaderStep)
+      return Status(StatusCode::kUnsupportedEncoding, "JPEG stream ends inside its header");
   }
   const int64_t w = d->cinfo.output_width;
   const int64_t h = d->cinfo.output_height;
@@ -177,7 +176,8 @@ Status DecodeInto(Decoder* d, ChannelOrder order, int64_t max_pixels, cv::Mat* i
   if (d->err.pub.num_warnings > 0) {
     char message[JMSG_LENGTH_MAX];
     d->err.pub.format_message(reinterpret_cast<j_common_ptr>(&d->cinfo), message);
-    return Status(StatusCode::kUnsupportedEncoding, std::string("corrupt JPEG data: ") + message);
+    return Status(StatusCode::kUnsupportedEncoding,
+                  std::string("corrupt JPEG (libjpeg: ") + message + ")");
   }
   return Status::Ok();
 }

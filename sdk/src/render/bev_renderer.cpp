@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "intentnav/codec/png_codec.h"
 #include "intentnav/map/cell_flags.h"
 
 namespace intentnav::render {
@@ -94,14 +94,8 @@ Status BevRenderer::Render(const BevScene& s, cv::Mat* out) const {
 Status SaveBevPng(const cv::Mat& rgb, const std::string& path) {
   if (rgb.empty() || rgb.type() != CV_8UC3)
     return Status(StatusCode::kInvalidArgument, "BEV image is not 8-bit RGB");
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  try {
-    if (!cv::imwrite(path, bgr)) return Status(StatusCode::kIo, "cannot write '" + path + "'");
-  } catch (const cv::Exception& e) {
-    return Status(StatusCode::kIo, "cannot write '" + path + "': " + e.what());
-  }
-  return Status::Ok();
+  // The file cv::imwrite wrote from the BGR image (codec/png_codec.h).
+  return codec::WritePngFile(rgb, codec::ChannelOrder::kRgb, path);
 }
 
 }  // namespace intentnav::render
