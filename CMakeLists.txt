@@ -48,7 +48,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # imgcodecs for the simulator, the samples and the codec test's peer only: the core does not
-# link it (its ~140 libraries stay out of libintentnav.so).
+# link it (its 139 libraries stay out of libintentnav.so).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 # The core's PNG and JPEG (sdk/src/codec), found here so the core's link interface names
 # targets every directory sees.

@@ -43,7 +43,7 @@ target_include_directories(intentnav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(intentnav_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc yaml-cpp Threads::Threads)
 # PNG and JPEG (codec/) with Debian's libpng and libjpeg-turbo instead of opencv_imgcodecs,
-# which would bring ~140 libraries (GDAL, JPEG-XL, ...) into every process. PRIVATE: no
+# which brings 139 libraries (GDAL, JPEG-XL, ...) into every process. PRIVATE: no
 # public header includes png.h or jpeglib.h; the link dependency still reaches both libraries.
 target_link_libraries(intentnav_core PRIVATE PNG::PNG JPEG::JPEG)
 
