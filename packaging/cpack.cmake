@@ -25,7 +25,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME libintentnav0)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
+  "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libpng-dev, libjpeg-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
 # The learned module: libtorch comes from dpkg-shlibdeps; the core it plugs into by version.
 set(CPACK_DEBIAN_LEARNED_PACKAGE_NAME intentnav-learned)
 set(CPACK_DEBIAN_LEARNED_PACKAGE_SECTION science)

@@ -53,15 +53,17 @@ function(expect_all)
 endfunction()
 expect_all(
     "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
-    "depends_libintentnav0;libfcl" "depends_libintentnav-dev;libintentnav0 (= ${VERSION})"
+    "depends_libintentnav0;libfcl" "depends_libintentnav0;libpng16-16" "depends_libintentnav0;libjpeg62-turbo"
+    "depends_libintentnav-dev;libintentnav0 (= ${VERSION})" "depends_libintentnav-dev;libpng-dev"
     "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
     "contents_libintentnav-dev;./usr/include/intentnav/intentnav_selector_module.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
     "contents_libintentnav0;./usr/share/intentnav/configs/habitat_sim.yaml"
     "contents_libintentnav0;./usr/share/intentnav/configs/platform/agilex_scout.yaml")
-# The core runtime package pulls in none of the heavy stacks.
-foreach(heavy libtorch cyclonedds libddsc gdal)
+# The core runtime package pulls in none of the heavy stacks (it encodes PNG and JPEG with
+# libpng and libjpeg: opencv_imgcodecs brings about 140 libraries).
+foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs)
   string(FIND "${depends_libintentnav0}" "${heavy}" at)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav0 depends on ${heavy}:\n${depends_libintentnav0}")
