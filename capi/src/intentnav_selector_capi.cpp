@@ -124,8 +124,11 @@ intentnav_status intentnav_navigator_load_selector(intentnav_navigator* navigato
   if (selector == nullptr) return Fail(navigator, StatusCode::kNullArgument, "selector is NULL");
   const auto& selection = navigator->nav->options().selection;
   std::unique_ptr<intentnav::policy::Selector> made;
+  // The configured module's own section goes only to that module.
+  const std::string options = selector == selection.selector ? selection.module_options : "";
   INTENTNAV_RECORD_IF_ERROR(
-      navigator, intentnav::policy::MakeSelector(selector, selection.seed, selection.model, &made));
+      navigator,
+      intentnav::policy::MakeSelector(selector, selection.seed, selection.model, options, &made));
   return Record(navigator, navigator->nav->SetSelector(std::move(made)));
   INTENTNAV_CAPI_END(navigator)
 }

@@ -619,6 +619,18 @@ TEST(LearnedSelector, YamlSelectsTheLearnedModel) {
             StatusCode::kConfigInvalidValue);
 }
 
+TEST(LearnedSelector, ALearnedSectionIsRefused) {
+  runtime::NavigatorOptions o;
+  ASSERT_TRUE(
+      config::ParseNavigatorOptions("selection:\n  selector: learned\nlearned:\n  threads: 4\n", &o)
+          .ok());
+  o.selection.model = RefDir();
+  std::unique_ptr<runtime::Navigator> nav;
+  const Status st = runtime::Navigator::Create(o, &nav);
+  EXPECT_EQ(st.code(), StatusCode::kConfigUnknownKey);
+  EXPECT_NE(st.message().find("learned"), std::string::npos) << st.message();
+}
+
 TEST(LearnedSelector, NavigatorCreateFailsOnAMissingModel) {
   runtime::NavigatorOptions o;
   o.selection.selector = "learned";

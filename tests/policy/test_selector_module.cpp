@@ -12,6 +12,7 @@
 #include "intentnav/intentnav.h"
 #include "intentnav/policy/selector.h"
 #include "intentnav/policy/selector_module.h"
+#include "intentnav/runtime/navigator.h"
 
 namespace intentnav::policy {
 namespace {
@@ -142,6 +143,34 @@ TEST_F(SelectorModule, ConfigurationAcceptsModuleNamesAndRejectsOthers) {
   const Status st = config::ParseNavigatorOptions("selection:\n  selector: ../x\n", &o);
   EXPECT_EQ(st.code(), StatusCode::kConfigInvalidValue);
   EXPECT_NE(st.message().find("selection.selector"), std::string::npos) << st.message();
+}
+
+TEST_F(SelectorModule, TheModulesOwnSectionReachesItAsYaml) {
+  runtime::NavigatorOptions o;
+  const Status parsed =
+      config::ParseNavigatorOptions("selection:\n  selector: uniform\nuniform:\n  reject: 1\n", &o);
+  ASSERT_TRUE(parsed.ok()) << parsed.message();
+  EXPECT_NE(o.selection.module_options.find("reject: 1"), std::string::npos)
+      << o.selection.module_options;
+  std::unique_ptr<runtime::Navigator> nav;
+  const Status st = runtime::Navigator::Create(o, &nav);
+  EXPECT_EQ(st.code(), StatusCode::kConfigUnknownKey);
+  EXPECT_NE(st.message().find("uniform.reject"), std::string::npos) << st.message();
+  EXPECT_EQ(nav, nullptr);
+  // Without the key the module is made; a section for a module not selected stays unknown.
+  runtime::NavigatorOptions plain;
+  ASSERT_TRUE(config::ParseNavigatorOptions(
+                  "selection:\n  selector: uniform\nuniform:\n  labels: short\n", &plain)
+                  .ok());
+  EXPECT_TRUE(runtime::Navigator::Create(plain, &nav).ok());
+  runtime::NavigatorOptions other;
+  EXPECT_EQ(
+      config::ParseNavigatorOptions("selection:\n  selector: nearest\nuniform: {a: 1}\n", &other)
+          .code(),
+      StatusCode::kConfigUnknownKey);
+  EXPECT_EQ(config::ParseNavigatorOptions("selection:\n  selector: uniform\nuniform: [1]\n", &other)
+                .code(),
+            StatusCode::kConfigInvalidValue);
 }
 
 }  // namespace

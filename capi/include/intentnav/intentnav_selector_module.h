@@ -52,6 +52,10 @@ typedef struct intentnav_selector_module_config {
   const char* name;      /**< the selector name asked for ("learned") */
   const char* model_dir; /**< selection.model; "" when not configured (module's default) */
   uint32_t seed;         /**< selection.seed, for modules that draw */
+  /** The configuration's top-level section named after this module (`vlm:` for
+   *  `selection.selector: vlm`) as YAML text, "" when absent; the module checks its keys
+   *  and answers CONFIG_UNKNOWN_KEY / CONFIG_INVALID_VALUE naming them. */
+  const char* options_yaml;
 } intentnav_selector_module_config;
 
 /** The table a module returns. Every function pointer is required. */

@@ -83,6 +83,17 @@ intentnav_status Create(const intentnav_selector_module_config* config, void** i
     WriteMessage("config or instance is NULL", message, capacity);
     return INTENTNAV_ERROR_NULL_ARGUMENT;
   }
+  // The learned selector has no options of its own: a `learned:` section is a mistake.
+  if (config->struct_size >=
+          offsetof(intentnav_selector_module_config, options_yaml) + sizeof(config->options_yaml) &&
+      config->options_yaml != nullptr) {
+    const std::string options(config->options_yaml);
+    if (!options.empty() && options != "{}" && options != "~" && options != "null") {
+      WriteMessage("the learned selector has no options: remove the 'learned' section", message,
+                   capacity);
+      return INTENTNAV_ERROR_CONFIG_UNKNOWN_KEY;
+    }
+  }
   try {
     const std::string dir = config->model_dir != nullptr && config->model_dir[0] != '\0'
                                 ? std::string(config->model_dir)

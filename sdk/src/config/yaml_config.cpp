@@ -208,6 +208,17 @@ Status Parse(const YAML::Node& root, NavigatorOptions* o) {
   INTENTNAV_RETURN_IF_ERROR(p.Get("max_time_jump", &o->pose_history.max_time_jump));
   INTENTNAV_RETURN_IF_ERROR(p.Finish());
 
+  // A selector module's own section (`vlm:` with selection.selector: vlm) goes to the module
+  // as YAML text; only the configured module's, so a mistyped section still fails.
+  const std::string& module = o->selection.selector;
+  if (!policy::IsBuiltinSelector(module) && policy::IsSelectorModuleName(module) &&
+      top.Has(module.c_str())) {
+    Section section = top.Sub(module.c_str());
+    INTENTNAV_RETURN_IF_ERROR(section.Check());
+    YAML::Emitter emitter;
+    emitter << root[module];
+    o->selection.module_options = emitter.c_str();
+  }
   return top.Finish();
 }
 

@@ -94,6 +94,11 @@ class HeadingSelector final : public Selector {
 
 Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
                     std::unique_ptr<Selector>* out) {
+  return MakeSelector(name, seed, model_dir, std::string(), out);
+}
+
+Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
+                    const std::string& module_options, std::unique_ptr<Selector>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
   if (name == "random") {
     *out = std::make_unique<RandomSelector>();
@@ -104,7 +109,7 @@ Status MakeSelector(const std::string& name, uint32_t seed, const std::string& m
   } else {
     // Everything else is a module (the learned selector, a VLM client, a vendor's own),
     // loaded on first use.
-    return MakeModuleSelector(name, model_dir, seed, out);
+    return MakeModuleSelector(name, model_dir, seed, module_options, out);
   }
   return Status::Ok();
 }

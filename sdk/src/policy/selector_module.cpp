@@ -232,7 +232,7 @@ Status FindSelectorModule(const std::string& name, std::string* path) {
 }
 
 Status MakeModuleSelector(const std::string& name, const std::string& model_dir, uint32_t seed,
-                          std::unique_ptr<Selector>* out) {
+                          const std::string& options_yaml, std::unique_ptr<Selector>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
   const intentnav_selector_module* module = nullptr;
   INTENTNAV_RETURN_IF_ERROR(LoadModule(name, &module));
@@ -241,6 +241,7 @@ Status MakeModuleSelector(const std::string& name, const std::string& model_dir,
   config.name = name.c_str();
   config.model_dir = model_dir.c_str();
   config.seed = seed;
+  config.options_yaml = options_yaml.c_str();
   void* instance = nullptr;
   char message[kModuleMessageBytes] = {0};
   const intentnav_status st = module->create(&config, &instance, message, sizeof(message));

@@ -239,7 +239,8 @@ Status Navigator::Create(const NavigatorOptions& options, std::unique_ptr<Naviga
   INTENTNAV_RETURN_IF_ERROR(planning::FootprintChecker::Validate(options.footprint));
   std::unique_ptr<policy::Selector> baseline;
   INTENTNAV_RETURN_IF_ERROR(policy::MakeSelector(options.selection.selector, options.selection.seed,
-                                                 options.selection.model, &baseline));
+                                                 options.selection.model,
+                                                 options.selection.module_options, &baseline));
   std::unique_ptr<policy::Selector> fallback;
   if (options.selection.fallback != "none") {
     INTENTNAV_RETURN_IF_ERROR(

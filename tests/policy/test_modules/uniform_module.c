@@ -2,9 +2,11 @@
  * would: uniform probabilities over the candidates. Its behaviour is driven by its inputs so
  * the tests can reach every path of the host:
  *   model_dir "fail"   create fails with IO
+ *   a "reject" key in its configuration section: create fails with CONFIG_UNKNOWN_KEY
  *   goal "fail"        select fails with SELECTOR_FAILED
  *   goal "invalid"     select answers probabilities that do not sum to 1
  * and needs_image asks for the pixels of odd frame ids only. */
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +30,12 @@ static intentnav_status uniform_create(const intentnav_selector_module_config* c
   if (config->model_dir != NULL && strcmp(config->model_dir, "fail") == 0) {
     write_message("model directory 'fail' cannot be read", message, capacity);
     return INTENTNAV_ERROR_IO;
+  }
+  if (config->struct_size >=
+          offsetof(intentnav_selector_module_config, options_yaml) + sizeof(config->options_yaml) &&
+      config->options_yaml != NULL && strstr(config->options_yaml, "reject") != NULL) {
+    write_message("unknown configuration key 'uniform.reject'", message, capacity);
+    return INTENTNAV_ERROR_CONFIG_UNKNOWN_KEY;
   }
   u = (uniform_instance*)malloc(sizeof(*u));
   if (u == NULL) return INTENTNAV_ERROR_OUT_OF_MEMORY;

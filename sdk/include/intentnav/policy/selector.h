@@ -83,6 +83,9 @@ class Selector {
 // kModuleVersion when the module is missing or of another ABI.
 Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
                     std::unique_ptr<Selector>* out);
+// The same, giving a module its configuration section (SelectionOptions::module_options).
+Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,
+                    const std::string& module_options, std::unique_ptr<Selector>* out);
 // The same with the default model directory.
 Status MakeSelector(const std::string& name, uint32_t seed, std::unique_ptr<Selector>* out);
 

@@ -34,7 +34,7 @@ std::string SelectorModulePackage(const std::string& name);
 // and the package); kModuleVersion: no entry point, or a table of another ABI; else the
 // module's own status from create (kIo for a missing model...).
 Status MakeModuleSelector(const std::string& name, const std::string& model_dir, uint32_t seed,
-                          std::unique_ptr<Selector>* out);
+                          const std::string& options_yaml, std::unique_ptr<Selector>* out);
 
 // The file of module `name` in the search path, without loading it: kInvalidArgument for a
 // malformed name, kModuleNotFound (naming the file and package) when no directory has it.

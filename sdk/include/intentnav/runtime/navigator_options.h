@@ -30,9 +30,13 @@ struct SensorMount {
 enum class MapWindow : int { kLocal = 0, kGlobal = 1 };
 
 struct SelectionOptions {
-  std::string selector = "nearest";  // random | nearest | heading | learned (a plug-in replaces it)
+  // random | nearest | heading, or a selector module (learned, ...); a plug-in replaces it.
+  std::string selector = "nearest";
   // The learned selector's model directory; empty: policy::DefaultModelDir().
   std::string model;
+  // The configuration's top-level section named after a module selector (`vlm:` for
+  // selector vlm), as YAML text for the module, which checks it; empty when absent.
+  std::string module_options;
   uint32_t seed = 0;                // drives Decide() and the random baseline
   double sweep_angle = 2.0 * M_PI;  // rad of the 12-step panoramic start (0 disables it)
   double sweep_tolerance = 0.26;    // rad: a sweep within this of sweep_angle is complete
