@@ -22,3 +22,13 @@ endif()
 
 add_executable(intentnav_bench_candidates bench_candidates.cpp)
 target_link_libraries(intentnav_bench_candidates PRIVATE intentnav_static benchmark::benchmark)
+
+# Bit-identity probe: dumps maps and frontiers of fixed frame sequences (docs/performance.md).
+add_executable(intentnav_map_equivalence_dump map_equivalence_dump.cpp)
+target_link_libraries(intentnav_map_equivalence_dump PRIVATE intentnav_static intentnav_sim)
+
+# Fixed-iteration driver for callgrind instruction counts (docs/performance.md). Linked
+# --as-needed so it does not load the codec libraries whose start-up valgrind cannot run.
+add_executable(intentnav_map_profile_driver map_profile_driver.cpp)
+target_link_libraries(intentnav_map_profile_driver PRIVATE intentnav_static intentnav_sim)
+target_link_options(intentnav_map_profile_driver PRIVATE LINKER:--as-needed)
