@@ -38,7 +38,7 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   const CellIndex hi =
       geo.WorldToCell(std::max(cam.x(), agent.x()) + reach, std::min(cam.y(), agent.y()) - reach);
   const CellRect rect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
-  window_.assign(rect.area(), 0);
+  window_.assign(rect.area() + 1, 0);  // + the spare cell of the pixel loop
 
   column_dir_.resize(w);
   for (int32_t u = 0; u < w; ++u) column_dir_[u] = static_cast<float>((u - k.cx) / k.fx);
@@ -56,6 +56,17 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   const float z_floor_top = static_cast<float>(bands.floor_height + bands.floor_band);
   const float z_obstacle_top = static_cast<float>(bands.floor_height + bands.obstacle_top);
   const float cols_f = static_cast<float>(rect.cols), rows_f = static_cast<float>(rect.rows);
+  // Two passes per row: the first computes every pixel's window cell and flag with no
+  // branches (the compiler vectorises it), the second ORs the flags into the window. Pixels
+  // that mark nothing (invalid, out of band, off the window) write 0 into the spare cell
+  // past the window's end, so the second pass has no branches either.
+  const int32_t spare = static_cast<int32_t>(rect.area());
+  pixel_cell_.resize(w);
+  pixel_flag_.resize(w);
+  int32_t* cell = pixel_cell_.data();
+  uint8_t* flag = pixel_flag_.data();
+  const float* dir = column_dir_.data();
+  const int32_t win_cols = rect.cols;
   std::size_t valid = 0, floor_pts = 0, obstacle_pts = 0;
   for (int32_t v = 0; v < h; ++v) {
     const double b = (v - k.cy) / k.fy;
@@ -63,26 +74,45 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
     const float by = static_cast<float>(b * r(1, 1) + r(1, 2));
     const float bz = static_cast<float>(b * r(2, 1) + r(2, 2));
     const float* row = depth_.data() + static_cast<std::size_t>(v) * w;
+    int32_t row_valid = 0, row_floor = 0, row_obstacle = 0;
     for (int32_t u = 0; u < w; ++u) {
       const float d = row[u];
-      if (d <= 0.0f) continue;
-      ++valid;
-      const float a = column_dir_[u];
+      const float a = dir[u];
       const float z = tz + d * (a * r0z + bz);
-      if (z < z_drop_low || z >= z_obstacle_top) continue;
       const float gx = tx + d * (a * r0x + bx) * inv_res;
       const float gy = ty - d * (a * r0y + by) * inv_res;
-      if (!(gx >= 0.0f && gx < cols_f && gy >= 0.0f && gy < rows_f)) continue;
-      const std::size_t idx =
-          static_cast<std::size_t>(gy) * rect.cols + static_cast<std::size_t>(gx);
-      if (z <= z_floor_top) {
-        window_[idx] |= kExplored;
-        ++floor_pts;
-      } else {
-        window_[idx] |= kOccupied | kExplored;
-        ++obstacle_pts;
-      }
+      // Bitwise & (not &&): no short-circuit branches, so the loop vectorises.
+      const int32_t is_valid = d > 0.0f;
+      const int32_t keep = is_valid & (z >= z_drop_low) & (z < z_obstacle_top) & (gx >= 0.0f) &
+                           (gx < cols_f) & (gy >= 0.0f) & (gy < rows_f);
+      const int32_t obstacle = z > z_floor_top;
+      // Truncation is floor here (keep => gx, gy >= 0); dropped pixels convert 0, never an
+      // out-of-range float.
+      const int32_t ix = static_cast<int32_t>(keep ? gx : 0.0f);
+      const int32_t iy = static_cast<int32_t>(keep ? gy : 0.0f);
+      cell[u] = keep ? iy * win_cols + ix : spare;
+      flag[u] = static_cast<uint8_t>(keep * (kExplored | obstacle * kOccupied));
+      row_valid += is_valid;
+      row_floor += keep & (obstacle ^ 1);
+      row_obstacle += keep & obstacle;
     }
+    // Neighbouring pixels mostly hit the same cell; ORing each one into memory would chain
+    // every store to the next load, so flags of a run of equal cells are merged first.
+    uint8_t* win = window_.data();
+    int32_t run_cell = spare;
+    uint8_t run_flag = 0;
+    for (int32_t u = 0; u < w; ++u) {
+      if (cell[u] != run_cell) {
+        win[run_cell] |= run_flag;
+        run_cell = cell[u];
+        run_flag = 0;
+      }
+      run_flag |= flag[u];
+    }
+    win[run_cell] |= run_flag;
+    valid += row_valid;
+    floor_pts += row_floor;
+    obstacle_pts += row_obstacle;
   }
   st.valid_pixels = valid;
   st.floor_points = floor_pts;

@@ -35,17 +35,40 @@ void DepthPreprocessor::Run(const DepthImageView& image, std::vector<float>* out
   if (options_.column_completion) CompleteColumns(out->data(), w, h);
 }
 
+namespace {
+
+// Invalid depth is anything not > 0 (the range filter has already zeroed the rest).
+inline bool Invalid(float d) { return !(d > 0.0f); }
+
+// First u' >= u with invalid depth, or width. Most pixels are valid, so blocks of 16 are
+// tested at once (a branch-free loop the compiler vectorises) before the exact scan.
+inline int32_t NextInvalid(const float* row, int32_t u, int32_t width) {
+  constexpr int32_t kBlock = 16;
+  while (u + kBlock <= width) {
+    int32_t any = 0;
+    for (int32_t i = 0; i < kBlock; ++i) any |= Invalid(row[u + i]);
+    if (any) break;
+    u += kBlock;
+  }
+  while (u < width && !Invalid(row[u])) ++u;
+  return u;
+}
+
+// Completion starts at pixel j when the pixel above is valid foreground and pixel j is
+// missing or much farther. Bitwise operators: no branches, so a row test vectorises.
+inline int32_t Opens(float above, float here, float min_fg, float min_jump) {
+  return (above > min_fg) & ((here <= 0.0f) | (above < here - min_jump));
+}
+
+}  // namespace
+
 void DepthPreprocessor::FillSmallHoles(float* depth, int32_t width, int32_t height) const {
   const int32_t max_run = options_.max_hole_px;
   if (max_run <= 0) return;
   for (int32_t v = 0; v < height; ++v) {
     float* row = depth + static_cast<std::size_t>(v) * width;
     int32_t u = 0;
-    while (u < width) {
-      if (row[u] > 0.0f) {
-        ++u;
-        continue;
-      }
+    while ((u = NextInvalid(row, u, width)) < width) {
       const int32_t start = u;
       while (u < width && row[u] <= 0.0f) ++u;
       // Only interior runs bounded by valid depth on both sides; the nearer neighbour is
@@ -65,44 +88,52 @@ void DepthPreprocessor::CompleteColumns(float* depth, int32_t width, int32_t hei
   // (all farther or missing) with d[j-1]. The search uses, per column, a monotonic stack of
   // the rows below j whose depth is smaller than every row between them and j, so a column
   // costs O(h log h) whatever the scene. Rows are visited in memory order, all columns at
-  // once, to stay cache-friendly.
+  // once, to stay cache-friendly; the stacks are stored level by level (entry n of column u
+  // at n * width + u), so neighbouring columns' tops, at similar levels, share cache lines.
   const float min_fg = static_cast<float>(options_.completion_min_foreground);
   const float min_jump = static_cast<float>(options_.completion_min_jump);
   const int32_t mid = std::max(1, height / 2);
   const std::size_t cap = static_cast<std::size_t>(height - mid + 1);
   stack_.resize(cap * width);
   stack_size_.assign(width, 0);
+  StackEntry* stacks = stack_.data();
+  int32_t* sizes = stack_size_.data();
+  const std::size_t level = static_cast<std::size_t>(width);
   for (int32_t j = height - 1; j >= mid; --j) {
     const float* above_row = depth + static_cast<std::size_t>(j - 1) * width;
     float* row = depth + static_cast<std::size_t>(j) * width;
+    // Most rows open no completion at all: test the whole row first.
+    int32_t row_opens = 0;
+    for (int32_t u = 0; u < width; ++u) row_opens |= Opens(above_row[u], row[u], min_fg, min_jump);
     for (int32_t u = 0; u < width; ++u) {
-      StackEntry* st = stack_.data() + cap * u;
-      int32_t& n = stack_size_[u];
+      StackEntry* st = stacks + u;  // entry n at st[n * level]
+      int32_t n = sizes[u];
       const float above = above_row[u];
-      const float here = row[u];
-      if (above > min_fg && (here <= 0.0f || above < here - min_jump)) {
+      if (row_opens && Opens(above, row[u], min_fg, min_jump)) {
         // Depths strictly increase from st[0] (farthest row) to st[n-1] (nearest row):
         // the rows with depth <= above form a prefix; its last entry is the nearest.
         int32_t lo = 0, hi = n;
         while (lo < hi) {
           const int32_t m = (lo + hi) / 2;
-          if (st[m].depth <= above) {
+          if (st[m * level].depth <= above) {
             lo = m + 1;
           } else {
             hi = m;
           }
         }
         if (lo > 0) {
-          const int32_t k = st[lo - 1].row;
+          const int32_t k = st[(lo - 1) * level].row;
           for (int32_t r = j; r < k; ++r) depth[static_cast<std::size_t>(r) * width + u] = above;
           n = lo;
         }
       }
       const float d = row[u];
       if (d > 0.0f) {
-        while (n > 0 && st[n - 1].depth >= d) --n;
-        st[n++] = StackEntry{j, d};
+        while (n > 0 && st[(n - 1) * level].depth >= d) --n;
+        st[n * level] = StackEntry{j, d};
+        ++n;
       }
+      sizes[u] = n;
     }
   }
 }

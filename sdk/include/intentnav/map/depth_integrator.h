@@ -51,6 +51,8 @@ class DepthIntegrator {
   std::vector<float> depth_;
   std::vector<float> column_dir_;
   std::vector<uint8_t> window_;
+  std::vector<int32_t> pixel_cell_;  // one image row: window cell of each pixel
+  std::vector<uint8_t> pixel_flag_;  // one image row: flags each pixel ORs into its cell
   struct BinHit {
     int32_t dist2;
     CellIndex cell;
