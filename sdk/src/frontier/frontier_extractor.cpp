@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -110,11 +111,14 @@ void FrontierExtractor::BuildFreeMask(const map::BevMap& map, const CellRect& ro
   map.ReadFlags(roi, flags_.data, flags_.step);
   explored_.create(roi.rows, roi.cols, CV_8UC1);
   occupied_.create(roi.rows, roi.cols, CV_8UC1);
-  for (int r = 0; r < roi.rows; ++r) {
+  // Loop bounds in locals: a byte store may alias roi.cols, which would keep the compiler
+  // from vectorising these per-cell loops.
+  const int rows = roi.rows, cols = roi.cols;
+  for (int r = 0; r < rows; ++r) {
     const uint8_t* f = flags_.ptr<uint8_t>(r);
     uint8_t* e = explored_.ptr<uint8_t>(r);
     uint8_t* o = occupied_.ptr<uint8_t>(r);
-    for (int c = 0; c < roi.cols; ++c) {
+    for (int c = 0; c < cols; ++c) {
       e[c] = (f[c] & map::kExplored) ? 255 : 0;
       o[c] = (f[c] & map::kOccupied) ? 255 : 0;
     }
@@ -132,11 +136,11 @@ void FrontierExtractor::BuildFreeMask(const map::BevMap& map, const CellRect& ro
     cv::dilate(occupied_, occupied_, dilate_kernel_);
   }
   free_.create(roi.rows, roi.cols, CV_8UC1);
-  for (int r = 0; r < roi.rows; ++r) {
+  for (int r = 0; r < rows; ++r) {
     const uint8_t* e = explored_.ptr<uint8_t>(r);
     const uint8_t* o = occupied_.ptr<uint8_t>(r);
     uint8_t* f = free_.ptr<uint8_t>(r);
-    for (int c = 0; c < roi.cols; ++c) f[c] = e[c] & ~o[c];
+    for (int c = 0; c < cols; ++c) f[c] = e[c] & ~o[c];
   }
 }
 
@@ -169,11 +173,29 @@ cv::Rect FrontierExtractor::MarkComponentFrontier(const cv::Point& seed) {
   cv::floodFill(free_, seed, cv::Scalar(128), &comp_box, cv::Scalar(0), cv::Scalar(0), 4);
   comp_box = cv::Rect(comp_box.x - 1, comp_box.y - 1, comp_box.width + 2, comp_box.height + 2) &
              cv::Rect(0, 0, free_.cols, free_.rows);
-  const cv::Mat comp = free_(comp_box) == 128;
-  cv::Mat unknown = explored_(comp_box) == 0;
-  cv::dilate(unknown, unknown, cross_kernel_, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
-             cv::Scalar(255));
-  cv::bitwise_and(comp, unknown, frontier_);
+  // One pass instead of masks, a dilation and an AND: a cell is a frontier cell when it is
+  // in the component (128) and it or a 4-neighbour is unexplored; cells outside comp_box
+  // count as unexplored (the dilation's constant border).
+  const int rows = comp_box.height, cols = comp_box.width;
+  frontier_.create(rows, cols, CV_8UC1);
+  // Scratch: this row's unknown flags with a border cell (unknown) on each side, so the
+  // loop has no edge cases, then a row of zeros that stands for the rows outside the box.
+  unknown_row_.assign(2 * static_cast<std::size_t>(cols) + 2, 0);
+  uint8_t* here = unknown_row_.data() + 1;
+  here[-1] = here[cols] = 1;
+  const uint8_t* outside = here + cols + 1;
+  for (int r = 0; r < rows; ++r) {
+    const uint8_t* comp = free_.ptr<uint8_t>(comp_box.y + r) + comp_box.x;
+    const uint8_t* mid = explored_.ptr<uint8_t>(comp_box.y + r) + comp_box.x;
+    const uint8_t* up = r > 0 ? mid - explored_.step : outside;
+    const uint8_t* down = r + 1 < rows ? mid + explored_.step : outside;
+    uint8_t* out = frontier_.ptr<uint8_t>(r);
+    for (int c = 0; c < cols; ++c) here[c] = mid[c] == 0;
+    for (int c = 0; c < cols; ++c) {
+      const uint8_t unknown = here[c - 1] | here[c] | here[c + 1] | (up[c] == 0) | (down[c] == 0);
+      out[c] = ((comp[c] == 128) & unknown) ? 255 : 0;
+    }
+  }
   return comp_box;
 }
 
@@ -183,13 +205,19 @@ void FrontierExtractor::DropWindowBorder(const CellRect& window, const CellRect&
                                          const cv::Rect& comp_box) {
   const int margin = std::max(0, options_.border_margin);
   const int w_r0 = window.row0 - roi.row0 - comp_box.y, w_c0 = window.col0 - roi.col0 - comp_box.x;
-  for (int r = 0; r < frontier_.rows; ++r) {
+  // Inside the window less the margin, in frontier_ coordinates: [r_lo, r_hi) x [c_lo, c_hi).
+  const int rows = frontier_.rows, cols = frontier_.cols;
+  const int r_lo = std::clamp(w_r0 + margin, 0, rows),
+            r_hi = std::clamp(w_r0 + window.rows - margin, r_lo, rows);
+  const int c_lo = std::clamp(w_c0 + margin, 0, cols),
+            c_hi = std::clamp(w_c0 + window.cols - margin, c_lo, cols);
+  for (int r = 0; r < rows; ++r) {
     uint8_t* row = frontier_.ptr<uint8_t>(r);
-    const int wr = r - w_r0;
-    const bool row_at_border = wr < margin || wr >= window.rows - margin;
-    for (int c = 0; c < frontier_.cols; ++c) {
-      const int wc = c - w_c0;
-      if (row_at_border || wc < margin || wc >= window.cols - margin) row[c] = 0;
+    if (r < r_lo || r >= r_hi) {
+      std::memset(row, 0, cols);
+    } else {
+      std::memset(row, 0, c_lo);
+      std::memset(row + c_hi, 0, cols - c_hi);
     }
   }
 }
@@ -213,31 +241,51 @@ void FrontierExtractor::DropNearRobot(const cv::Point& agent, const cv::Rect& co
 // turn frontier_ cells into global indices.
 std::vector<Frontier> FrontierExtractor::GroupFrontierCells(const map::BevMap& map, int row_off,
                                                             int col_off) {
-  cv::findNonZero(frontier_, nonzero_);
   std::vector<Frontier> found;
-  for (const cv::Point& start : nonzero_) {
-    if (!frontier_.at<uint8_t>(start)) continue;
-    frontier_.at<uint8_t>(start) = 0;
-    queue_.clear();
-    queue_.push_back(start);
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const cv::Point p = queue_[head];
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          const cv::Point q(p.x + dc, p.y + dr);
-          if (q.x < 0 || q.y < 0 || q.x >= frontier_.cols || q.y >= frontier_.rows) continue;
-          uint8_t& v = frontier_.at<uint8_t>(q);
-          if (v) {
-            v = 0;
-            queue_.push_back(q);
-          }
+  // Starts in row-major order, as a list of the non-zero cells taken before the walks would
+  // give (a walk only clears cells); runs of zeros are skipped eight cells at a time.
+  const int cols = frontier_.cols;
+  for (int r = 0; r < frontier_.rows; ++r) {
+    const uint8_t* row = frontier_.ptr<uint8_t>(r);
+    for (int c = 0; c < cols; ++c) {
+      if (c + 8 <= cols) {
+        uint64_t word;
+        std::memcpy(&word, row + c, sizeof(word));
+        if (word == 0) {
+          c += 7;
+          continue;
+        }
+      }
+      if (!row[c]) continue;
+      Walk(cv::Point(c, r), map, row_off, col_off, &found);
+    }
+  }
+  return found;
+}
+
+// Breadth-first walk of the 8-connected group of `start`, clearing its cells; a group of at
+// least min_cells cells becomes a frontier.
+void FrontierExtractor::Walk(const cv::Point& start, const map::BevMap& map, int row_off,
+                             int col_off, std::vector<Frontier>* found) {
+  frontier_.at<uint8_t>(start) = 0;
+  queue_.clear();
+  queue_.push_back(start);
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const cv::Point p = queue_[head];
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const cv::Point q(p.x + dc, p.y + dr);
+        if (q.x < 0 || q.y < 0 || q.x >= frontier_.cols || q.y >= frontier_.rows) continue;
+        uint8_t& v = frontier_.at<uint8_t>(q);
+        if (v) {
+          v = 0;
+          queue_.push_back(q);
         }
       }
     }
-    if (static_cast<int32_t>(queue_.size()) < options_.min_cells) continue;
-    found.push_back(MakeFrontier(map, queue_, row_off, col_off));
   }
-  return found;
+  if (static_cast<int32_t>(queue_.size()) < options_.min_cells) return;
+  found->push_back(MakeFrontier(map, queue_, row_off, col_off));
 }
 
 // Groups split by an obstacle or a gap are one place to go: representatives within

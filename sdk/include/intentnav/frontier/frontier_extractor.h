@@ -50,11 +50,14 @@ class FrontierExtractor {
                         const cv::Rect& comp_box);
   void DropNearRobot(const cv::Point& agent, const cv::Rect& comp_box, double res);
   std::vector<Frontier> GroupFrontierCells(const map::BevMap& map, int row_off, int col_off);
+  void Walk(const cv::Point& start, const map::BevMap& map, int row_off, int col_off,
+            std::vector<Frontier>* found);
   void MergeAndRank(std::vector<Frontier>* found, std::vector<Frontier>* out) const;
 
   FrontierOptions options_;
   cv::Mat flags_, explored_, occupied_, free_, frontier_;
-  std::vector<cv::Point> nonzero_, queue_;
+  std::vector<cv::Point> queue_;
+  std::vector<uint8_t> unknown_row_;  // MarkComponentFrontier: one row, with a border cell
   cv::Mat dilate_kernel_, cross_kernel_;
 };
 
