@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -118,6 +119,74 @@ TEST(DepthPreprocessing, ColumnCompletionMatchesBruteForceOnRandomColumns) {
       }
     }
     ASSERT_EQ(fast, slow) << "trial " << trial;
+  }
+}
+
+// Straightforward references of hole filling and column completion, for images wide and
+// tall enough to reach every path of the fast versions (blocks of valid pixels, columns
+// that switch from the short direct search to their stack, fills that span many rows).
+void ReferenceFillSmallHoles(std::vector<float>* img, int w, int h, int max_run) {
+  for (int v = 0; v < h; ++v) {
+    float* row = img->data() + v * w;
+    for (int u = 0; u < w;) {
+      if (row[u] > 0.0f) {
+        ++u;
+        continue;
+      }
+      const int start = u;
+      while (u < w && row[u] <= 0.0f) ++u;
+      if (start > 0 && u < w && u - start <= max_run) {
+        for (int i = start; i < u; ++i) row[i] = std::min(row[start - 1], row[u]);
+      }
+    }
+  }
+}
+
+void ReferenceCompleteColumns(std::vector<float>* img, int w, int h) {
+  std::vector<float>& d = *img;
+  for (int u = 0; u < w; ++u) {
+    for (int j = h - 1; j >= std::max(1, h / 2); --j) {
+      const float above = d[(j - 1) * w + u], here = d[j * w + u];
+      if (above > 0.58f && (here <= 0.0f || above < here - 0.08f)) {
+        int k = j + 1;
+        while (k < h && !(d[k * w + u] > 0.0f && d[k * w + u] <= above)) ++k;
+        if (k < h) {
+          for (int r = j; r < k; ++r) d[r * w + u] = above;
+        }
+      }
+    }
+  }
+}
+
+TEST(DepthPreprocessing, HoleFillingAndCompletionMatchReferencesOnImages) {
+  uint32_t seed = 7;
+  auto rnd = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / static_cast<float>(1u << 24);
+  };
+  DepthPreprocessor p;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 37 + trial % 50, h = 30 + (trial * 7) % 90;
+    std::vector<float> img(static_cast<std::size_t>(w) * h);
+    const int kind = trial % 4;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        float d = 0.6f + 4.0f * rnd();                                   // kind 0: noise
+        if (kind == 1) d = 0.8f + 0.03f * (h - v) + 0.01f * u;           // floor, farther upwards
+        if (kind == 2) d = (v / 5) % 2 ? 4.5f : 0.7f + 0.001f * v;       // long bands: stacks
+        if (kind == 3) d = (u + v) % 3 ? 1.0f + 0.05f * (h - v) : 0.9f;  // many openings
+        if (rnd() < (kind == 0 ? 0.2f : 0.05f)) d = 0.0f;
+        if (kind == 2 && rnd() < 0.3f) d = 0.0f;  // runs of missing rows below foreground
+        img[static_cast<std::size_t>(v) * w + u] = d;
+      }
+    }
+    std::vector<float> fast = img, slow = img;
+    p.FillSmallHoles(fast.data(), w, h);
+    ReferenceFillSmallHoles(&slow, w, h, DepthFilterOptions{}.max_hole_px);
+    ASSERT_EQ(fast, slow) << "hole filling, trial " << trial;
+    p.CompleteColumns(fast.data(), w, h);
+    ReferenceCompleteColumns(&slow, w, h);
+    ASSERT_EQ(fast, slow) << "completion, trial " << trial;
   }
 }
 
