@@ -84,56 +84,89 @@ void DepthPreprocessor::FillSmallHoles(float* depth, int32_t width, int32_t heig
 void DepthPreprocessor::CompleteColumns(float* depth, int32_t width, int32_t height) {
   // Scan each column from the bottom row up to the midpoint. When the pixel above (j-1) is
   // valid foreground and much closer than pixel j, background shows through below it: find
-  // the nearest row k > j whose depth is back at or below d[j-1] and overwrite rows j..k-1
-  // (all farther or missing) with d[j-1]. The search uses, per column, a monotonic stack of
-  // the rows below j whose depth is smaller than every row between them and j, so a column
-  // costs O(h log h) whatever the scene. Rows are visited in memory order, all columns at
-  // once, to stay cache-friendly; the stacks are stored level by level (entry n of column u
-  // at n * width + u), so neighbouring columns' tops, at similar levels, share cache lines.
+  // the nearest row k > j with valid depth at or below d[j-1] and overwrite rows j..k-1
+  // (all farther or missing) with d[j-1]. Rows are visited in memory order, all columns at
+  // once, to stay cache-friendly.
+  //
+  // Most columns never open a completion, or find k within a few rows, so k is first looked
+  // for by scanning down at most kDirectRows rows. A column whose search goes farther gets,
+  // from then on, a monotonic stack of the rows below j whose depth is smaller than every
+  // row between them and j (built once from the rows below, then kept up to date row by
+  // row); its last entry at or below d[j-1] is the same k the scan would find. So a column
+  // costs O(h log h + h * kDirectRows) whatever the scene, and typical columns cost one
+  // vectorised test per row.
+  constexpr int32_t kDirectRows = 16;
   const float min_fg = static_cast<float>(options_.completion_min_foreground);
   const float min_jump = static_cast<float>(options_.completion_min_jump);
   const int32_t mid = std::max(1, height / 2);
   const std::size_t cap = static_cast<std::size_t>(height - mid + 1);
   stack_.resize(cap * width);
-  stack_size_.assign(width, 0);
-  StackEntry* stacks = stack_.data();
-  int32_t* sizes = stack_size_.data();
-  const std::size_t level = static_cast<std::size_t>(width);
+  stack_size_.assign(width, -1);  // -1: the column has no stack yet
+  tracked_.clear();
+  opens_.resize(width);
+  const std::size_t w = static_cast<std::size_t>(width);
+  auto push = [&](int32_t u, int32_t row, float d) {
+    StackEntry* st = stack_.data() + cap * u;
+    int32_t& n = stack_size_[u];
+    while (n > 0 && st[n - 1].depth >= d) --n;
+    st[n++] = StackEntry{row, d};
+  };
   for (int32_t j = height - 1; j >= mid; --j) {
-    const float* above_row = depth + static_cast<std::size_t>(j - 1) * width;
-    float* row = depth + static_cast<std::size_t>(j) * width;
-    // Most rows open no completion at all: test the whole row first.
+    const float* above_row = depth + static_cast<std::size_t>(j - 1) * w;
+    const float* row = depth + static_cast<std::size_t>(j) * w;
+    uint8_t* opens = opens_.data();
     int32_t row_opens = 0;
-    for (int32_t u = 0; u < width; ++u) row_opens |= Opens(above_row[u], row[u], min_fg, min_jump);
     for (int32_t u = 0; u < width; ++u) {
-      StackEntry* st = stacks + u;  // entry n at st[n * level]
-      int32_t n = sizes[u];
+      opens[u] = static_cast<uint8_t>(Opens(above_row[u], row[u], min_fg, min_jump));
+      row_opens |= opens[u];
+    }
+    for (int32_t u = 0; row_opens && u < width; ++u) {
+      if (!opens[u]) continue;
       const float above = above_row[u];
-      if (row_opens && Opens(above, row[u], min_fg, min_jump)) {
+      int32_t k = -1;  // nearest row below j with valid depth <= above
+      if (stack_size_[u] < 0) {
+        const int32_t end = std::min(height, j + 1 + kDirectRows);
+        int32_t r = j + 1;
+        for (; r < end; ++r) {
+          const float d = depth[static_cast<std::size_t>(r) * w + u];
+          if (d > 0.0f && d <= above) break;
+        }
+        if (r < end) {
+          k = r;
+        } else if (end < height) {
+          // A long search: give the column its stack of the rows below j.
+          stack_size_[u] = 0;
+          tracked_.push_back(u);
+          for (int32_t b = height - 1; b > j; --b) {
+            const float d = depth[static_cast<std::size_t>(b) * w + u];
+            if (d > 0.0f) push(u, b, d);
+          }
+        }
+      }
+      int32_t& n = stack_size_[u];
+      if (n >= 0) {
         // Depths strictly increase from st[0] (farthest row) to st[n-1] (nearest row):
         // the rows with depth <= above form a prefix; its last entry is the nearest.
+        const StackEntry* st = stack_.data() + cap * u;
         int32_t lo = 0, hi = n;
         while (lo < hi) {
           const int32_t m = (lo + hi) / 2;
-          if (st[m * level].depth <= above) {
+          if (st[m].depth <= above) {
             lo = m + 1;
           } else {
             hi = m;
           }
         }
         if (lo > 0) {
-          const int32_t k = st[(lo - 1) * level].row;
-          for (int32_t r = j; r < k; ++r) depth[static_cast<std::size_t>(r) * width + u] = above;
+          k = st[lo - 1].row;
           n = lo;
         }
       }
+      for (int32_t r = j; r < k; ++r) depth[static_cast<std::size_t>(r) * w + u] = above;
+    }
+    for (const int32_t u : tracked_) {
       const float d = row[u];
-      if (d > 0.0f) {
-        while (n > 0 && st[(n - 1) * level].depth >= d) --n;
-        st[n * level] = StackEntry{j, d};
-        ++n;
-      }
-      sizes[u] = n;
+      if (d > 0.0f) push(u, j, d);
     }
   }
 }

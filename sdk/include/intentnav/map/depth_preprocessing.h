@@ -37,8 +37,10 @@ class DepthPreprocessor {
     float depth;
   };
   DepthFilterOptions options_;
-  std::vector<StackEntry> stack_;  // one stack of (height/2 + 1) entries per column
-  std::vector<int32_t> stack_size_;
+  std::vector<StackEntry> stack_;    // one stack of (height/2 + 1) entries per column
+  std::vector<int32_t> stack_size_;  // -1 for a column without a stack (CompleteColumns)
+  std::vector<int32_t> tracked_;     // the columns with a stack
+  std::vector<uint8_t> opens_;       // one row: where completion starts
 };
 
 }  // namespace intentnav::map
