@@ -38,7 +38,7 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   const CellIndex hi =
       geo.WorldToCell(std::max(cam.x(), agent.x()) + reach, std::min(cam.y(), agent.y()) - reach);
   const CellRect rect{lo.row, lo.col, hi.row - lo.row + 1, hi.col - lo.col + 1};
-  window_.assign(rect.area() + 1, 0);  // + the spare cell of the pixel loop
+  window_.assign(rect.area() + 9, 0);  // + the spare and scratch cells of the pixel loop
 
   column_dir_.resize(w);
   for (int32_t u = 0; u < w; ++u) column_dir_[u] = static_cast<float>((u - k.cx) / k.fx);
@@ -61,7 +61,9 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   // that mark nothing (invalid, out of band, off the window) write 0 into the spare cell
   // past the window's end, so the second pass has no branches either.
   const int32_t spare = static_cast<int32_t>(rect.area());
-  pixel_cell_.resize(w);
+  constexpr int32_t kScratch = 8;  // power of two
+  const int32_t scratch = spare + 1;
+  pixel_cell_.resize(w + 1);
   pixel_flag_.resize(w);
   int32_t* cell = pixel_cell_.data();
   uint8_t* flag = pixel_flag_.data();
@@ -96,20 +98,19 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
       row_floor += keep & (obstacle ^ 1);
       row_obstacle += keep & obstacle;
     }
-    // Neighbouring pixels mostly hit the same cell; ORing each one into memory would chain
-    // every store to the next load, so flags of a run of equal cells are merged first.
+    // Neighbouring pixels mostly hit the same cell. ORing each pixel into memory would chain
+    // every store to the next load, and a branch per change of cell mispredicts often, so
+    // flags are merged per run of equal cells and written, branch-free, at the run's last
+    // pixel; the other pixels write to one of kScratch cells past the window instead.
     uint8_t* win = window_.data();
-    int32_t run_cell = spare;
+    cell[w] = -1;  // ends the row's last run
     uint8_t run_flag = 0;
     for (int32_t u = 0; u < w; ++u) {
-      if (cell[u] != run_cell) {
-        win[run_cell] |= run_flag;
-        run_cell = cell[u];
-        run_flag = 0;
-      }
       run_flag |= flag[u];
+      const bool run_ends = cell[u] != cell[u + 1];
+      win[run_ends ? cell[u] : scratch + (u & (kScratch - 1))] |= run_flag;
+      run_flag = run_ends ? 0 : run_flag;
     }
-    win[run_cell] |= run_flag;
     valid += row_valid;
     floor_pts += row_floor;
     obstacle_pts += row_obstacle;
