@@ -9,6 +9,64 @@
 
 namespace intentnav::map {
 
+namespace {
+
+// One frame's back-projection constants; cells are relative to the working window.
+struct Projection {
+  float r0x, r0y, r0z;  // first column of the camera rotation
+  float tx, ty, tz;     // camera position (x, y in window cells, z in metres)
+  float inv_res;
+  float z_drop_low, z_floor_top, z_obstacle_top;
+  float cols_f, rows_f;
+  int32_t cols;
+  int32_t spare;  // the cell past the window's end that dropped pixels write to
+};
+
+struct RowCounts {
+  int32_t valid = 0, floor = 0, obstacle = 0;
+};
+
+// x86-64 Linux with GCC or Clang: the row pass is also built for AVX2 (twice the vector
+// width) and the loader picks the build the CPU runs. AVX2 without FMA: every float
+// operation is the same as in the baseline build, so the maps do not depend on the CPU.
+#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
+#define INTENTNAV_ROW_PASS_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define INTENTNAV_ROW_PASS_CLONES
+#endif
+
+// Every pixel's window cell and flag for one image row, with no branches so that the
+// compiler vectorises it. p_world = t + d * (a_u * R0 + b_v * R1 + R2), b = (bx, by, bz).
+INTENTNAV_ROW_PASS_CLONES
+RowCounts ProjectRow(const Projection& p, const float* row, const float* dir, int32_t w, float bx,
+                     float by, float bz, int32_t* cell, uint8_t* flag) {
+  int32_t valid = 0, floor = 0, obstacle_count = 0;
+  for (int32_t u = 0; u < w; ++u) {
+    const float d = row[u];
+    const float a = dir[u];
+    const float z = p.tz + d * (a * p.r0z + bz);
+    const float gx = p.tx + d * (a * p.r0x + bx) * p.inv_res;
+    const float gy = p.ty - d * (a * p.r0y + by) * p.inv_res;
+    // Bitwise & (not &&): no short-circuit branches.
+    const int32_t is_valid = d > 0.0f;
+    const int32_t keep = is_valid & (z >= p.z_drop_low) & (z < p.z_obstacle_top) & (gx >= 0.0f) &
+                         (gx < p.cols_f) & (gy >= 0.0f) & (gy < p.rows_f);
+    const int32_t obstacle = z > p.z_floor_top;
+    // Truncation is floor here (keep => gx, gy >= 0); dropped pixels convert 0, never an
+    // out-of-range float.
+    const int32_t ix = static_cast<int32_t>(keep ? gx : 0.0f);
+    const int32_t iy = static_cast<int32_t>(keep ? gy : 0.0f);
+    cell[u] = keep ? iy * p.cols + ix : p.spare;
+    flag[u] = static_cast<uint8_t>(keep * (kExplored | obstacle * kOccupied));
+    valid += is_valid;
+    floor += keep & (obstacle ^ 1);
+    obstacle_count += keep & obstacle;
+  }
+  return RowCounts{valid, floor, obstacle_count};
+}
+
+}  // namespace
+
 DepthIntegrator::DepthIntegrator(const DepthIntegratorOptions& options)
     : options_(options), preprocessor_(options.filter) {}
 
@@ -68,36 +126,17 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
   int32_t* cell = pixel_cell_.data();
   uint8_t* flag = pixel_flag_.data();
   const float* dir = column_dir_.data();
-  const int32_t win_cols = rect.cols;
   std::size_t valid = 0, floor_pts = 0, obstacle_pts = 0;
+  const Projection proj{r0x,    r0y,     r0z,        tx,          ty,
+                        tz,     inv_res, z_drop_low, z_floor_top, z_obstacle_top,
+                        cols_f, rows_f,  rect.cols,  spare};
   for (int32_t v = 0; v < h; ++v) {
     const double b = (v - k.cy) / k.fy;
     const float bx = static_cast<float>(b * r(0, 1) + r(0, 2));
     const float by = static_cast<float>(b * r(1, 1) + r(1, 2));
     const float bz = static_cast<float>(b * r(2, 1) + r(2, 2));
     const float* row = depth_.data() + static_cast<std::size_t>(v) * w;
-    int32_t row_valid = 0, row_floor = 0, row_obstacle = 0;
-    for (int32_t u = 0; u < w; ++u) {
-      const float d = row[u];
-      const float a = dir[u];
-      const float z = tz + d * (a * r0z + bz);
-      const float gx = tx + d * (a * r0x + bx) * inv_res;
-      const float gy = ty - d * (a * r0y + by) * inv_res;
-      // Bitwise & (not &&): no short-circuit branches, so the loop vectorises.
-      const int32_t is_valid = d > 0.0f;
-      const int32_t keep = is_valid & (z >= z_drop_low) & (z < z_obstacle_top) & (gx >= 0.0f) &
-                           (gx < cols_f) & (gy >= 0.0f) & (gy < rows_f);
-      const int32_t obstacle = z > z_floor_top;
-      // Truncation is floor here (keep => gx, gy >= 0); dropped pixels convert 0, never an
-      // out-of-range float.
-      const int32_t ix = static_cast<int32_t>(keep ? gx : 0.0f);
-      const int32_t iy = static_cast<int32_t>(keep ? gy : 0.0f);
-      cell[u] = keep ? iy * win_cols + ix : spare;
-      flag[u] = static_cast<uint8_t>(keep * (kExplored | obstacle * kOccupied));
-      row_valid += is_valid;
-      row_floor += keep & (obstacle ^ 1);
-      row_obstacle += keep & obstacle;
-    }
+    const RowCounts counts = ProjectRow(proj, row, dir, w, bx, by, bz, cell, flag);
     // Neighbouring pixels mostly hit the same cell. ORing each pixel into memory would chain
     // every store to the next load, and a branch per change of cell mispredicts often, so
     // flags are merged per run of equal cells and written, branch-free, at the run's last
@@ -111,9 +150,9 @@ Status DepthIntegrator::Integrate(const DepthImageView& image, const PinholeIntr
       win[run_ends ? cell[u] : scratch + (u & (kScratch - 1))] |= run_flag;
       run_flag = run_ends ? 0 : run_flag;
     }
-    valid += row_valid;
-    floor_pts += row_floor;
-    obstacle_pts += row_obstacle;
+    valid += counts.valid;
+    floor_pts += counts.floor;
+    obstacle_pts += counts.obstacle;
   }
   st.valid_pixels = valid;
   st.floor_points = floor_pts;
