@@ -11,19 +11,15 @@
 #include "intentnav/map/lidar_integrator.h"
 #include "intentnav/render/bev_renderer.h"
 #include "intentnav/sim/world/box_scene.h"
+#include "map_scenes.h"
 
 namespace {
 
 using namespace intentnav;
 
-const map::PinholeIntrinsics kIntrinsics = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
-
-Pose3 Body(double x, double y, double yaw, double z = 0.0) {
-  return PoseFromXyzRpy(x, y, z, 0, 0, yaw);
-}
-Pose3 Camera(const Pose3& body) {
-  return body * OpticalFrameOf(PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0));
-}
+using bench::Body;
+using bench::Camera;
+using bench::kIntrinsics;
 
 const sim::BoxScene& Apartment() {
   static const sim::BoxScene scene = sim::MakeApartmentScene();
@@ -32,15 +28,9 @@ const sim::BoxScene& Apartment() {
 
 void BM_DepthFrame(benchmark::State& state) {
   const bool mm = state.range(0) == 1;
-  const Pose3 body = Body(-1.0, -1.0, 0.3);
-  std::vector<float> depth;
-  Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
-  std::vector<uint16_t> depth_mm(depth.size());
-  for (std::size_t i = 0; i < depth.size(); ++i)
-    depth_mm[i] = static_cast<uint16_t>(depth[i] * 1000.0f);
-  const map::DepthImageView view =
-      mm ? map::DepthImageView{depth_mm.data(), 640, 480, 0, map::DepthEncoding::kUint16Millimetres}
-         : map::DepthImageView{depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
+  const bench::DepthFrame frame = bench::MakeDepthFrame(Apartment());
+  const Pose3& body = frame.body;
+  const map::DepthImageView view = frame.View(mm);
   map::BevMap m;
   m.UpdateAgent(body);
   map::DepthIntegrator integrator;
@@ -81,24 +71,7 @@ BENCHMARK(BM_LidarScan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealT
 
 // The apartment mapped by 12-step sweeps at six places, as after a few minutes of search.
 const map::BevMap& MappedApartment() {
-  static const map::BevMap mapped = [] {
-    map::BevMap m;
-    map::DepthIntegrator integrator;
-    std::vector<float> depth;
-    const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0},
-                               {4.5, -1.5},  {8.0, -1.0}, {-1.0, 3.5}};
-    for (const auto& p : stops) {
-      for (int k = 0; k < 12; ++k) {
-        const Pose3 body = Body(p[0], p[1], k * M_PI / 6);
-        m.UpdateAgent(body);
-        Apartment().RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
-        (void)integrator.Integrate({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres},
-                                   kIntrinsics, Camera(body), body, &m);
-      }
-    }
-    m.UpdateAgent(Body(0.5, 2.0, 0.0));
-    return m;
-  }();
+  static const map::BevMap mapped = bench::MapApartment(Apartment());
   return mapped;
 }
 
@@ -119,14 +92,7 @@ BENCHMARK(BM_Frontiers)->Arg(448)->Arg(1344)->Unit(benchmark::kMillisecond)->Use
 void BM_FrontiersFullyExplored1344(benchmark::State& state) {
   map::BevMap m;
   m.UpdateAgent(Body(0, 0, 0));
-  std::vector<uint8_t> block(1200 * 1200, map::kExplored);
-  for (int i = 0; i < 1200; ++i) {
-    block[i] = block[1199 * 1200 + i] = block[i * 1200] = map::kExplored | map::kOccupied;
-  }
-  for (int i = 0; i < 1200; i += 37)
-    block[600 * 1200 + i] = map::kExplored | map::kOccupied;  // clutter
-  block[0 * 1200 + 600] = 0;                                  // an opening in the outer wall
-  m.grid().MergeOr({-600, -600, 1200, 1200}, block.data(), 1200);
+  bench::StampExploredHall(&m);
   frontier::FrontierExtractor fx;
   std::vector<frontier::Frontier> out;
   for (auto _ : state) {

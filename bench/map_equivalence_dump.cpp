@@ -15,6 +15,7 @@
 #include "intentnav/map/lidar_integrator.h"
 #include "intentnav/sim/world/box_scene.h"
 #include "intentnav/sim/world/house.h"
+#include "map_scenes.h"
 
 namespace {
 
@@ -109,14 +110,14 @@ void RunDepth(const char* name, const sim::BoxScene& scene, const std::vector<Fr
     clean.UpdateAgent(body);
     noisy.UpdateAgent(body);
     map::DepthIntegrationStats st;
-    (void)a.Integrate({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres}, k, cam,
-                      body, &clean, &st);
+    (void)a.Integrate({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres}, k, cam, body,
+                      &clean, &st);
     DumpStats(st, d);
     mm.resize(depth.size());
     for (std::size_t p = 0; p < depth.size(); ++p) {
       const uint32_t r = rng.Next() >> 8;
       float v = depth[p] * (1.0f + ((r & 1023) - 512) * 2e-5f);
-      if ((r >> 10) % 23 == 0) v = 0.0f;  // missing returns: hole filling
+      if ((r >> 10) % 23 == 0) v = 0.0f;   // missing returns: hole filling
       if ((r >> 10) % 97 == 1) v = 20.0f;  // out of range
       mm[p] = static_cast<uint16_t>(v * 1000.0f);
     }
@@ -159,13 +160,7 @@ void RunLidar(const sim::BoxScene& scene, Dump* d) {
 // The fully explored hall of BM_FrontiersFullyExplored1344, plus agent moves.
 void RunHall(Dump* d) {
   map::BevMap m;
-  std::vector<uint8_t> block(1200 * 1200, map::kExplored);
-  for (int i = 0; i < 1200; ++i) {
-    block[i] = block[1199 * 1200 + i] = block[i * 1200] = map::kExplored | map::kOccupied;
-  }
-  for (int i = 0; i < 1200; i += 37) block[600 * 1200 + i] = map::kExplored | map::kOccupied;
-  block[600] = 0;
-  m.grid().MergeOr({-600, -600, 1200, 1200}, block.data(), 1200);
+  bench::StampExploredHall(&m);
   frontier::FrontierExtractor fx;
   for (const double x : {0.0, 12.3, -25.0}) {
     m.UpdateAgent(Body(x, 0.5 * x, 0));
@@ -188,9 +183,7 @@ int main(int argc, char** argv) {
 
   const sim::BoxScene apartment = sim::MakeApartmentScene();
   std::vector<Frame> sweeps;  // the benchmark's mapped apartment: 12-step sweeps at 6 stops
-  const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0},
-                             {4.5, -1.5},  {8.0, -1.0}, {-1.0, 3.5}};
-  for (const auto& p : stops) {
+  for (const auto& p : bench::kSweepStops) {
     for (int k = 0; k < 12; ++k) sweeps.push_back({p[0], p[1], k * M_PI / 6, 0.88, 0, 0});
   }
   sweeps.push_back({-1.0, -1.0, 0.3, 0.88, 0, 0});  // BM_DepthFrame's frame
@@ -207,8 +200,8 @@ int main(int argc, char** argv) {
   std::vector<Frame> walk;
   const Eigen::Vector2d c = 0.5 * (house.bounds_min + house.bounds_max);
   for (int i = 0; i < 30; ++i) {
-    walk.push_back({c.x() + 3.0 * std::cos(0.2 * i), c.y() + 2.0 * std::sin(0.3 * i), 0.5 * i,
-                    0.88, 0, 0});
+    walk.push_back(
+        {c.x() + 3.0 * std::cos(0.2 * i), c.y() + 2.0 * std::sin(0.3 * i), 0.5 * i, 0.88, 0, 0});
   }
   RunDepth("house 100003", house.scene, walk, 5, &d);
 

@@ -11,30 +11,22 @@
 #include "intentnav/frontier/frontier_extractor.h"
 #include "intentnav/map/depth_integrator.h"
 #include "intentnav/sim/world/box_scene.h"
+#include "map_scenes.h"
 
 namespace {
 
 using namespace intentnav;
 
-const map::PinholeIntrinsics kIntrinsics = map::IntrinsicsFromHfov(640, 480, 79.0 * M_PI / 180.0);
-
-Pose3 Body(double x, double y, double yaw) { return PoseFromXyzRpy(x, y, 0, 0, 0, yaw); }
-Pose3 Camera(const Pose3& body) {
-  return body * OpticalFrameOf(PoseFromXyzRpy(0, 0, 0.88, 0, 0, 0));
-}
+using bench::Body;
+using bench::Camera;
+using bench::kIntrinsics;
 
 // BM_DepthFrame: one frame integrated `n` times into the same map.
 void Depth(bool mm, int n) {
   const sim::BoxScene scene = sim::MakeApartmentScene();
-  const Pose3 body = Body(-1.0, -1.0, 0.3);
-  std::vector<float> depth;
-  scene.RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
-  std::vector<uint16_t> depth_mm(depth.size());
-  for (std::size_t i = 0; i < depth.size(); ++i)
-    depth_mm[i] = static_cast<uint16_t>(depth[i] * 1000.0f);
-  const map::DepthImageView view =
-      mm ? map::DepthImageView{depth_mm.data(), 640, 480, 0, map::DepthEncoding::kUint16Millimetres}
-         : map::DepthImageView{depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres};
+  const bench::DepthFrame frame = bench::MakeDepthFrame(scene);
+  const Pose3& body = frame.body;
+  const map::DepthImageView view = frame.View(mm);
   map::BevMap m;
   m.UpdateAgent(body);
   map::DepthIntegrator integrator;
@@ -43,22 +35,7 @@ void Depth(bool mm, int n) {
 
 // BM_Frontiers/448: the apartment mapped by 12-step sweeps at six places.
 void Frontiers448(int n) {
-  const sim::BoxScene scene = sim::MakeApartmentScene();
-  map::BevMap m;
-  map::DepthIntegrator integrator;
-  std::vector<float> depth;
-  const double stops[][2] = {{-2.0, -1.0}, {1.0, -2.0}, {0.5, 2.0},
-                             {4.5, -1.5},  {8.0, -1.0}, {-1.0, 3.5}};
-  for (const auto& p : stops) {
-    for (int k = 0; k < 12; ++k) {
-      const Pose3 body = Body(p[0], p[1], k * M_PI / 6);
-      m.UpdateAgent(body);
-      scene.RenderDepth(Camera(body), kIntrinsics, 640, 480, 10.0, &depth);
-      (void)integrator.Integrate({depth.data(), 640, 480, 0, map::DepthEncoding::kFloat32Metres},
-                                 kIntrinsics, Camera(body), body, &m);
-    }
-  }
-  m.UpdateAgent(Body(0.5, 2.0, 0.0));
+  const map::BevMap m = bench::MapApartment(sim::MakeApartmentScene());
   frontier::FrontierExtractor fx;
   std::vector<frontier::Frontier> out;
   for (int i = 0; i < n; ++i) (void)fx.Extract(m, m.LocalWindow(), &out);
@@ -68,13 +45,7 @@ void Frontiers448(int n) {
 void Hall(int n) {
   map::BevMap m;
   m.UpdateAgent(Body(0, 0, 0));
-  std::vector<uint8_t> block(1200 * 1200, map::kExplored);
-  for (int i = 0; i < 1200; ++i) {
-    block[i] = block[1199 * 1200 + i] = block[i * 1200] = map::kExplored | map::kOccupied;
-  }
-  for (int i = 0; i < 1200; i += 37) block[600 * 1200 + i] = map::kExplored | map::kOccupied;
-  block[600] = 0;
-  m.grid().MergeOr({-600, -600, 1200, 1200}, block.data(), 1200);
+  bench::StampExploredHall(&m);
   frontier::FrontierExtractor fx;
   std::vector<frontier::Frontier> out;
   for (int i = 0; i < n; ++i) (void)fx.Extract(m, m.GlobalWindow(), &out);
