@@ -26,10 +26,12 @@ struct RowCounts {
   int32_t valid = 0, floor = 0, obstacle = 0;
 };
 
-// x86-64 Linux with GCC or Clang: the row pass is also built for AVX2 (twice the vector
-// width) and the loader picks the build the CPU runs. AVX2 without FMA: every float
-// operation is the same as in the baseline build, so the maps do not depend on the CPU.
-#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
+// x86-64 Linux with glibc (target_clones needs its ifunc) and GCC or Clang: the row pass is
+// also built for AVX2 (twice the vector width) and the loader picks the build the CPU runs.
+// AVX2 without FMA: every float operation is the same as in the baseline build, so the
+// maps do not depend on the CPU.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GLIBC__) && \
+    (defined(__GNUC__) || defined(__clang__))
 #define INTENTNAV_ROW_PASS_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define INTENTNAV_ROW_PASS_CLONES
