@@ -30,6 +30,11 @@ if(INTENTNAV_SANITIZE)
   add_compile_options(-fsanitize=${INTENTNAV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${INTENTNAV_SANITIZE})
 endif()
+if(INTENTNAV_SANITIZE OR INTENTNAV_FUZZ_ENGINE STREQUAL "libfuzzer")
+  # No ifunc-dispatched clones (map/depth_integrator.cpp): their resolvers run before the
+  # sanitizer runtimes start.
+  add_compile_definitions(INTENTNAV_SANITIZED_BUILD=1)
+endif()
 if(INTENTNAV_BUILD_FUZZERS AND INTENTNAV_FUZZ_ENGINE STREQUAL "libfuzzer")
   # Coverage instrumentation for libFuzzer in every library; fuzz/ links -fsanitize=fuzzer.
   add_compile_options(-fsanitize=fuzzer-no-link)

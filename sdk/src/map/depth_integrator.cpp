@@ -29,9 +29,11 @@ struct RowCounts {
 // x86-64 Linux with glibc (target_clones needs its ifunc) and GCC or Clang: the row pass is
 // also built for AVX2 (twice the vector width) and the loader picks the build the CPU runs.
 // AVX2 without FMA: every float operation is the same as in the baseline build, so the
-// maps do not depend on the CPU.
+// maps do not depend on the CPU. Not in sanitizer builds: the ifunc resolver runs while the
+// loader relocates, before the sanitizer's runtime is up, and ThreadSanitizer's
+// instrumentation of it crashes there.
 #if defined(__x86_64__) && defined(__linux__) && defined(__GLIBC__) && \
-    (defined(__GNUC__) || defined(__clang__))
+    (defined(__GNUC__) || defined(__clang__)) && !defined(INTENTNAV_SANITIZED_BUILD)
 #define INTENTNAV_ROW_PASS_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define INTENTNAV_ROW_PASS_CLONES
