@@ -33,6 +33,20 @@ intentnav_status ToC(const Status& s, char* message, std::size_t capacity) {
   return static_cast<intentnav_status>(static_cast<int>(s.code()));
 }
 
+// Runs `body` so that no exception leaves the module: the table is C.
+template <typename Body>
+intentnav_status Firewall(char* message, std::size_t capacity, Body&& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    WriteMessage("out of memory", message, capacity);
+    return INTENTNAV_ERROR_OUT_OF_MEMORY;
+  } catch (const std::exception& e) {
+    WriteMessage(e.what(), message, capacity);
+    return INTENTNAV_ERROR_INTERNAL;
+  }
+}
+
 // A view as a cv::Mat header over the host's pixels (no copy); empty for a NULL view.
 cv::Mat Wrap(const intentnav_image_view& v) {
   if (v.data == nullptr || v.width <= 0 || v.height <= 0) return cv::Mat();
@@ -94,7 +108,7 @@ intentnav_status Create(const intentnav_selector_module_config* config, void** i
       return INTENTNAV_ERROR_CONFIG_UNKNOWN_KEY;
     }
   }
-  try {
+  return Firewall(message, capacity, [&] {
     const std::string dir = config->model_dir != nullptr && config->model_dir[0] != '\0'
                                 ? std::string(config->model_dir)
                                 : policy::DefaultModelDir();
@@ -104,13 +118,7 @@ intentnav_status Create(const intentnav_selector_module_config* config, void** i
     if (!st.ok()) return ToC(st, message, capacity);
     *instance = selector.release();
     return INTENTNAV_OK;
-  } catch (const std::bad_alloc&) {
-    WriteMessage("out of memory loading the model", message, capacity);
-    return INTENTNAV_ERROR_OUT_OF_MEMORY;
-  } catch (const std::exception& e) {
-    WriteMessage(e.what(), message, capacity);
-    return INTENTNAV_ERROR_INTERNAL;
-  }
+  });
 }
 
 void Destroy(void* instance) { delete static_cast<policy::LearnedSelector*>(instance); }
@@ -127,7 +135,7 @@ intentnav_status Select(void* instance, const intentnav_selector_request* reques
     WriteMessage("instance, request or probabilities is NULL", message, capacity);
     return INTENTNAV_ERROR_NULL_ARGUMENT;
   }
-  try {
+  return Firewall(message, capacity, [&] {
     policy::SelectorInput in;
     Status st = ToInput(*request, &in);
     if (!st.ok()) return ToC(st, message, capacity);
@@ -140,13 +148,7 @@ intentnav_status Select(void* instance, const intentnav_selector_request* reques
     }
     std::memcpy(probabilities, p.data(), p.size() * sizeof(double));
     return INTENTNAV_OK;
-  } catch (const std::bad_alloc&) {
-    WriteMessage("out of memory", message, capacity);
-    return INTENTNAV_ERROR_OUT_OF_MEMORY;
-  } catch (const std::exception& e) {
-    WriteMessage(e.what(), message, capacity);
-    return INTENTNAV_ERROR_INTERNAL;
-  }
+  });
 }
 
 constexpr intentnav_selector_module kModule = {
