@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(IntentNav VERSION 0.6.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
+project(IntentNav VERSION 1.0.0 DESCRIPTION "Embeddable object-navigation SDK" LANGUAGES C CXX)
 
 option(INTENTNAV_WITH_DDS "Build the ROS 2 / Unitree DDS adapters (Cyclone DDS 0.10 from Debian)" ON)
 option(INTENTNAV_WITH_TORCH "Build the libtorch learned selector (Debian libtorch-dev)" ON)

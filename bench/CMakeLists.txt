@@ -8,7 +8,7 @@ add_executable(intentnav_bench_navigator bench_navigator.cpp)
 target_link_libraries(intentnav_bench_navigator PRIVATE intentnav_static intentnav_sim benchmark::benchmark)
 
 add_executable(intentnav_bench_base_controller bench_base_controller.cpp)
-target_link_libraries(intentnav_bench_base_controller PRIVATE intentnav_can benchmark::benchmark)
+target_link_libraries(intentnav_bench_base_controller PRIVATE intentnav_can intentnav_sim_can benchmark::benchmark)
 
 if(INTENTNAV_WITH_TORCH)
   add_executable(intentnav_bench_selector bench_selector.cpp)

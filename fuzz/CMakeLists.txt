@@ -52,7 +52,7 @@ function(intentnav_add_fuzzer name)
 endfunction()
 
 intentnav_add_fuzzer(capi_ingest LIBS intentnav_static)
-intentnav_add_fuzzer(capi_config LIBS intentnav_static)
+intentnav_add_fuzzer(capi_config LIBS intentnav_static intentnav_sim_shared)
 intentnav_add_fuzzer(slcan LIBS intentnav_can)
 intentnav_add_fuzzer(agilex_decode LIBS intentnav_can)
 intentnav_add_fuzzer(canopen_decode LIBS intentnav_can)

@@ -3,17 +3,18 @@
 // base configuration parser (can::ParseBaseConfig). The first byte picks the entry points;
 // the rest is the YAML text. With mode bit 4 the same bytes also fill an intentnav_base_config
 // (the struct form of the base configuration: limits, rates, timeouts with NaN / inf /
-// negative values) for intentnav_base_create on the simulated transport, driven a few ticks.
-// Properties: C++ and C agree on accept/reject, accepted options validate, and an accepted text
-// never yields INTENTNAV_ERROR_INTERNAL. With mode bit 32 the text is also written to a
-// private temporary file and loaded with intentnav_navigator_create_from_file, which must
-// agree with the text path; with bit 64 that file is first grown (sparse) past the 1 MiB
-// limit, which must give CONFIG_FILE_REJECTED. No other file is opened (a fuzzed transport
-// must not reach a real device).
+// negative values) for intentnav_base_create_with_transport on the simulator's base
+// (libintentnav-sim), driven a few ticks. Properties: C++ and C agree on accept/reject, accepted
+// options validate, and an accepted text never yields INTENTNAV_ERROR_INTERNAL. With mode bit 32
+// the text is also written to a private temporary file and loaded with
+// intentnav_navigator_create_from_file, which must agree with the text path; with bit 64 that file
+// is first grown (sparse) past the 1 MiB limit, which must give CONFIG_FILE_REJECTED. No other file
+// is opened (a fuzzed transport must not reach a real device).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include <unistd.h>
@@ -22,6 +23,7 @@
 #include "intentnav/can/base_config.h"
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/intentnav.h"
+#include "intentnav/intentnav_sim.h"
 #include "intentnav/runtime/navigator_options.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -105,7 +107,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)intentnav::can::ParseBaseConfig(text, &base);
   }
   if (mode & 16) {
-    // Only transports that reach no device: the simulated base, or strings that must fail.
+    // Only transports that reach no device: the simulator's base as a transport plug-in
+    // ("sim" here), or strings that must fail.
     static const char* kTransports[] = {"sim", "", "bogus:x", "sim ", "SIM"};
     intentnav::fuzz::FuzzInput in(data + 1, size - 1);
     intentnav_base_config cfg;
@@ -123,7 +126,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     if (fields & 1) cfg.slcan_bitrate = in.U32();
     intentnav_base* base = nullptr;
-    const intentnav_status st = intentnav_base_create(&cfg, INTENTNAV_API_VERSION, &base);
+    intentnav_sim_can_base* sim = nullptr;
+    intentnav_status st = INTENTNAV_OK;
+    if (cfg.transport != nullptr && std::strcmp(cfg.transport, "sim") == 0) {
+      st = intentnav_sim_can_base_create(&cfg, INTENTNAV_API_VERSION, &sim);
+      intentnav_can_transport plug{};
+      if (st == INTENTNAV_OK) st = intentnav_sim_can_base_transport(sim, &plug);
+      if (st == INTENTNAV_OK)
+        st = intentnav_base_create_with_transport(&cfg, &plug, INTENTNAV_API_VERSION, &base);
+    } else {
+      st = intentnav_base_create(&cfg, INTENTNAV_API_VERSION, &base);
+    }
     if (st == INTENTNAV_ERROR_INTERNAL) {
       std::fprintf(stderr, "base_create returned INTERNAL: %s\n", intentnav_last_error(nullptr));
       std::abort();
@@ -136,7 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const uint8_t op = in.U8();
         if (op & 1)
           (void)intentnav_base_set_velocity(base, in.Double(), in.Double(), in.Double(), now);
-        if (op & 2) (void)intentnav_base_sim_set(base, op >> 4, op & 4);
+        if ((op & 2) && sim != nullptr) (void)intentnav_sim_can_base_set(sim, op >> 4, op & 4);
         if ((op & 0x0C) == 0x0C) (void)intentnav_base_clear_fault(base, now);
         if (intentnav_base_tick(base, now) == INTENTNAV_ERROR_INTERNAL) std::abort();
         intentnav_base_status bs{};
@@ -145,6 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
     }
     intentnav_base_destroy(base);
+    intentnav_sim_can_base_destroy(sim);
   }
   return 0;
 }

@@ -1,7 +1,11 @@
 # Debian packages (cpack -G DEB from the build directory):
-#   libintentnav0      the core shared library (component runtime): no libtorch, no DDS
+#   libintentnav1      the core shared library (component runtime): no libtorch, no DDS,
+#                      no simulator or test double
 #   libintentnav-dev   headers (the C API, the selector-module ABI), libintentnav.a, the
 #                      CMake package and intentnav.pc (dev)
+#   libintentnav-sim1  the simulator's C API library, libintentnav-sim.so.1 (sim): episodes in
+#                      the synthetic houses and the simulated CAN bases, for samples and tests
+#   libintentnav-sim-dev  its header intentnav_sim.h, CMake targets and intentnav-sim.pc (simdev)
 #   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
 #   intentnav-tools    the intentnav-sim CLI (tools)
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
@@ -14,22 +18,36 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
-set(CPACK_COMPONENTS_ALL runtime dev tools)
+set(CPACK_COMPONENTS_ALL runtime dev tools sim simdev)
 if(TARGET intentnav-learned)
   list(APPEND CPACK_COMPONENTS_ALL learned)
 endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME libintentnav0)
+# Library packages carry the SONAME's major (Debian policy 8.1).
+set(_so ${PROJECT_VERSION_MAJOR})
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME libintentnav${_so})
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "libintentnav0 (= ${PROJECT_VERSION}), libopencv-dev, libpng-dev, libjpeg-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
+  "libintentnav${_so} (= ${PROJECT_VERSION}), libopencv-dev, libpng-dev, libjpeg-dev, libyaml-cpp-dev, libfcl-dev, pkg-config")
 # The learned module: libtorch comes from dpkg-shlibdeps; the core it plugs into by version.
 set(CPACK_DEBIAN_LEARNED_PACKAGE_NAME intentnav-learned)
 set(CPACK_DEBIAN_LEARNED_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_LEARNED_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
+set(CPACK_DEBIAN_LEARNED_PACKAGE_DEPENDS "libintentnav${_so} (= ${PROJECT_VERSION})")
+# The simulator's C API: self-contained at run time (shlibdeps); the -dev package needs the
+# core's headers (intentnav_sim.h includes intentnav.h).
+set(CPACK_DEBIAN_SIM_PACKAGE_NAME libintentnav-sim${_so})
+set(CPACK_DEBIAN_SIM_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_SIMDEV_PACKAGE_NAME libintentnav-sim-dev)
+set(CPACK_DEBIAN_SIMDEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_SIMDEV_PACKAGE_DEPENDS
+  "libintentnav-sim${_so} (= ${PROJECT_VERSION}), libintentnav-dev (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_SIM_DESCRIPTION
+  "IntentNav SDK: the simulator's C API (synthetic ObjectNav episodes, simulated CAN bases)")
+set(CPACK_COMPONENT_SIMDEV_DESCRIPTION
+  "IntentNav SDK: the simulator's C header, CMake targets and pkg-config file")
 set(CPACK_COMPONENT_LEARNED_DESCRIPTION
   "IntentNav SDK: the learned selector module (libtorch) and the shipped model")
 # The simulator benchmarks the learned selector by default when it is installed.

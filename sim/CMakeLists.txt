@@ -3,8 +3,11 @@
 #   world/                            intentnav_sim
 #   episodes/                         intentnav_sim_tasks
 #   closed_loop/ benchmark/ training/ intentnav_sim_bench
+#   can/                              intentnav_sim_can (simulated CAN bases, pty pairs)
+#   capi/                             libintentnav-sim.so: the simulator's C API
 #   tools/                            the intentnav-sim CLI (one *_command.cpp per subcommand)
-# None of the headers is installed: only the intentnav-sim tool is.
+# None of the C++ headers is installed: the intentnav-sim tool, libintentnav-sim and its one
+# C header (capi/include/intentnav/intentnav_sim.h) are.
 
 # world/: the analytic box scene used by tests and the mapping sample, seeded procedural
 # houses (ProcTHOR-style) built on it, the RGB-D / semantic renderer, the simulated detector
@@ -64,6 +67,64 @@ add_library(intentnav_sim_bench STATIC
 )
 target_link_libraries(intentnav_sim_bench PUBLIC intentnav_sim_tasks opencv_core opencv_videoio
   Threads::Threads PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+# can/: the test doubles of the CAN adapters: simulated AgileX and CiA 402 mecanum bases
+# answering on any FrameTransport, and pty pairs for slcan without an adapter. Never in
+# libintentnav; the C++ tests, samples and benchmarks link this, C programs reach it through
+# libintentnav-sim.
+add_library(intentnav_sim_can STATIC
+  can/simulated_agilex_base.cpp
+  can/simulated_cia402_drive.cpp
+  can/simulated_can_base.cpp
+  can/pty_pair.cpp
+)
+target_include_directories(intentnav_sim_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(intentnav_sim_can PUBLIC intentnav_can)
+
+# capi/: libintentnav-sim.so.MAJOR, the simulator's C API (episodes in the houses, the
+# simulated CAN base as a transport plug-in). Self-contained: it links its own copy of what
+# it needs from the core (hidden, like libintentnav's), exports only intentnav_sim_*, and
+# shares only intentnav.h's types with libintentnav.
+add_library(intentnav_sim_shared SHARED
+  capi/src/sim_errors_capi.cpp
+  capi/src/sim_can_base_capi.cpp
+  capi/src/sim_episode_capi.cpp
+)
+target_include_directories(intentnav_sim_shared PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/capi/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(intentnav_sim_shared PRIVATE intentnav_sim_bench intentnav_sim_can)
+# --as-needed: of the simulator libraries' dependencies (videoio for the benchmark's videos)
+# only those the C API's objects use are recorded.
+target_link_options(intentnav_sim_shared PRIVATE -Wl,--as-needed
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/src/intentnav_sim.map")
+if(NOT INTENTNAV_SANITIZE)
+  target_link_options(intentnav_sim_shared PRIVATE "-Wl,--no-undefined")
+endif()
+set_target_properties(intentnav_sim_shared PROPERTIES
+  OUTPUT_NAME intentnav-sim
+  EXPORT_NAME intentnav_sim
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/src/intentnav_sim.map)
+add_library(IntentNav::intentnav_sim ALIAS intentnav_sim_shared)
+# Installed as its own components: the library (sim: Debian libintentnav-sim1) and its header
+# with the CMake targets and pkg-config file (simdev: libintentnav-sim-dev), so a program
+# that only navigates never pulls in the simulator. IntentNavConfig.cmake includes the
+# targets when they are installed (IntentNav::intentnav_sim).
+install(TARGETS intentnav_sim_shared EXPORT IntentNavSimTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sim NAMELINK_COMPONENT simdev)
+install(FILES capi/include/intentnav/intentnav_sim.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT simdev)
+install(EXPORT IntentNavSimTargets NAMESPACE IntentNav::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav COMPONENT simdev)
+file(RELATIVE_PATH INTENTNAV_PC_PREFIX_REL /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" INTENTNAV_PC_PREFIX_REL "${INTENTNAV_PC_PREFIX_REL}")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/capi/intentnav-sim.pc.in
+  ${CMAKE_CURRENT_BINARY_DIR}/intentnav-sim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/intentnav-sim.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT simdev)
 
 find_package(CLI11 REQUIRED)
 add_executable(intentnav-sim

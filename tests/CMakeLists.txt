@@ -75,7 +75,7 @@ add_executable(intentnav_unit_tests
   platform_adapters/can/test_base_config.cpp
 )
 target_include_directories(intentnav_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim intentnav_sim_tasks
+target_link_libraries(intentnav_unit_tests PRIVATE intentnav_static intentnav_can intentnav_sim_can intentnav_sim intentnav_sim_tasks
   intentnav_sim_bench
   opencv_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(intentnav_unit_tests PRIVATE
@@ -115,6 +115,10 @@ add_test(NAME capi_exports_match_header
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
           -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+add_test(NAME capi_sim_exports_match_header
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav_sim_shared>
+          -DHEADER=${PROJECT_SOURCE_DIR}/sim/capi/include/intentnav/intentnav_sim.h
+          -DMACRO=INTENTNAV_SIM_API -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
 
 add_subdirectory(platform_adapters/can)
 if(INTENTNAV_WITH_DDS)

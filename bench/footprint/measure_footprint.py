@@ -41,7 +41,7 @@ def main():
         print(f"footprint: installing {args.build_dir} into {prefix}", flush=True)
         run(["cmake", "--install", args.build_dir, "--prefix", prefix])
         libdir = os.path.join(prefix, "lib")
-        lib = os.path.join(libdir, "libintentnav.so.0")
+        lib = os.path.join(libdir, "libintentnav.so.1")
         probe = os.path.join(stage, "footprint_probe")
         run(["cc", "-std=c99", "-O2", "-Wall", "-Werror", "-I" + os.path.join(prefix, "include"),
              os.path.join(HERE, "footprint_probe.c"), "-L" + libdir, "-lintentnav",

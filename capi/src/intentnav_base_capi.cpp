@@ -1,5 +1,5 @@
 // The C API of the CAN base controller: opens the transport named in the config (SocketCAN,
-// slcan, or an in-process bus with a simulated base), builds the protocol driver and the
+// slcan) or wraps a caller's transport plug-in, builds the protocol driver and the
 // BaseController, and converts statuses. Same conventions as the navigator API: every entry
 // point runs inside Guarded(), so no exception crosses the boundary, and a failure is kept
 // as the base's last error.
@@ -13,8 +13,6 @@
 #include "capi_internal.h"
 #include "intentnav/can/base_config.h"
 #include "intentnav/can/base_controller.h"
-#include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_can_base.h"
 #include "intentnav/config/config_file.h"
 #include "intentnav/config/echo.h"
 #include "intentnav/core/log.h"
@@ -32,23 +30,106 @@ static_assert(static_cast<int>(can::SafetyStop::kFeedbackStale) ==
                   INTENTNAV_BASE_STOP_FEEDBACK_STALE,
               "pinned");
 static_assert(static_cast<int>(can::BusState::kBusOff) == 3, "pinned");
-static_assert(static_cast<int>(can::SimCondition::kPowerCycle) == INTENTNAV_BASE_SIM_POWER_CYCLE,
-              "pinned");
-static_assert(static_cast<int>(can::SimCondition::kFault) == INTENTNAV_BASE_SIM_FAULT, "pinned");
 
 struct intentnav_base {
   mutable std::mutex mutex;  // serialises calls on this base
   mutable std::string last_error, returned_error;
-  std::unique_ptr<can::LoopbackBus> bus;  // "sim" only
-  std::unique_ptr<can::FrameTransport> transport, peer_transport;
+  std::unique_ptr<can::FrameTransport> transport;
   std::unique_ptr<can::BaseDriver> driver;
   std::unique_ptr<can::BaseController> controller;
-  std::unique_ptr<can::SimulatedCanBase> sim;
-  bool sim_silent = false;
-  double sim_clock = -1.0;
+  intentnav_can_transport plugin{};  // the caller's transport plug-in; send == NULL: none
 };
 
 namespace {
+
+// A caller's intentnav_can_transport as the FrameTransport the drivers talk through.
+class PluginTransport : public can::FrameTransport {
+ public:
+  explicit PluginTransport(const intentnav_can_transport& t) : t_(t) {
+    health_.state = can::BusState::kActive;
+  }
+  ~PluginTransport() override { Close(); }
+  const char* name() const override { return "plugin"; }
+  Status Send(const can::CanFrame& f) override {
+    if (closed_) return Status(StatusCode::kNotReady, "transport plug-in closed");
+    if (!can::IsValid(f)) return Status(StatusCode::kInvalidArgument, "invalid CAN frame");
+    intentnav_can_frame c{};
+    c.id = f.id;
+    c.extended = f.extended ? 1 : 0;
+    c.remote = f.remote ? 1 : 0;
+    c.dlc = f.dlc;
+    std::memcpy(c.data, f.data.data(), sizeof c.data);
+    const intentnav_status s = t_.send(t_.user, &c);
+    if (s != INTENTNAV_OK) {
+      ++health_.tx_dropped;
+      return Status(ToCode(s), "transport plug-in send: " + std::string(intentnav_status_name(s)));
+    }
+    ++health_.tx_frames;
+    return Status::Ok();
+  }
+  Status Receive(std::vector<can::CanFrame>* frames, std::size_t max_frames) override {
+    if (frames == nullptr) return Status(StatusCode::kNullArgument, "frames is NULL");
+    if (closed_) return Status::Ok();
+    buffer_.resize(std::max<std::size_t>(max_frames, 1));
+    std::size_t n = 0;
+    const intentnav_status s = t_.receive(t_.user, buffer_.data(), max_frames, &n);
+    if (s != INTENTNAV_OK)
+      return Status(ToCode(s),
+                    "transport plug-in receive: " + std::string(intentnav_status_name(s)));
+    if (n > max_frames)
+      return Status(StatusCode::kInvalidArgument,
+                    "transport plug-in receive: count above capacity");
+    for (std::size_t i = 0; i < n; ++i) {
+      const intentnav_can_frame& c = buffer_[i];
+      can::CanFrame f;
+      f.id = c.id;
+      f.extended = c.extended != 0;
+      f.remote = c.remote != 0;
+      f.dlc = c.dlc;
+      std::memcpy(f.data.data(), c.data, sizeof c.data);
+      if (!can::IsValid(f)) {
+        ++health_.error_frames;
+        continue;
+      }
+      frames->push_back(f);
+      ++health_.rx_frames;
+    }
+    return Status::Ok();
+  }
+  can::BusHealth Health() const override {
+    can::BusHealth h = health_;
+    if (closed_) {
+      h.state = can::BusState::kClosed;
+    } else if (t_.bus_state != nullptr) {
+      const int32_t b = t_.bus_state(t_.user);
+      h.state = b >= 0 && b <= 4 ? static_cast<can::BusState>(b) : can::BusState::kActive;
+    }
+    return h;
+  }
+  void Close() override {
+    if (closed_) return;
+    closed_ = true;
+    if (t_.close != nullptr) t_.close(t_.user);
+  }
+  Status Poll(double now) {
+    if (closed_ || t_.poll == nullptr) return Status::Ok();
+    const intentnav_status s = t_.poll(t_.user, now);
+    if (s == INTENTNAV_OK) return Status::Ok();
+    return Status(ToCode(s), "transport plug-in poll: " + std::string(intentnav_status_name(s)));
+  }
+
+ private:
+  // A plug-in's status as a core status (an unknown value is the plug-in's bug: INTERNAL).
+  static StatusCode ToCode(intentnav_status s) {
+    const int v = static_cast<int>(s);
+    return v >= INTENTNAV_ERROR_NULL_ARGUMENT && v <= kLastPinnedStatus ? static_cast<StatusCode>(v)
+                                                                        : StatusCode::kInternal;
+  }
+  intentnav_can_transport t_;
+  can::BusHealth health_;
+  std::vector<intentnav_can_frame> buffer_;
+  bool closed_ = false;
+};
 
 intentnav_status RecordBase(const intentnav_base& base, const Status& status) {
   if (status.ok()) return INTENTNAV_OK;
@@ -92,38 +173,37 @@ Status ToOptions(const intentnav_base_config& c, can::BaseControllerOptions* o) 
 
 // The C config onto the typed BaseConfig; the drivers' own defaults for everything the C
 // struct does not carry (a YAML base config sets those from C++).
-Status ToBaseConfig(const intentnav_base_config& c, can::BaseConfig* out) {
-  if (c.transport == nullptr) return Status(StatusCode::kNullArgument, "config.transport is NULL");
+Status ToBaseConfig(const intentnav_base_config& c, bool plugin, can::BaseConfig* out) {
+  if (c.transport == nullptr && !plugin)
+    return Status(StatusCode::kNullArgument, "config.transport is NULL");
   can::BaseConfig b;
-  if (c.protocol == INTENTNAV_BASE_AGILEX) {
-    b.protocol = "agilex";
-    b.agilex.omni = c.max_vy > 0.0;
-    b.agilex.odometry_track_width = 0.5;
-  } else if (c.protocol == INTENTNAV_BASE_CIA402_MECANUM) {
-    b.protocol = "cia402";
-    b.cia402.kinematics.signs = {1, -1, 1, -1};  // right-side motors mirror-mounted
-  } else {
-    return Status(StatusCode::kInvalidArgument, "config.protocol " + std::to_string(c.protocol) +
-                                                    " is not AGILEX (0) or CIA402_MECANUM (1)");
-  }
-  b.transport = c.transport;
+  INTENTNAV_RETURN_IF_ERROR(can::ProtocolBaseConfig(c.protocol, c.max_vy > 0.0, &b));
+  b.transport = c.transport != nullptr ? c.transport : "";
   b.slcan_bitrate = c.slcan_bitrate;
   INTENTNAV_RETURN_IF_ERROR(ToOptions(c, &b.controller));
   *out = std::move(b);
   return Status::Ok();
 }
 
-Status Build(const can::BaseConfig& config, intentnav_base* b) {
-  if (config.transport == "sim") {
-    b->bus = std::make_unique<can::LoopbackBus>();
-    b->transport = b->bus->Connect();
-    b->peer_transport = b->bus->Connect();
-    INTENTNAV_RETURN_IF_ERROR(
-        can::SimulatedCanBase::Create(config, b->peer_transport.get(), &b->sim));
+Status CheckPlugin(const intentnav_can_transport* t) {
+  if (t == nullptr) return Status::Ok();
+  INTENTNAV_RETURN_IF_ERROR(CheckStructSize(
+      t, offsetof(intentnav_can_transport, close) + sizeof t->close, "intentnav_can_transport"));
+  if (t->send == nullptr || t->receive == nullptr)
+    return Status(StatusCode::kNullArgument, "transport plug-in send or receive is NULL");
+  return Status::Ok();
+}
+
+// Opens config.transport, or wraps `plugin` when given (then config.transport is ignored).
+Status Build(const can::BaseConfig& config, const intentnav_can_transport* plugin,
+             intentnav_base* b) {
+  if (plugin != nullptr) {
+    b->plugin = *plugin;
+    b->transport = std::make_unique<PluginTransport>(*plugin);
   } else {
     Status s = can::OpenCanTransport(config.transport, config.slcan_bitrate, &b->transport);
     if (s.code() == StatusCode::kInvalidArgument)
-      return Status(s.code(), "config." + s.message() + " or sim");
+      return Status(s.code(), "config." + s.message() + " (or a transport plug-in)");
     INTENTNAV_RETURN_IF_ERROR(s);
   }
   INTENTNAV_RETURN_IF_ERROR(can::CreateBaseDriver(config, b->transport.get(), &b->driver));
@@ -132,14 +212,9 @@ Status Build(const can::BaseConfig& config, intentnav_base* b) {
 
 Status Tick(intentnav_base* base, double now) {
   if (!std::isfinite(now)) return Status(StatusCode::kNonFinite, "now is not finite");
-  // The simulated base runs first, so its feedback of this instant is on the bus.
-  if (base->sim) {
-    if (base->sim_clock >= 0.0 && now < base->sim_clock)
-      return Status(StatusCode::kTimeBackwards, "tick time went backwards");
-    const double dt = base->sim_clock < 0.0 ? 0.0 : now - base->sim_clock;
-    if (!base->sim_silent) INTENTNAV_RETURN_IF_ERROR(base->sim->Step(now, dt));
-    base->sim_clock = now;
-  }
+  // A plug-in's poll runs first, so a simulated peer's feedback of this instant is on the bus.
+  if (base->plugin.send != nullptr)
+    INTENTNAV_RETURN_IF_ERROR(static_cast<PluginTransport*>(base->transport.get())->Poll(now));
   const Status s = base->controller->Tick(now);
   // Not ready is a state, reported by get_status, not a failure of the tick.
   return s.code() == StatusCode::kNotReady ? Status::Ok() : s;
@@ -171,21 +246,56 @@ void FillStatus(const intentnav_base& base, intentnav_base_status* r) {
   r->bus_error_frames = h.error_frames;
 }
 
-Status SimSet(intentnav_base* base, int32_t condition, int32_t active) {
-  if (!base->sim) return Status(StatusCode::kNotReady, "not a simulated base (transport sim)");
-  switch (condition) {
-    case INTENTNAV_BASE_SIM_SILENT:
-      base->sim_silent = active != 0;
-      return Status::Ok();
-    case INTENTNAV_BASE_SIM_RC_OVERRIDE:
-    case INTENTNAV_BASE_SIM_ESTOP:
-    case INTENTNAV_BASE_SIM_FAULT:
-    case INTENTNAV_BASE_SIM_POWER_CYCLE:
-      return base->sim->Set(static_cast<can::SimCondition>(condition), active != 0);
-    default:
-      return Status(StatusCode::kInvalidArgument, "sim condition " + std::to_string(condition) +
-                                                      " is not RC_OVERRIDE..POWER_CYCLE (1..5)");
+// The create functions' shared body: version, config (struct or file), transport, build.
+template <typename ToConfig>
+intentnav_status Create(uint32_t api_version, const intentnav_can_transport* plugin,
+                        ToConfig&& to_config, intentnav_base** out) {
+  try {
+    *out = nullptr;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
+    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckPlugin(plugin));
+    can::BaseConfig bc;
+    INTENTNAV_RECORD_IF_ERROR(nullptr, to_config(&bc));
+    auto b = std::make_unique<intentnav_base>();
+    INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, plugin, b.get()));
+    *out = b.release();
+    return INTENTNAV_OK;
+  } catch (const std::bad_alloc&) {
+    return Fail(nullptr, StatusCode::kOutOfMemory, "out of memory");
+  } catch (...) {
+    return Fail(nullptr, StatusCode::kInternal, "exception while creating the base");
   }
+}
+
+intentnav_status CreateFromStruct(const intentnav_base_config* config,
+                                  const intentnav_can_transport* plugin, uint32_t api_version,
+                                  intentnav_base** out) {
+  if (config == nullptr || out == nullptr)
+    return Fail(nullptr, StatusCode::kNullArgument, "config or out is NULL");
+  return Create(
+      api_version, plugin,
+      [&](can::BaseConfig* bc) {
+        INTENTNAV_RETURN_IF_ERROR(CheckStructSize(
+            config, offsetof(intentnav_base_config, feedback_timeout) + sizeof(double),
+            "intentnav_base_config"));
+        return ToBaseConfig(*config, plugin != nullptr, bc);
+      },
+      out);
+}
+
+intentnav_status CreateFromFile(const char* path, const intentnav_can_transport* plugin,
+                                uint32_t api_version, intentnav_base** out) {
+  if (path == nullptr || out == nullptr)
+    return Fail(nullptr, StatusCode::kNullArgument, "path or out is NULL");
+  return Create(
+      api_version, plugin,
+      [&](can::BaseConfig* bc) {
+        // The same bounded, regular-file-only read as navigator configuration files.
+        std::string text;
+        INTENTNAV_RETURN_IF_ERROR(intentnav::config::ReadConfigFile(path, &text));
+        return can::ParseBaseConfig(text, bc);
+      },
+      out);
 }
 
 }  // namespace
@@ -197,7 +307,7 @@ void intentnav_base_config_init(intentnav_base_config* c) {
   std::memset(c, 0, sizeof *c);
   c->struct_size = sizeof *c;
   c->protocol = INTENTNAV_BASE_AGILEX;
-  c->transport = "sim";
+  c->transport = "socketcan:can0";
   c->slcan_bitrate = 500000;
   const can::BaseControllerOptions d;
   c->max_vx = d.limits.max_vx;
@@ -214,49 +324,26 @@ void intentnav_base_config_init(intentnav_base_config* c) {
 
 intentnav_status intentnav_base_create(const intentnav_base_config* config, uint32_t api_version,
                                        intentnav_base** out) {
-  try {
-    if (config == nullptr || out == nullptr)
-      return Fail(nullptr, StatusCode::kNullArgument, "config or out is NULL");
-    *out = nullptr;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
-    INTENTNAV_RECORD_IF_ERROR(
-        nullptr,
-        CheckStructSize(config, offsetof(intentnav_base_config, feedback_timeout) + sizeof(double),
-                        "intentnav_base_config"));
-    can::BaseConfig bc;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, ToBaseConfig(*config, &bc));
-    auto b = std::make_unique<intentnav_base>();
-    INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, b.get()));
-    *out = b.release();
-    return INTENTNAV_OK;
-  } catch (const std::bad_alloc&) {
-    return Fail(nullptr, StatusCode::kOutOfMemory, "out of memory");
-  } catch (...) {
-    return Fail(nullptr, StatusCode::kInternal, "exception while creating the base");
-  }
+  return CreateFromStruct(config, nullptr, api_version, out);
+}
+
+intentnav_status intentnav_base_create_with_transport(const intentnav_base_config* config,
+                                                      const intentnav_can_transport* transport,
+                                                      uint32_t api_version, intentnav_base** out) {
+  if (transport == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "transport is NULL");
+  return CreateFromStruct(config, transport, api_version, out);
 }
 
 intentnav_status intentnav_base_create_from_file(const char* path, uint32_t api_version,
                                                  intentnav_base** out) {
-  try {
-    if (path == nullptr || out == nullptr)
-      return Fail(nullptr, StatusCode::kNullArgument, "path or out is NULL");
-    *out = nullptr;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, CheckVersion(api_version));
-    can::BaseConfig bc;
-    // The same bounded, regular-file-only read as navigator configuration files.
-    std::string text;
-    INTENTNAV_RECORD_IF_ERROR(nullptr, intentnav::config::ReadConfigFile(path, &text));
-    INTENTNAV_RECORD_IF_ERROR(nullptr, can::ParseBaseConfig(text, &bc));
-    auto b = std::make_unique<intentnav_base>();
-    INTENTNAV_RECORD_IF_ERROR(nullptr, Build(bc, b.get()));
-    *out = b.release();
-    return INTENTNAV_OK;
-  } catch (const std::bad_alloc&) {
-    return Fail(nullptr, StatusCode::kOutOfMemory, "out of memory");
-  } catch (...) {
-    return Fail(nullptr, StatusCode::kInternal, "exception while creating the base");
-  }
+  return CreateFromFile(path, nullptr, api_version, out);
+}
+
+intentnav_status intentnav_base_create_from_file_with_transport(
+    const char* path, const intentnav_can_transport* transport, uint32_t api_version,
+    intentnav_base** out) {
+  if (transport == nullptr) return Fail(nullptr, StatusCode::kNullArgument, "transport is NULL");
+  return CreateFromFile(path, transport, api_version, out);
 }
 
 void intentnav_base_destroy(intentnav_base* base) {
@@ -336,24 +423,6 @@ intentnav_status intentnav_base_get_status(const intentnav_base* base, intentnav
     FillStatus(*base, &r);
     // A caller built against an older, shorter struct gets the prefix it knows.
     CopyOut(out, r);
-    return Status::Ok();
-  });
-}
-
-intentnav_status intentnav_base_sim_set(intentnav_base* base, int32_t condition, int32_t active) {
-  return Guarded(base, [&] { return SimSet(base, condition, active); });
-}
-
-intentnav_status intentnav_base_sim_velocity(const intentnav_base* base, double* vx, double* vy,
-                                             double* wz) {
-  return Guarded(base, [&] {
-    if (!base->sim) return Status(StatusCode::kNotReady, "not a simulated base (transport sim)");
-    if (vx == nullptr || vy == nullptr || wz == nullptr)
-      return Status(StatusCode::kNullArgument, "vx, vy or wz is NULL");
-    const can::BodyTwist v = base->sim->velocity();
-    *vx = v.vx;
-    *vy = v.vy;
-    *wz = v.wz;
     return Status::Ok();
   });
 }

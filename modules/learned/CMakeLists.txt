@@ -1,4 +1,4 @@
-# The learned selector (libtorch): libintentnav-learned.so.0, package intentnav-learned.
+# The learned selector (libtorch): libintentnav-learned.so.1, package intentnav-learned.
 #
 # intentnav_learned_objects is the selector itself; the tests and the bench link it beside
 # intentnav_static to test LearnedSelector directly. The module adds the C table and its

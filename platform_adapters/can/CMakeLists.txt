@@ -1,5 +1,6 @@
 # CAN transports, protocols (AgileX UGV v2, CANopen CiA 402), kinematics and the base
-# controller.
+# controller. The simulated bases and the pty helper are test doubles: they live in the
+# simulator (sim/can/, library intentnav_sim_can), never in the shipped libintentnav.
 add_library(intentnav_can_objects OBJECT
   src/can_frame.cpp
   src/loopback_transport.cpp
@@ -8,18 +9,14 @@ add_library(intentnav_can_objects OBJECT
   src/socketcan_transport.cpp
   src/agilex_protocol.cpp
   src/wheel_kinematics.cpp
-  src/simulated_agilex_base.cpp
   src/base_driver.cpp
   src/agilex_base_driver.cpp
   src/canopen_protocol.cpp
   src/sdo_client.cpp
   src/cia402_mecanum_driver.cpp
   src/cia402_mecanum_setup.cpp
-  src/simulated_cia402_drive.cpp
   src/base_controller.cpp
   src/base_config.cpp
-  src/simulated_can_base.cpp
-  src/pty_pair.cpp
 )
 # Compiled once and linked into libintentnav (shared and static) next to the core, so the
 # C API can expose the base controller; intentnav_can is the C++ view of the same code.

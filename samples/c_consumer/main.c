@@ -1,10 +1,17 @@
 /*
  * c_consumer: the smallest vendor program against the *installed* SDK (only
- * <intentnav/intentnav.h>, linked with find_package(IntentNav) or pkg-config). It checks the
- * version handshake, maps a flat floor seen by a level depth camera, counts frontiers, and
- * drives the built-in simulated CAN base through the watchdog. Exit status 0 on success.
+ * <intentnav/intentnav.h> and <intentnav/intentnav_sim.h>, linked with find_package(IntentNav
+ * COMPONENTS sim) or pkg-config). It checks the version handshake, maps a flat floor seen by
+ * a level depth camera, counts frontiers, and, built with INTENTNAV_CONSUMER_WITH_SIM (its
+ * CMakeLists does), drives the simulator's AgileX base (a transport plug-in of the base
+ * controller, as a vendor's own CAN stack would be) through the watchdog. Without it, the
+ * program needs only <intentnav/intentnav.h> and libintentnav (the firmware guide's example).
+ * Exit status 0 on success.
  */
 #include <intentnav/intentnav.h>
+#ifdef INTENTNAV_CONSUMER_WITH_SIM
+#include <intentnav/intentnav_sim.h>
+#endif
 #include <stdio.h>
 #include <string.h>
 
@@ -13,15 +20,54 @@ static int fail(const char* what) {
   return 1;
 }
 
-int main(void) {
-  intentnav_navigator* nav = NULL;
+#ifdef INTENTNAV_CONSUMER_WITH_SIM
+/* The base controller on the simulator's AgileX base: commands flow, then stop, and the
+ * watchdog must zero the base. */
+static int drive_simulated_base(void) {
   intentnav_base* base = NULL;
+  intentnav_sim_can_base* sim = NULL;
+  intentnav_can_transport bus;
   intentnav_base_config cfg;
   intentnav_base_status st;
-  static float depth[480][640];
   double now = 0.0;
+  int i;
+  intentnav_base_config_init(&cfg); /* AgileX */
+  if (intentnav_sim_can_base_create(&cfg, INTENTNAV_API_VERSION, &sim) != INTENTNAV_OK ||
+      intentnav_sim_can_base_transport(sim, &bus) != INTENTNAV_OK) {
+    fprintf(stderr, "c_consumer: simulated base: %s\n", intentnav_sim_last_error());
+    return 1;
+  }
+  if (intentnav_base_create_with_transport(&cfg, &bus, INTENTNAV_API_VERSION, &base) !=
+      INTENTNAV_OK)
+    return fail("base_create_with_transport");
+  intentnav_base_enable(base, now);
+  for (i = 0; i < 100; ++i) {
+    now += 0.01;
+    intentnav_base_set_velocity(base, 0.3, 0.0, 0.0, now);
+    intentnav_base_tick(base, now);
+  }
+  for (i = 0; i < 50; ++i) { /* commands stop: the watchdog must zero the base */
+    now += 0.01;
+    intentnav_base_tick(base, now);
+  }
+  memset(&st, 0, sizeof st);
+  st.struct_size = sizeof st;
+  intentnav_base_get_status(base, &st);
+  printf("base: state %d, stop %d, %llu commands, watchdog trips %llu\n", (int)st.state,
+         (int)st.stop, (unsigned long long)st.commands_sent, (unsigned long long)st.watchdog_trips);
+  intentnav_base_destroy(base);
+  intentnav_sim_can_base_destroy(sim);
+  if (st.state != INTENTNAV_BASE_READY || st.stop != INTENTNAV_BASE_STOP_COMMAND_STALE)
+    return fail("base did not stop on the watchdog");
+  return 0;
+}
+#endif
+
+int main(void) {
+  intentnav_navigator* nav = NULL;
+  static float depth[480][640];
   size_t frontiers = 0;
-  int i, u, v;
+  int u, v;
   printf("IntentNav %s (built against %d.%d.%d)\n", intentnav_version_string(),
          INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR, INTENTNAV_VERSION_PATCH);
   if (intentnav_navigator_create(NULL, INTENTNAV_API_VERSION + 10000, &nav) !=
@@ -57,27 +103,9 @@ int main(void) {
   intentnav_navigator_destroy(nav);
   if (frontiers == 0) return fail("no frontier in front of the camera");
 
-  intentnav_base_config_init(&cfg); /* AgileX, transport "sim" */
-  if (intentnav_base_create(&cfg, INTENTNAV_API_VERSION, &base) != INTENTNAV_OK)
-    return fail("base_create");
-  intentnav_base_enable(base, now);
-  for (i = 0; i < 100; ++i) {
-    now += 0.01;
-    intentnav_base_set_velocity(base, 0.3, 0.0, 0.0, now);
-    intentnav_base_tick(base, now);
-  }
-  for (i = 0; i < 50; ++i) { /* commands stop: the watchdog must zero the base */
-    now += 0.01;
-    intentnav_base_tick(base, now);
-  }
-  memset(&st, 0, sizeof st);
-  st.struct_size = sizeof st;
-  intentnav_base_get_status(base, &st);
-  printf("base: state %d, stop %d, %llu commands, watchdog trips %llu\n", (int)st.state,
-         (int)st.stop, (unsigned long long)st.commands_sent, (unsigned long long)st.watchdog_trips);
-  intentnav_base_destroy(base);
-  if (st.state != INTENTNAV_BASE_READY || st.stop != INTENTNAV_BASE_STOP_COMMAND_STALE)
-    return fail("base did not stop on the watchdog");
+#ifdef INTENTNAV_CONSUMER_WITH_SIM
+  if (drive_simulated_base() != 0) return 1;
+#endif
   printf("ok\n");
   return 0;
 }

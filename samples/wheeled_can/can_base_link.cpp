@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/pty_pair.h"
-#include "intentnav/can/simulated_can_base.h"
 #include "intentnav/can/slcan_transport.h"
+#include "intentnav/sim/can/pty_pair.h"
+#include "intentnav/sim/can/simulated_can_base.h"
 
 namespace intentnav::samples {
 

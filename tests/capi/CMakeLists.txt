@@ -1,4 +1,5 @@
-# A C99 test of the C API that sees only intentnav.h and links only the shared library.
+# A C99 test of the C API that sees only the installed C headers (intentnav.h, and
+# intentnav_sim.h where it links intentnav_sim_shared) and links only the shared libraries.
 function(intentnav_add_c_api_test name target source)
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE intentnav ${ARGN})
@@ -34,9 +35,20 @@ foreach(_t loop decision selector follower)
   target_compile_options(intentnav_capi_${_t}_c_test PRIVATE -Wno-unused-function)
 endforeach()
 
-# The CAN base controller through the C API (same rules).
-intentnav_add_c_api_test(capi_base_c intentnav_capi_base_c_test test_capi_base.c m)
+# The CAN base controller through the C API (same rules, plus the simulator's header and
+# library: the simulated bases are test doubles, reached as transport plug-ins).
+intentnav_add_c_api_test(capi_base_c intentnav_capi_base_c_test test_capi_base.c
+  intentnav_sim_shared m)
 target_compile_options(intentnav_capi_base_c_test PRIVATE -Wno-unused-function)
+
+# An ObjectNav episode through intentnav.h and intentnav_sim.h alone: known actions integrate
+# exactly, and the nearest baseline solves a short episode, scored by the simulator.
+intentnav_add_c_api_test(capi_sim_c intentnav_capi_sim_c_test test_capi_sim.c
+  intentnav_sim_shared m)
+target_compile_definitions(intentnav_capi_sim_c_test PRIVATE
+  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+target_compile_options(intentnav_capi_sim_c_test PRIVATE -Wno-unused-function)
+set_tests_properties(capi_sim_c PROPERTIES TIMEOUT 300)
 
 # Hostile and careless input (same rules; forks for the cases that used to crash).
 intentnav_add_c_api_test(capi_hostile_c intentnav_capi_hostile_c_test test_capi_hostile.c)

@@ -1,6 +1,8 @@
 # The shared library must export exactly the functions declared in intentnav.h: no C++
 # symbol may leak, and no declared entry point may be missing.
-# Usage: cmake -DNM=nm -DLIB=libintentnav.so -DHEADER=intentnav.h -P check_exports.cmake
+# Usage: cmake -DNM=nm -DLIB=libintentnav.so -DHEADER=intentnav.h [-DMACRO=INTENTNAV_API]
+#        -P check_exports.cmake (MACRO: the header's export macro, INTENTNAV_SIM_API for
+#        libintentnav-sim and intentnav_sim.h)
 execute_process(COMMAND ${NM} -D --defined-only ${LIB} OUTPUT_VARIABLE nm_out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "nm failed on ${LIB}")
@@ -13,7 +15,10 @@ foreach(line IN LISTS lines)
   endif()
 endforeach()
 file(READ ${HEADER} header)
-string(REGEX MATCHALL "INTENTNAV_API[^;]*[ *\n](intentnav_[a-z0-9_]+)\\(" decls "${header}")
+if(NOT MACRO)
+  set(MACRO INTENTNAV_API)
+endif()
+string(REGEX MATCHALL "${MACRO}[^;]*[ *\n](intentnav_[a-z0-9_]+)\\(" decls "${header}")
 set(declared "")
 foreach(d IN LISTS decls)
   string(REGEX MATCH "(intentnav_[a-z0-9_]+)\\($" name "${d}")
@@ -27,6 +32,6 @@ if(n_declared LESS 10)
   message(FATAL_ERROR "parsed only ${n_declared} declarations from ${HEADER}")
 endif()
 if(NOT exported STREQUAL declared)
-  message(FATAL_ERROR "exported symbols differ from intentnav.h\n exported: ${exported}\n declared: ${declared}")
+  message(FATAL_ERROR "exported symbols differ from ${HEADER}\n exported: ${exported}\n declared: ${declared}")
 endif()
 message(STATUS "${n_declared} exported symbols, all declared in intentnav.h; no C++ symbols")

@@ -274,10 +274,10 @@ static void test_version(void) {
   intentnav_navigator* nav = NOT_NULL_SENTINEL;
   printf("version and handshake\n");
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
-  CHECK(intentnav_version() == 600u);
+  CHECK(intentnav_version() == 10000u);
   CHECK(INTENTNAV_API_VERSION == INTENTNAV_VERSION_NUMBER);
   CHECK(intentnav_version_string() != NULL);
-  CHECK(strcmp(intentnav_version_string(), "0.6.0") == 0);
+  CHECK(strcmp(intentnav_version_string(), "1.0.0") == 0);
   snprintf(expected, sizeof expected, "%d.%d.%d", INTENTNAV_VERSION_MAJOR, INTENTNAV_VERSION_MINOR,
            INTENTNAV_VERSION_PATCH);
   CHECK(strcmp(intentnav_version_string(), expected) == 0);
@@ -307,16 +307,16 @@ static void test_version(void) {
                       INTENTNAV_ERROR_VERSION_MISMATCH);
   CHECK(nav == NULL);
 
-  /* An older minor (a caller built against the 0.1 header) and a different patch are
-   * compatible. */
-  nav = NULL;
-  CHECK_OK(NULL, intentnav_navigator_create(NULL, INTENTNAV_API_VERSION - 100, &nav));
-  CHECK(nav != NULL);
-  intentnav_navigator_destroy(nav);
-  nav = NULL;
-  CHECK_OK(NULL, intentnav_navigator_create(NULL, 100u, &nav));
-  CHECK(nav != NULL);
-  intentnav_navigator_destroy(nav);
+  /* An older major (callers built against a 0.x header: 1.0 removed the simulated base from
+   * this library) is refused; a different patch is compatible. */
+  nav = NOT_NULL_SENTINEL;
+  EXPECT_THREAD_ERROR(intentnav_navigator_create(NULL, 600u, &nav),
+                      INTENTNAV_ERROR_VERSION_MISMATCH);
+  CHECK(nav == NULL);
+  nav = NOT_NULL_SENTINEL;
+  EXPECT_THREAD_ERROR(intentnav_navigator_create(NULL, 100u, &nav),
+                      INTENTNAV_ERROR_VERSION_MISMATCH);
+  CHECK(nav == NULL);
   nav = NULL;
   CHECK_OK(NULL, intentnav_navigator_create(NULL, INTENTNAV_API_VERSION + 1, &nav));
   CHECK(nav != NULL);

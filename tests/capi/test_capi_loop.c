@@ -40,7 +40,7 @@
 static void test_version_and_status(void) {
   printf("version and new status codes\n");
   /* The decision loop is part of the API since 0.2. */
-  CHECK(INTENTNAV_VERSION_MAJOR == 0 && INTENTNAV_VERSION_MINOR >= 2);
+  CHECK(INTENTNAV_VERSION_MAJOR == 1);
   CHECK(intentnav_version() == INTENTNAV_VERSION_NUMBER);
   CHECK(INTENTNAV_ERROR_UNKNOWN_CATEGORY == 19 && INTENTNAV_ERROR_TIMEOUT == 20 &&
         INTENTNAV_ERROR_SELECTOR_FAILED == 21);

@@ -1,5 +1,5 @@
-# Installs the SDK into a staging prefix and builds samples/c_consumer against the installed
-# tree four ways: find_package(IntentNav) with the shared and with the static library, and
+# Installs the SDK (the simulator's C API included) into a staging prefix and builds
+# samples/c_consumer against the installed tree four ways: find_package(IntentNav) with the shared and with the static library, and
 # pkg-config with a C compiler, dynamic and --static. Each consumer must run and exit 0.
 # With WITH_LEARNED, a C program against the installed tree also loads the learned selector
 # module from that tree (beside the installed core), with no libtorch mapped before.
@@ -18,7 +18,9 @@ endfunction()
 
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${staging})
 foreach(f include/intentnav/intentnav.h lib/libintentnav.a lib/cmake/IntentNav/IntentNavConfig.cmake
-          lib/cmake/IntentNav/IntentNavConfigVersion.cmake lib/pkgconfig/intentnav.pc)
+          lib/cmake/IntentNav/IntentNavConfigVersion.cmake lib/pkgconfig/intentnav.pc
+          include/intentnav/intentnav_sim.h lib/cmake/IntentNav/IntentNavSimTargets.cmake
+          lib/pkgconfig/intentnav-sim.pc)
   file(GLOB hit ${staging}/${f} ${staging}/lib/*/${f})
   string(REPLACE "lib/" "lib/*/" alt "${f}")
   file(GLOB hit2 ${staging}/${alt})
@@ -29,10 +31,10 @@ endforeach()
 # Only the C headers are public: no C++ header may be installed.
 file(GLOB_RECURSE headers RELATIVE ${staging}/include ${staging}/include/*)
 if(NOT headers STREQUAL
-   "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h")
+   "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h;intentnav/intentnav_sim.h")
   message(FATAL_ERROR "installed headers: ${headers}")
 endif()
-file(GLOB_RECURSE so ${staging}/*/libintentnav.so.0)
+file(GLOB_RECURSE so ${staging}/*/libintentnav.so.1)
 get_filename_component(libdir "${so}" DIRECTORY)
 
 foreach(kind shared static)
@@ -50,7 +52,7 @@ endforeach()
 
 # pkg-config, as a Makefile-based vendor build would use it.
 set(ENV{PKG_CONFIG_PATH} ${libdir}/pkgconfig)
-execute_process(COMMAND pkg-config --cflags --libs intentnav OUTPUT_VARIABLE flags
+execute_process(COMMAND pkg-config --cflags --libs intentnav-sim intentnav OUTPUT_VARIABLE flags
                 RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "pkg-config does not find intentnav.pc")
@@ -59,23 +61,30 @@ execute_process(COMMAND pkg-config --modversion intentnav OUTPUT_VARIABLE versio
                 OUTPUT_STRIP_TRAILING_WHITESPACE)
 message(STATUS "pkg-config: intentnav ${version}: ${flags}")
 separate_arguments(flag_list UNIX_COMMAND "${flags}")
-run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/samples/c_consumer/main.c
+run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror -DINTENTNAV_CONSUMER_WITH_SIM
+    ${SOURCE_DIR}/samples/c_consumer/main.c
     ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
 run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir}
     ${WORK_DIR}/c_consumer_pc)
 
 # pkg-config --static with the archive: the Libs.private list must be complete.
+# The simulator stays shared (-lintentnav-sim); only the SDK's own library is the archive.
+execute_process(COMMAND pkg-config --libs intentnav-sim OUTPUT_VARIABLE sim_flags
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
 execute_process(COMMAND pkg-config --static --libs intentnav OUTPUT_VARIABLE static_flags
                 OUTPUT_STRIP_TRAILING_WHITESPACE)
-string(REPLACE "-lintentnav" "-l:libintentnav.a" static_flags "${static_flags}")
+string(REPLACE "-lintentnav " "-l:libintentnav.a " static_flags "${static_flags} ")
+string(REPLACE "-lintentnav " "" sim_flags "${sim_flags} ")
+set(static_flags "${sim_flags} ${static_flags}")
 separate_arguments(static_list UNIX_COMMAND "${static_flags}")
 execute_process(COMMAND pkg-config --cflags intentnav OUTPUT_VARIABLE cflags
                 OUTPUT_STRIP_TRAILING_WHITESPACE)
 separate_arguments(cflag_list UNIX_COMMAND "${cflags}")
-run("build pkg-config --static consumer" ${CC} -std=c99 -Wall -Werror
+run("build pkg-config --static consumer" ${CC} -std=c99 -Wall -Werror -DINTENTNAV_CONSUMER_WITH_SIM
     ${SOURCE_DIR}/samples/c_consumer/main.c ${cflag_list} ${static_list}
     -o ${WORK_DIR}/c_consumer_pc_static)
-run("run pkg-config --static consumer" ${WORK_DIR}/c_consumer_pc_static)
+run("run pkg-config --static consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir}
+    ${WORK_DIR}/c_consumer_pc_static)
 
 if(WITH_LEARNED)
   execute_process(COMMAND ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/tests/install/module_probe.c

@@ -3,7 +3,9 @@
 # builds and runs samples/c_consumer against that root with find_package and pkg-config,
 # then runs the Python bindings' tests against the packaged library. The core runtime package
 # must not depend on libtorch, Cyclone DDS or GDAL; the learned selector is its own package
-# (WITH_LEARNED), loaded from the packaged module directory on demand.
+# (WITH_LEARNED), loaded from the packaged module directory on demand. The simulator's C API
+# is its own pair of packages (libintentnav-sim1, libintentnav-sim-dev): the core packages
+# carry no simulator and no test double.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
 #              [-DWITH_LEARNED=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -19,8 +21,7 @@ function(run what)
 endfunction()
 
 run("cpack" cpack -G DEB -B ${WORK_DIR}/debs --config ${BUILD_DIR}/CPackConfig.cmake)
-set(expect_runtime "usr/lib/libintentnav.so.0")
-set(packages libintentnav0 libintentnav-dev intentnav-tools)
+set(packages libintentnav1 libintentnav-dev intentnav-tools libintentnav-sim1 libintentnav-sim-dev)
 if(WITH_LEARNED)
   list(APPEND packages intentnav-learned)
 endif()
@@ -52,38 +53,53 @@ function(expect_all)
   endforeach()
 endfunction()
 expect_all(
-    "depends_libintentnav0;libopencv-core" "depends_libintentnav0;libyaml-cpp"
-    "depends_libintentnav0;libfcl" "depends_libintentnav0;libpng16-16" "depends_libintentnav0;libjpeg62-turbo"
-    "depends_libintentnav-dev;libintentnav0 (= ${VERSION})" "depends_libintentnav-dev;libpng-dev"
-    "contents_libintentnav0;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
+    "depends_libintentnav1;libopencv-core" "depends_libintentnav1;libyaml-cpp"
+    "depends_libintentnav1;libfcl" "depends_libintentnav1;libpng16-16" "depends_libintentnav1;libjpeg62-turbo"
+    "depends_libintentnav-dev;libintentnav1 (= ${VERSION})" "depends_libintentnav-dev;libpng-dev"
+    "contents_libintentnav1;./usr/lib/libintentnav.so.${VERSION}" "contents_libintentnav-dev;./usr/include/intentnav/intentnav.h"
     "contents_libintentnav-dev;./usr/include/intentnav/intentnav_selector_module.h"
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
-    "contents_libintentnav0;./usr/share/intentnav/configs/habitat_sim.yaml"
-    "contents_libintentnav0;./usr/share/intentnav/configs/platform/agilex_scout.yaml")
+    "contents_libintentnav1;./usr/share/intentnav/configs/habitat_sim.yaml"
+    "contents_libintentnav1;./usr/share/intentnav/configs/platform/agilex_scout.yaml"
+    "contents_libintentnav-sim1;./usr/lib/libintentnav-sim.so.${VERSION}"
+    "contents_libintentnav-sim-dev;./usr/include/intentnav/intentnav_sim.h"
+    "contents_libintentnav-sim-dev;IntentNavSimTargets.cmake"
+    "contents_libintentnav-sim-dev;./usr/lib/pkgconfig/intentnav-sim.pc"
+    "depends_libintentnav-sim-dev;libintentnav-sim1 (= ${VERSION})"
+    "depends_libintentnav-sim-dev;libintentnav-dev (= ${VERSION})")
+# No test double in the core: the simulator's header and library are only in its packages.
+foreach(leak "intentnav_sim.h" "libintentnav-sim" "IntentNavSimTargets")
+  foreach(pkg libintentnav1 libintentnav-dev)
+    string(FIND "${contents_${pkg}}" "${leak}" at)
+    if(at GREATER_EQUAL 0)
+      message(FATAL_ERROR "${pkg} contains ${leak}")
+    endif()
+  endforeach()
+endforeach()
 # The core runtime package pulls in none of the heavy stacks (it encodes PNG and JPEG with
 # libpng and libjpeg: opencv_imgcodecs brings about 140 libraries).
 foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs)
-  string(FIND "${depends_libintentnav0}" "${heavy}" at)
+  string(FIND "${depends_libintentnav1}" "${heavy}" at)
   if(at GREATER_EQUAL 0)
-    message(FATAL_ERROR "libintentnav0 depends on ${heavy}:\n${depends_libintentnav0}")
+    message(FATAL_ERROR "libintentnav1 depends on ${heavy}:\n${depends_libintentnav1}")
   endif()
 endforeach()
 if(WITH_LEARNED)
   expect_all(
-      "depends_intentnav-learned;libintentnav0 (= ${VERSION})" "depends_intentnav-learned;libtorch"
+      "depends_intentnav-learned;libintentnav1 (= ${VERSION})" "depends_intentnav-learned;libtorch"
       "contents_intentnav-learned;./usr/lib/intentnav/modules/libintentnav-learned.so.${VERSION}"
       "contents_intentnav-learned;./usr/share/intentnav/models/intentnav_selector/model.json")
-  string(FIND "${contents_libintentnav0}" "intentnav_selector/" at)
+  string(FIND "${contents_libintentnav1}" "intentnav_selector/" at)
   if(at GREATER_EQUAL 0)
-    message(FATAL_ERROR "libintentnav0 carries the learned model")
+    message(FATAL_ERROR "libintentnav1 carries the learned model")
   endif()
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
-  string(FIND "${contents_libintentnav0}" "${leak}" at)
+  string(FIND "${contents_libintentnav1}" "${leak}" at)
   if(at GREATER_EQUAL 0)
-    message(FATAL_ERROR "libintentnav0 contains ${leak}")
+    message(FATAL_ERROR "libintentnav1 contains ${leak}")
   endif()
 endforeach()
 
@@ -93,10 +109,11 @@ run("configure consumer against the packages" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/
 run("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run("run consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/consumer/c_consumer)
 set(ENV{PKG_CONFIG_PATH} ${libdir}/pkgconfig)
-execute_process(COMMAND pkg-config --cflags --libs intentnav OUTPUT_VARIABLE flags
+execute_process(COMMAND pkg-config --cflags --libs intentnav-sim intentnav OUTPUT_VARIABLE flags
                 OUTPUT_STRIP_TRAILING_WHITESPACE)
 separate_arguments(flag_list UNIX_COMMAND "${flags}")
-run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror ${SOURCE_DIR}/samples/c_consumer/main.c
+run("build pkg-config consumer" ${CC} -std=c99 -Wall -Werror -DINTENTNAV_CONSUMER_WITH_SIM
+    ${SOURCE_DIR}/samples/c_consumer/main.c
     ${flag_list} -o ${WORK_DIR}/c_consumer_pc)
 run("run pkg-config consumer" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/c_consumer_pc)
 run("packaged intentnav-sim" ${root}/usr/bin/intentnav-sim --help)
@@ -115,7 +132,7 @@ if(WITH_LEARNED)
 endif()
 # The core package alone: asking for the learned selector is MODULE_NOT_FOUND naming the
 # package (an installed core never searches the build tree).
-run("dpkg-deb -x libintentnav0 alone" dpkg-deb -x ${WORK_DIR}/debs/libintentnav0_${VERSION}_amd64.deb
+run("dpkg-deb -x libintentnav1 alone" dpkg-deb -x ${WORK_DIR}/debs/libintentnav1_${VERSION}_amd64.deb
     ${WORK_DIR}/core_only)
 run("no learned module installed" ${CMAKE_COMMAND} -E env
     LD_LIBRARY_PATH=${WORK_DIR}/core_only/usr/lib ${WORK_DIR}/module_probe missing)
@@ -123,6 +140,7 @@ run("no learned module installed" ${CMAKE_COMMAND} -E env
 # The Python bindings' tests against the packaged library (not the build tree's).
 if(PYTHON3 AND EXISTS ${PYTHON3})
   run("python bindings against the packaged libintentnav" ${CMAKE_COMMAND} -E env
-      INTENTNAV_LIBRARY=${libdir}/libintentnav.so.0 PYTHONPATH=${SOURCE_DIR}/bindings/python
+      INTENTNAV_LIBRARY=${libdir}/libintentnav.so.1
+      INTENTNAV_SIM_LIBRARY=${libdir}/libintentnav-sim.so.1 PYTHONPATH=${SOURCE_DIR}/bindings/python
       PYTHONDONTWRITEBYTECODE=1 ${PYTHON3} -m unittest discover -s ${SOURCE_DIR}/bindings/python/tests)
 endif()

@@ -1,7 +1,7 @@
 /*
  * module_probe: checks, from the installed or packaged SDK, that the learned selector is a
  * module loaded on demand. Before any navigator asks for it no libtorch is mapped; a
- * navigator configured with `selection.selector: learned` maps libintentnav-learned.so.0
+ * navigator configured with `selection.selector: learned` maps libintentnav-learned.so.1
  * (its path is printed, so the caller can check which install it came from). With an
  * argument "missing" it expects MODULE_NOT_FOUND naming the package instead.
  * Usage: module_probe [missing]     Exit status 0 when the expectation holds.

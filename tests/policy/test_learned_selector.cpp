@@ -503,7 +503,7 @@ TEST(LearnedSelector, MakeSelectorLoadsTheModel) {
   const Status made = MakeSelector("learned", 0, RefDir(), &s);
   ASSERT_TRUE(made.ok()) << made.message();
   EXPECT_STREQ(s->name(), "learned");
-  // MakeSelector loads libintentnav-learned.so.0 (from the build tree), not this test's own
+  // MakeSelector loads libintentnav-learned.so.1 (from the build tree), not this test's own
   // copy of LearnedSelector.
   EXPECT_EQ(dynamic_cast<LearnedSelector*>(s.get()), nullptr);
   EXPECT_EQ(MakeSelector("learned", 0, RefDir() + "/missing", &s).code(), StatusCode::kIo);

@@ -84,7 +84,7 @@ TEST(Selector, BadInput) {
 }
 
 TEST(Selector, LearnedIsAModuleLoadedOnDemand) {
-  // "learned" is libintentnav-learned.so.0: in builds with libtorch the build tree has it
+  // "learned" is libintentnav-learned.so.1: in builds with libtorch the build tree has it
   // (it loads, and then misses this model directory); otherwise the message names the
   // package that provides it.
   std::unique_ptr<Selector> s;

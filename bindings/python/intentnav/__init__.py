@@ -1,7 +1,7 @@
 """IntentNav SDK for Python: a ctypes binding of the C API (libintentnav.so).
 
 Load the library from ``$INTENTNAV_LIBRARY`` (full path), the linker path, or
-``libintentnav.so.0``. See bindings/python/README.md.
+``libintentnav.so.1``. See bindings/python/README.md.
 """
 
 from __future__ import annotations

@@ -6,7 +6,10 @@ by field (same order, same C types); each starts with ``struct_size``, which the
 set to ``ctypes.sizeof`` of the structure.
 
 The library is found, in order, at ``$INTENTNAV_LIBRARY`` (a full path), through
-``ctypes.util.find_library("intentnav")``, or as ``libintentnav.so.0``.
+``ctypes.util.find_library("intentnav")``, or as ``libintentnav.so.1``. The simulator's
+library (``intentnav_sim.h``, for :mod:`intentnav.sim`) is loaded on first use, from
+``$INTENTNAV_SIM_LIBRARY``, beside the loaded ``libintentnav``, the linker path, or as
+``libintentnav-sim.so.1``.
 """
 
 from __future__ import annotations
@@ -32,8 +35,8 @@ from typing import Any, Optional
 
 #: The C API version (MAJOR*10000 + MINOR*100 + PATCH) this package was written against:
 #: INTENTNAV_API_VERSION of the header, passed to every create call.
-EXPECTED_MAJOR = 0
-EXPECTED_MINOR = 6
+EXPECTED_MAJOR = 1
+EXPECTED_MINOR = 0
 EXPECTED_PATCH = 0
 API_VERSION = EXPECTED_MAJOR * 10000 + EXPECTED_MINOR * 100 + EXPECTED_PATCH
 
@@ -314,6 +317,31 @@ class BaseConfig(Structure):
     ]
 
 
+class CanFrame(Structure):
+    _fields_ = [
+        ("id", c_uint32),
+        ("extended", c_uint8),
+        ("remote", c_uint8),
+        ("dlc", c_uint8),
+        ("data", c_uint8 * 8),
+    ]
+
+
+class CanTransport(Structure):
+    """intentnav_can_transport: the callbacks are C function pointers (filled by the
+    simulator's library, or by a ctypes CFUNCTYPE a caller keeps alive)."""
+
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("user", c_void_p),
+        ("send", c_void_p),
+        ("receive", c_void_p),
+        ("poll", c_void_p),
+        ("bus_state", c_void_p),
+        ("close", c_void_p),
+    ]
+
+
 class BaseStatus(Structure):
     _fields_ = [
         ("struct_size", c_uint32),
@@ -360,7 +388,7 @@ def library_candidates() -> list:
     found = ctypes.util.find_library("intentnav")
     if found:
         names.append(found)
-    names.append("libintentnav.so.0")
+    names.append("libintentnav.so.1")
     return names
 
 
@@ -489,10 +517,66 @@ _decl("intentnav_base_tick", _status, _base, c_double)
 _decl("intentnav_base_estop", _status, _base, c_int32, c_double)
 _decl("intentnav_base_clear_fault", _status, _base, c_double)
 _decl("intentnav_base_get_status", _status, _base, P(BaseStatus))
-_decl("intentnav_base_sim_set", _status, _base, c_int32, c_int32)
-_decl("intentnav_base_sim_velocity", _status, _base, P(c_double), P(c_double), P(c_double))
+_decl("intentnav_base_create_with_transport", _status, P(BaseConfig), P(CanTransport), c_uint32,
+      P(_base))
+_decl("intentnav_base_create_from_file_with_transport", _status, c_char_p, P(CanTransport),
+      c_uint32, P(_base))
 
 check_version(int(lib.intentnav_version()))
+
+
+_sim_lib: Optional[ctypes.CDLL] = None
+
+
+def sim_library_candidates() -> list:
+    """Paths / names tried, in order, to load libintentnav-sim."""
+    names = []
+    env = os.environ.get("INTENTNAV_SIM_LIBRARY")
+    if env:
+        names.append(env)
+    here = getattr(lib, "_name", None)
+    if here and os.path.sep in here:
+        names.append(os.path.join(os.path.dirname(here), "libintentnav-sim.so.%d" % EXPECTED_MAJOR))
+    found = ctypes.util.find_library("intentnav-sim")
+    if found:
+        names.append(found)
+    names.append("libintentnav-sim.so.%d" % EXPECTED_MAJOR)
+    return names
+
+
+def sim_lib() -> ctypes.CDLL:
+    """libintentnav-sim, loaded and declared on first use (ImportError when absent)."""
+    global _sim_lib
+    if _sim_lib is not None:
+        return _sim_lib
+    errors = []
+    for name in sim_library_candidates():
+        try:
+            s = ctypes.CDLL(name)
+            break
+        except OSError as e:
+            errors.append(f"{name}: {e}")
+    else:
+        raise ImportError("intentnav: cannot load the simulator library libintentnav-sim (set "
+                          "INTENTNAV_SIM_LIBRARY; Debian: libintentnav-sim1): " + "; ".join(errors))
+
+    def d(name: str, restype: Any, *argtypes: Any) -> None:
+        f = getattr(s, name)
+        f.restype = restype
+        f.argtypes = list(argtypes)
+
+    sim = c_void_p
+    d("intentnav_sim_version", c_uint32)
+    d("intentnav_sim_last_error", c_char_p)
+    d("intentnav_sim_can_base_create", _status, P(BaseConfig), c_uint32, P(sim))
+    d("intentnav_sim_can_base_create_from_file", _status, c_char_p, c_uint32, P(sim))
+    d("intentnav_sim_can_base_destroy", None, sim)
+    d("intentnav_sim_can_base_transport", _status, sim, P(CanTransport))
+    d("intentnav_sim_can_base_set", _status, sim, c_int32, c_int32)
+    d("intentnav_sim_can_base_velocity", _status, sim, P(c_double), P(c_double), P(c_double))
+    check_version(int(s.intentnav_sim_version()))
+    _sim_lib = s
+    return s
 
 
 def status_name(status: int) -> str:

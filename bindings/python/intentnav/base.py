@@ -1,15 +1,17 @@
 """The :class:`BaseController`: a CAN wheeled base driven through ``intentnav_base_*``.
 
-Time is the caller's monotonic clock in seconds (pass the same clock to every call). The
-"sim" transport runs a simulated base of the protocol in-process, advanced by tick(): dry
-runs and tests need no CAN hardware. Threading (C API): one thread per base handle.
+Time is the caller's monotonic clock in seconds (pass the same clock to every call). A bus
+the library does not open itself is a transport plug-in: :meth:`BaseController.simulated`
+drives the simulator's base (libintentnav-sim, :class:`intentnav.sim.SimulatedBase`),
+advanced by tick(), so dry runs and tests need no CAN hardware. Threading (C API): one
+thread per base handle.
 """
 
 from __future__ import annotations
 
 import ctypes
 import os
-from ctypes import byref, c_double
+from ctypes import byref
 from dataclasses import dataclass, fields
 from typing import Any, Optional, Tuple, Union
 
@@ -17,7 +19,7 @@ from . import _native
 from ._native import lib
 from .enums import BaseProtocol, BaseState, BaseStop, SimCondition
 from ._handle import OwnedHandle
-from .errors import HandleClosedError, check
+from .errors import HandleClosedError, check, error_for
 from .navigator import Navigator, UpdateResult
 
 
@@ -35,7 +37,7 @@ class BaseConfig:
     """intentnav_base_config; the defaults are the library's (intentnav_base_config_init)."""
 
     protocol: BaseProtocol = BaseProtocol(_D.protocol)
-    transport: str = (_D.transport or b"sim").decode()
+    transport: str = (_D.transport or b"socketcan:can0").decode()
     slcan_bitrate: int = int(_D.slcan_bitrate)
     max_vx: float = _D.max_vx
     max_vy: float = _D.max_vy
@@ -91,28 +93,59 @@ class BaseController(OwnedHandle):
     switches to the navigator's waypoints."""
 
     def __init__(self, config: Optional[BaseConfig] = None, *,
+                 transport: Optional[Any] = None,
                  _path: Optional[str] = None,
                  _api_version: int = _native.API_VERSION) -> None:
+        """transport: a transport plug-in (an object with ``c_transport()`` returning an
+        ``_native.CanTransport``, e.g. :class:`intentnav.sim.SimulatedBase`; it must outlive
+        the controller) instead of ``config.transport``."""
         self._h: Optional[int] = None
         self._nav: Optional[Navigator] = None
+        self._plugin = transport
+        self.sim: Optional[Any] = None  # the simulated base of simulated()
         handle = ctypes.c_void_p()
+        plug = transport.c_transport() if transport is not None else None
         if _path is not None:
-            if not _native.HAS_BASE_CREATE_FROM_FILE:
-                raise NotImplementedError(
-                    "this libintentnav has no intentnav_base_create_from_file (rebuild it)")
-            check(lib.intentnav_base_create_from_file(os.fsencode(_path), _api_version,
-                                                      byref(handle)),
-                  None, "intentnav_base_create_from_file")
+            if plug is not None:
+                check(lib.intentnav_base_create_from_file_with_transport(
+                    os.fsencode(_path), byref(plug), _api_version, byref(handle)),
+                    None, "intentnav_base_create_from_file_with_transport")
+            else:
+                check(lib.intentnav_base_create_from_file(os.fsencode(_path), _api_version,
+                                                          byref(handle)),
+                      None, "intentnav_base_create_from_file")
         else:
             c, self._transport = (config or BaseConfig())._to_c()
-            check(lib.intentnav_base_create(byref(c), _api_version, byref(handle)), None,
-                  "intentnav_base_create")
+            if plug is not None:
+                check(lib.intentnav_base_create_with_transport(byref(c), byref(plug), _api_version,
+                                                               byref(handle)),
+                      None, "intentnav_base_create_with_transport")
+            else:
+                check(lib.intentnav_base_create(byref(c), _api_version, byref(handle)), None,
+                      "intentnav_base_create")
         self._h = handle.value
+
+    @classmethod
+    def simulated(cls, config: Optional[BaseConfig] = None, *,
+                  path: Optional[Union[str, "os.PathLike[str]"]] = None) -> "BaseController":
+        """A controller of `config` (or of the YAML file `path`) driving the simulator's base
+        of the same protocol (libintentnav-sim): sim_set() and sim_velocity() reach it, and
+        closing the controller closes it."""
+        from .sim import SimulatedBase
+
+        sim = SimulatedBase(config, path=path)
+        try:
+            base = cls(config, transport=sim, _path=os.fspath(path) if path is not None else None)
+        except BaseException:
+            sim.close()
+            raise
+        base.sim = sim
+        return base
 
     @classmethod
     def from_file(cls, path: Union[str, "os.PathLike[str]"]) -> "BaseController":
         """A controller from a YAML base configuration file (configs/platform/*.yaml: a
-        `base:` section; strict keys, errors name the key). The transport may be "sim"."""
+        `base:` section; strict keys, errors name the key)."""
         return cls(_path=os.fspath(path))
 
     def _handle(self) -> int:
@@ -127,6 +160,8 @@ class BaseController(OwnedHandle):
 
     def _destroy(self, handle: int) -> None:
         lib.intentnav_base_destroy(handle)
+        if self.sim is not None:  # after the controller that used its transport
+            self.sim.close()
 
     def enable(self, now: float) -> None:
         """Starts (or restarts) the enable sequence; progress happens in tick()."""
@@ -177,17 +212,19 @@ class BaseController(OwnedHandle):
             s.last_trip_time, int(s.bus_state), int(s.bus_tx_frames), int(s.bus_rx_frames),
             int(s.bus_error_frames))
 
+    def _sim(self) -> Any:
+        self._handle()
+        if self.sim is None:
+            raise error_for(18, "not a simulated base (BaseController.simulated())", "sim")
+        return self.sim
+
     def sim_set(self, condition: SimCondition, active: bool = True) -> None:
-        """Simulated base only: set a condition (RC override, e-stop, fault, silence...)."""
-        self._check(lib.intentnav_base_sim_set(self._handle(), int(condition), int(bool(active))),
-                    "base_sim_set")
+        """simulated() only: set a condition (RC override, e-stop, fault, silence...)."""
+        self._sim().set(condition, active)
 
     def sim_velocity(self) -> Tuple[float, float, float]:
-        """Simulated base only: the twist that reached the wheels (vx, vy, wz)."""
-        vx, vy, wz = c_double(), c_double(), c_double()
-        self._check(lib.intentnav_base_sim_velocity(self._handle(), byref(vx), byref(vy), byref(wz)),
-                    "base_sim_velocity")
-        return vx.value, vy.value, wz.value
+        """simulated() only: the twist that reached the wheels (vx, vy, wz)."""
+        return self._sim().velocity()
 
 
 __all__ = ["BaseController", "BaseConfig", "BaseStatus"]

@@ -10,6 +10,22 @@
 #define END() printf("\n")
 
 int main(void) {
+  BEGIN("CanFrame", intentnav_can_frame);
+  FIELD(intentnav_can_frame, id);
+  FIELD(intentnav_can_frame, extended);
+  FIELD(intentnav_can_frame, remote);
+  FIELD(intentnav_can_frame, dlc);
+  FIELD(intentnav_can_frame, data);
+  END();
+  BEGIN("CanTransport", intentnav_can_transport);
+  FIELD(intentnav_can_transport, struct_size);
+  FIELD(intentnav_can_transport, user);
+  FIELD(intentnav_can_transport, send);
+  FIELD(intentnav_can_transport, receive);
+  FIELD(intentnav_can_transport, poll);
+  FIELD(intentnav_can_transport, bus_state);
+  FIELD(intentnav_can_transport, close);
+  END();
   BEGIN("Pose", intentnav_pose);
   FIELD(intentnav_pose, struct_size);
   FIELD(intentnav_pose, stamp);

@@ -1,4 +1,5 @@
-"""BaseController on the "sim" transport: enable, limits, watchdog, e-stop, faults."""
+"""BaseController on the simulator's base (a transport plug-in from libintentnav-sim): enable,
+limits, watchdog, e-stop, faults."""
 
 import math
 import unittest
@@ -12,7 +13,7 @@ TICK = 0.01
 
 class BaseTest(unittest.TestCase):
     def setUp(self):
-        self.base = intentnav.BaseController()
+        self.base = intentnav.BaseController.simulated()
         self.now = 0.0
 
     def tearDown(self):
@@ -27,7 +28,7 @@ class BaseTest(unittest.TestCase):
 
     def test_config_defaults_are_the_c_defaults(self):
         c = intentnav.BaseConfig()
-        self.assertEqual(c.transport, "sim")
+        self.assertEqual(c.transport, "socketcan:can0")
         self.assertEqual(c.protocol, intentnav.BaseProtocol.AGILEX)
         self.assertEqual((c.max_vx, c.max_vy, c.max_wz), (0.5, 0.0, 1.0))
         self.assertEqual((c.max_ax, c.max_ay, c.max_aw), (1.0, 1.0, 2.0))
@@ -42,6 +43,8 @@ class BaseTest(unittest.TestCase):
         with self.assertRaises(intentnav.InvalidArgument) as cm:
             intentnav.BaseController(intentnav.BaseConfig(max_vx=-1.0))
         self.assertIn("max_vx", cm.exception.message)
+        with self.assertRaises(intentnav.InvalidArgument):  # "sim" left the library in 1.0
+            intentnav.BaseController(intentnav.BaseConfig(transport="sim"))
         with self.assertRaises(intentnav.IntentNavError):
             intentnav.BaseController(intentnav.BaseConfig(transport="socketcan:intentnav-no-such-if"))
 
@@ -52,8 +55,20 @@ class BaseTest(unittest.TestCase):
         self.base.tick(1.0)
         with self.assertRaises(intentnav.TimeBackwards):
             self.base.tick(0.5)
-        with self.assertRaises(intentnav.InvalidArgument):
+        with self.assertRaises(intentnav.InvalidArgument) as cm:
             self.base.sim_set(99, True)
+        self.assertIn("99", cm.exception.message)
+
+    def test_sim_calls_need_a_simulated_base(self):
+        from intentnav.sim import SimulatedBase
+        with SimulatedBase() as sim:
+            with intentnav.BaseController(transport=sim) as base:
+                with self.assertRaises(intentnav.NotReady):  # sim not attached: pass-through only
+                    base.sim_velocity()
+                base.enable(0.0)
+                base.tick(0.01)
+                self.assertGreater(base.status().bus_tx_frames, 0)
+            self.assertEqual(sim.velocity(), (0.0, 0.0, 0.0))
 
     def test_enable_limits_watchdog_estop(self):
         self.base.enable(self.now)
@@ -140,7 +155,7 @@ class FromFileTest(unittest.TestCase):
                 f.write("base:\n  protocol: cia402\n  transport: sim\n"
                         "  limits: {max_vx: 0.4, max_vy: 0.2}\n"
                         "  cia402: {wheel_signs: [1, -1, 1, -1], heartbeat_period_ms: 50}\n")
-            with intentnav.BaseController.from_file(p) as base:
+            with intentnav.BaseController.simulated(path=p) as base:
                 now = 0.0
                 base.enable(now)
                 for _ in range(100):
@@ -170,7 +185,7 @@ class LogCallbackTest(unittest.TestCase):
         intentnav.set_log_callback(lambda level, msg: got.append((level, msg)),
                                    intentnav.LogLevel.DEBUG)
         try:
-            with intentnav.BaseController() as base:
+            with intentnav.BaseController.simulated() as base:
                 base.enable(0.0)
                 now = 0.0
                 for _ in range(50):

@@ -115,7 +115,7 @@ class ClosedHandleTest(unittest.TestCase):
         with self.assertRaises(intentnav.HandleClosedError):
             nav.read_layer()
         nav.close()  # idempotent
-        with intentnav.BaseController() as base:
+        with intentnav.BaseController.simulated() as base:
             base.tick(0.0)
         with self.assertRaises(intentnav.HandleClosedError):
             base.tick(1.0)
@@ -123,7 +123,7 @@ class ClosedHandleTest(unittest.TestCase):
     def test_follower_and_base_closed_with_their_navigator(self):
         nav = intentnav.Navigator()
         fol = intentnav.Follower(nav)
-        base = intentnav.BaseController()
+        base = intentnav.BaseController.simulated()
         base.follow(nav)
         nav.close()
         with self.assertRaises(intentnav.HandleClosedError):

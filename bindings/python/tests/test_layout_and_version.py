@@ -48,7 +48,7 @@ class StructLayoutTest(unittest.TestCase):
 
     def test_struct_size_is_checked_by_the_library(self):
         # A struct_size below the first version is STRUCT_SIZE: the library reads ours.
-        base = intentnav.BaseController()
+        base = intentnav.BaseController.simulated()
         try:
             s = _native.BaseStatus()
             s.struct_size = 4
@@ -84,7 +84,7 @@ class VersionTest(unittest.TestCase):
         v = intentnav.api_version()
         self.assertEqual(_native.split_version(v)[:2], _native.split_version(intentnav.API_VERSION)[:2])
         self.assertEqual(intentnav.library_version_string(), "%d.%d.%d" % _native.split_version(v))
-        self.assertEqual(intentnav.__version__, "0.6.0")
+        self.assertEqual(intentnav.__version__, "1.0.0")
 
     def test_check_version_refuses_other_major_and_older_minor(self):
         _native.check_version(300, 300)

@@ -31,8 +31,8 @@ extern "C" {
 #endif
 
 /* ---------------------------------------------------------------- versioning ---------- */
-#define INTENTNAV_VERSION_MAJOR 0
-#define INTENTNAV_VERSION_MINOR 6
+#define INTENTNAV_VERSION_MAJOR 1
+#define INTENTNAV_VERSION_MINOR 0
 #define INTENTNAV_VERSION_PATCH 0
 #define INTENTNAV_VERSION_NUMBER \
   (INTENTNAV_VERSION_MAJOR * 10000 + INTENTNAV_VERSION_MINOR * 100 + INTENTNAV_VERSION_PATCH)
@@ -831,9 +831,9 @@ typedef enum intentnav_base_stop {
 typedef struct intentnav_base_config {
   uint32_t struct_size; /**< sizeof(intentnav_base_config) */
   int32_t protocol;     /**< intentnav_base_protocol */
-  /** "socketcan:<interface>" (e.g. "socketcan:can0"), "slcan:<device>" (e.g.
-   *  "slcan:/dev/ttyACM0"), or "sim": a simulated base of the protocol on an in-process
-   *  bus, advanced by intentnav_base_tick (dry runs and tests). */
+  /** "socketcan:<interface>" (e.g. "socketcan:can0") or "slcan:<device>" (e.g.
+   *  "slcan:/dev/ttyACM0"). Any other bus, including the simulator's in-process base, is a
+   *  transport plug-in (intentnav_base_create_with_transport); 1.0 removed "sim". */
   const char* transport;
   uint32_t slcan_bitrate;        /**< bit/s for slcan, default 500000 */
   double max_vx, max_vy, max_wz; /**< |limits|: m/s, m/s, rad/s (0.5, 0, 1.0) */
@@ -844,7 +844,7 @@ typedef struct intentnav_base_config {
   double feedback_timeout;       /**< s, default 0.3 */
 } intentnav_base_config;
 
-/** Defaults for every field (AgileX, transport "sim"); sets struct_size. */
+/** Defaults for every field (AgileX, transport "socketcan:can0"); sets struct_size. */
 INTENTNAV_API void intentnav_base_config_init(intentnav_base_config* config);
 
 typedef struct intentnav_base_status {
@@ -872,8 +872,7 @@ typedef struct intentnav_base_status {
 INTENTNAV_API intentnav_status intentnav_base_create(const intentnav_base_config* config,
                                                      uint32_t api_version, intentnav_base** out);
 /** Same from a YAML base configuration file (the files in configs/platform: protocol, transport,
- *  limits, watchdog and every driver option; strict keys, errors name the key). The
- *  transport may also be "sim". */
+ *  limits, watchdog and every driver option; strict keys, errors name the key). */
 INTENTNAV_API intentnav_status intentnav_base_create_from_file(const char* path,
                                                                uint32_t api_version,
                                                                intentnav_base** out);
@@ -905,19 +904,50 @@ INTENTNAV_API intentnav_status intentnav_base_clear_fault(intentnav_base* base, 
 INTENTNAV_API intentnav_status intentnav_base_get_status(const intentnav_base* base,
                                                          intentnav_base_status* status);
 
-/** Conditions of the simulated base (transport "sim" only; NOT_READY otherwise). */
-typedef enum intentnav_base_sim_condition {
-  INTENTNAV_BASE_SIM_RC_OVERRIDE = 1, /**< a remote control takes over */
-  INTENTNAV_BASE_SIM_ESTOP = 2,       /**< the base's own e-stop button */
-  INTENTNAV_BASE_SIM_FAULT = 3,       /**< a motor-driver fault (cleared by clear_fault) */
-  INTENTNAV_BASE_SIM_SILENT = 4,      /**< the base stops answering (feedback lost) */
-  INTENTNAV_BASE_SIM_POWER_CYCLE = 5  /**< the base reboots (active is ignored) */
-} intentnav_base_sim_condition;
-INTENTNAV_API intentnav_status intentnav_base_sim_set(intentnav_base* base, int32_t condition,
-                                                      int32_t active);
-/** Simulated base only: the true commanded and driven twist (what reached the wheels). */
-INTENTNAV_API intentnav_status intentnav_base_sim_velocity(const intentnav_base* base, double* vx,
-                                                           double* vy, double* wz);
+/* ------------------------------------------------ CAN transport plug-in ------------------ */
+/* A CAN bus the library does not open itself: a vendor's own CAN stack (a vendor SDK, an RTOS
+ * driver, a gateway over UDP) or the simulator's in-process base (intentnav_sim.h). The base
+ * controller calls the callbacks on the thread that calls intentnav_base_* for that base
+ * (one thread per base handle), never concurrently. The struct is copied; `user` must stay
+ * valid until intentnav_base_destroy returns. (1.0) */
+typedef struct intentnav_can_frame {
+  uint32_t id;      /**< 11- or 29-bit identifier, no flag bits */
+  uint8_t extended; /**< 1: 29-bit identifier */
+  uint8_t remote;   /**< 1: remote transmission request (no data) */
+  uint8_t dlc;      /**< 0..8 */
+  uint8_t data[8];
+} intentnav_can_frame;
+
+typedef struct intentnav_can_transport {
+  uint32_t struct_size; /**< sizeof(intentnav_can_transport) */
+  void* user;           /**< passed to every callback */
+  /** Queues one frame; never blocks. OK, NOT_READY (bus off or closed) or BUFFER_TOO_SMALL
+   *  (queue full): a failed send is counted as dropped and reported by the controller. */
+  intentnav_status (*send)(void* user, const intentnav_can_frame* frame);
+  /** Copies up to `capacity` frames received since the last call into `frames` and sets
+   *  *count; never blocks. Frames beyond capacity stay queued for the next call. */
+  intentnav_status (*receive)(void* user, intentnav_can_frame* frames, size_t capacity,
+                              size_t* count);
+  /** Optional (NULL): called first in every intentnav_base_tick with its `now`, before the
+   *  bus is read (a transport that pumps its own I/O, or a simulated peer that steps). An
+   *  error fails that tick with the same status. */
+  intentnav_status (*poll)(void* user, double now);
+  /** Optional (NULL: always 0): the bus state, 0 active, 1 warning, 2 passive, 3 bus-off,
+   *  4 closed (intentnav_base_status.bus_state). */
+  int32_t (*bus_state)(void* user);
+  /** Optional (NULL): called once by intentnav_base_destroy, after the last other callback. */
+  void (*close)(void* user);
+} intentnav_can_transport;
+
+/** Creates a base controller whose bus is `transport` (send and receive required);
+ *  config->transport is ignored and may be NULL. Otherwise as intentnav_base_create. (1.0) */
+INTENTNAV_API intentnav_status intentnav_base_create_with_transport(
+    const intentnav_base_config* config, const intentnav_can_transport* transport,
+    uint32_t api_version, intentnav_base** out);
+/** Same from a YAML base configuration file; its `transport` key is ignored. (1.0) */
+INTENTNAV_API intentnav_status intentnav_base_create_from_file_with_transport(
+    const char* path, const intentnav_can_transport* transport, uint32_t api_version,
+    intentnav_base** out);
 
 #ifdef __cplusplus
 }

@@ -4,7 +4,7 @@
  * A selector module is a shared library that the navigator loads with dlopen the first time
  * a configuration (`selection.selector: NAME`) or intentnav_navigator_load_selector asks for
  * a selector that is not a built-in baseline. The learned selector ships this way
- * (libintentnav-learned.so.0, Debian package intentnav-learned), so a program that never
+ * (libintentnav-learned.so.1, Debian package intentnav-learned), so a program that never
  * asks for it never maps libtorch. Third parties write modules against this header alone.
  *
  * Naming and search. Selector NAME ([a-z][a-z0-9_]*, at most 32 characters) is the file

@@ -1,5 +1,5 @@
 // The learned selector as a selector module (intentnav_selector_module.h): the C table
-// libintentnav-learned.so.0 exports. It turns the C request back into the SelectorInput the
+// libintentnav-learned.so.1 exports. It turns the C request back into the SelectorInput the
 // LearnedSelector was written for (the images are wrapped, not copied), so the module
 // decides exactly as the selector did when it was compiled into the core.
 #include <cstddef>

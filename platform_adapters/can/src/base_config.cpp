@@ -207,6 +207,24 @@ Status OpenCanTransport(const std::string& spec, uint32_t slcan_bitrate,
                 "transport '" + spec + "' is not socketcan:<interface> or slcan:<device>");
 }
 
+Status ProtocolBaseConfig(int32_t protocol, bool omni, BaseConfig* out) {
+  if (out == nullptr) return Status(StatusCode::kNullArgument, "base config output is NULL");
+  BaseConfig b;
+  if (protocol == 0) {
+    b.protocol = "agilex";
+    b.agilex.omni = omni;
+    b.agilex.odometry_track_width = 0.5;
+  } else if (protocol == 1) {
+    b.protocol = "cia402";
+    b.cia402.kinematics.signs = {1, -1, 1, -1};  // right-side motors mirror-mounted
+  } else {
+    return Status(StatusCode::kInvalidArgument, "config.protocol " + std::to_string(protocol) +
+                                                    " is not AGILEX (0) or CIA402_MECANUM (1)");
+  }
+  *out = std::move(b);
+  return Status::Ok();
+}
+
 Status CreateBaseDriver(const BaseConfig& config, FrameTransport* transport,
                         std::unique_ptr<BaseDriver>* out) {
   if (transport == nullptr || out == nullptr)

@@ -9,9 +9,9 @@
 #include "intentnav/can/agilex_base_driver.h"
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/pty_pair.h"
-#include "intentnav/can/simulated_agilex_base.h"
 #include "intentnav/can/slcan_transport.h"
+#include "intentnav/sim/can/pty_pair.h"
+#include "intentnav/sim/can/simulated_agilex_base.h"
 
 namespace intentnav::can {
 namespace {

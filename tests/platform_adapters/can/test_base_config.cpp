@@ -7,7 +7,7 @@
 
 #include "intentnav/can/base_config.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_can_base.h"
+#include "intentnav/sim/can/simulated_can_base.h"
 
 namespace intentnav::can {
 namespace {

@@ -11,7 +11,7 @@
 #include "intentnav/can/agilex_base_driver.h"
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_agilex_base.h"
+#include "intentnav/sim/can/simulated_agilex_base.h"
 
 namespace intentnav::can {
 namespace {

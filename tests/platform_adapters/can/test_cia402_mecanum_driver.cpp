@@ -18,8 +18,8 @@
 #include "intentnav/can/canopen_protocol.h"
 #include "intentnav/can/cia402_mecanum_driver.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_cia402_drive.h"
 #include "intentnav/can/slcan_transport.h"
+#include "intentnav/sim/can/simulated_cia402_drive.h"
 
 namespace intentnav::can {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "intentnav/can/agilex_protocol.h"
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_agilex_base.h"
+#include "intentnav/sim/can/simulated_agilex_base.h"
 
 namespace intentnav::can {
 namespace {

@@ -78,7 +78,7 @@ class Selector {
 
 // "random", "nearest" or "heading" (built in; `seed` drives nothing in these deterministic
 // baselines), else a selector module of that name (selector_module.h: "learned" is
-// libintentnav-learned.so.0, which loads the TorchScript model in `model_dir`, empty:
+// libintentnav-learned.so.1, which loads the TorchScript model in `model_dir`, empty:
 // DefaultModelDir()). kInvalidArgument for a malformed name, kModuleNotFound /
 // kModuleVersion when the module is missing or of another ABI.
 Status MakeSelector(const std::string& name, uint32_t seed, const std::string& model_dir,

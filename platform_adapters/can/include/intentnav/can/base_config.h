@@ -39,6 +39,12 @@ Status LoadBaseConfigFile(const std::string& path, BaseConfig* out);
 Status OpenCanTransport(const std::string& spec, uint32_t slcan_bitrate,
                         std::unique_ptr<FrameTransport>* out);
 
+// The protocol part of a base described by the C API's intentnav_base_config (protocol 0
+// AgileX, 1 CiA 402 mecanum; omni: the base drives sideways, max_vy > 0), with the drivers'
+// own defaults for everything that struct does not carry. Shared by the base controller's C
+// API and the simulator's C API, so a simulated base answers like the driver expects.
+Status ProtocolBaseConfig(int32_t protocol, bool omni, BaseConfig* out);
+
 // The driver of config.protocol on `transport` (not owned).
 Status CreateBaseDriver(const BaseConfig& config, FrameTransport* transport,
                         std::unique_ptr<BaseDriver>* out);

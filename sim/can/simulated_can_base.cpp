@@ -1,8 +1,8 @@
-#include "intentnav/can/simulated_can_base.h"
+#include "intentnav/sim/can/simulated_can_base.h"
 
 #include "intentnav/can/loopback_transport.h"
-#include "intentnav/can/simulated_agilex_base.h"
-#include "intentnav/can/simulated_cia402_drive.h"
+#include "intentnav/sim/can/simulated_agilex_base.h"
+#include "intentnav/sim/can/simulated_cia402_drive.h"
 
 namespace intentnav::can {
 namespace {

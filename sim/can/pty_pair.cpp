@@ -1,4 +1,4 @@
-#include "intentnav/can/pty_pair.h"
+#include "intentnav/sim/can/pty_pair.h"
 
 #include <fcntl.h>
 #include <termios.h>

@@ -1,7 +1,8 @@
 // A simulated base for either protocol behind one transport, for samples, dry runs and the
-// C API's "sim" transport: the AgileX chassis, or the two CiA 402 drives of a mecanum base
-// (front and rear nodes) on an in-process bus bridged to the transport, so both drives answer
-// on one slcan or loopback link exactly as they would share a real bus.
+// simulator C API's CAN base (intentnav_sim.h, a transport plug-in of intentnav_base): the
+// AgileX chassis, or the two CiA 402 drives of a mecanum base (front and rear nodes) on an
+// in-process bus bridged to the transport, so both drives answer on one slcan or loopback
+// link exactly as they would share a real bus. A test double: never in libintentnav.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "intentnav/can/simulated_cia402_drive.h"
+#include "intentnav/sim/can/simulated_cia402_drive.h"
 
 #include <algorithm>
 #include <cmath>

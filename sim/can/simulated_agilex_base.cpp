@@ -1,4 +1,4 @@
-#include "intentnav/can/simulated_agilex_base.h"
+#include "intentnav/sim/can/simulated_agilex_base.h"
 
 #include <algorithm>
 #include <cmath>
