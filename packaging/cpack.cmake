@@ -4,6 +4,9 @@
 #                      CMake package and intentnav.pc (dev)
 #   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
 #   intentnav-tools    the intentnav-sim CLI (tools)
+#   libintentnav-dds0  the C API of the ROS 2 / Unitree DDS adapters: libintentnav-dds.so.0,
+#                      its header, development link, CMake targets and intentnav-dds.pc
+#                      (dds; INTENTNAV_WITH_DDS builds). Only this package needs Cyclone DDS.
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
 # static library and the CMake package's find_dependency calls need.
 set(CPACK_GENERATOR DEB)
@@ -17,6 +20,9 @@ set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime dev tools)
 if(TARGET intentnav-learned)
   list(APPEND CPACK_COMPONENTS_ALL learned)
+endif()
+if(TARGET intentnav_dds_capi)
+  list(APPEND CPACK_COMPONENTS_ALL dds)
 endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
@@ -32,6 +38,11 @@ set(CPACK_DEBIAN_LEARNED_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_LEARNED_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_LEARNED_DESCRIPTION
   "IntentNav SDK: the learned selector module (libtorch) and the shipped model")
+# The DDS adapters: Cyclone DDS comes from dpkg-shlibdeps, the core by version.
+set(CPACK_DEBIAN_DDS_PACKAGE_NAME libintentnav-dds0)
+set(CPACK_DEBIAN_DDS_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_DDS_DESCRIPTION
+  "IntentNav SDK: C API of the ROS 2 (/way_point, /state_estimation) and Unitree Go2/G1 adapters over Cyclone DDS")
 # The simulator benchmarks the learned selector by default when it is installed.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Checks docs/c-api-guide.md against capi/include/intentnav/intentnav.h (standard library only).
+"""Checks docs/c-api-guide.md against the C headers (standard library only): intentnav.h and
+intentnav_dds.h (the DDS adapters' library).
 
 Usage: check_capi_doc.py <repository root>
 
-1. Every function declared with INTENTNAV_API in the header is named in the guide.
+1. Every function declared with INTENTNAV_API in either header is named in the guide.
 2. Every status code of the header's `intentnav_status` enum (except the reserved range
    markers) has a row in the guide's status table (a table row whose first cell is the
    back-quoted name), with the value the header pins.
@@ -21,6 +22,13 @@ def main():
     text = re.sub(r"/\*.*?\*/", "", header, flags=re.S)
 
     functions = re.findall(r"\bINTENTNAV_API\b[^;(]*?\b(intentnav_\w+)\s*\(", text)
+    dds_header = open(os.path.join(root, "capi/include/intentnav/intentnav_dds.h"),
+                      encoding="utf-8").read()
+    dds_functions = re.findall(r"\bINTENTNAV_API\b[^;(]*?\b(intentnav_\w+)\s*\(",
+                               re.sub(r"/\*.*?\*/", "", dds_header, flags=re.S))
+    if len(dds_functions) < 20:
+        sys.exit("the checker no longer understands intentnav_dds.h")
+    functions += dds_functions
     enum = re.search(r"typedef\s+enum\s+intentnav_status\s*\{(.*?)\}\s*intentnav_status\s*;", text, re.S)
     if len(functions) < 40 or not enum:
         sys.exit("the checker no longer understands intentnav.h")

@@ -4,7 +4,8 @@
 Usage: check_config_doc.py <repository root>
 
 1. Extracts every key the loaders read: sdk/src/config/yaml_config.cpp (navigator) and
-   platform_adapters/can/src/base_config.cpp (`base:`), by following the Section variables
+   platform_adapters/can/src/base_config.cpp (`base:`) and platform_adapters/dds/src/dds_config.cpp
+   (`dds:`, `ros2_waypoints:`, `ros2_odometry:`, `unitree:`), by following the Section variables
    (`Section top(root, "")`, `X.Sub("name")`), the Get / GetStrings / GetMap calls and the
    helper functions that take a `Section&` and a key (GetMount, ParseAgilex, GetSigns, ...).
 2. Extracts the documented keys: every markdown table row of docs/configuration.md whose
@@ -209,12 +210,15 @@ def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
     nav_src = os.path.join(root, "sdk/src/config/yaml_config.cpp")
     base_src = os.path.join(root, "platform_adapters/can/src/base_config.cpp")
+    dds_src = os.path.join(root, "platform_adapters/dds/src/dds_config.cpp")
     doc = os.path.join(root, "docs/configuration.md")
     code = {}
     code.update(extract_keys(nav_src))
     code.update(extract_keys(base_src))
+    code.update(extract_keys(dds_src))
     leaves = {k for k, kind in code.items() if kind != "Sub"}
-    if len(leaves) < 50 or not any(k.startswith("base.") for k in leaves):
+    if len(leaves) < 50 or not any(k.startswith("base.") for k in leaves) or \
+            not any(k.startswith("unitree.") for k in leaves):
         sys.exit(f"only {len(leaves)} keys extracted: the checker no longer understands the loaders")
     rows = documented(doc)
     errors = []

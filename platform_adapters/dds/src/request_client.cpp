@@ -53,6 +53,13 @@ Status RequestClient::Open(const Participant& participant, const RequestClientOp
 
 uint32_t RequestClient::matched_readers() const { return internal::MatchedReaders(writer_.get()); }
 
+uint32_t RequestClient::matched_responders() const {
+  if (!reader_.valid()) return 0;
+  dds_subscription_matched_status_t st;
+  if (dds_get_subscription_matched_status(reader_.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+
 Status RequestClient::WaitForMatchedReader(double timeout_s) const {
   if (!writer_.valid()) return Status(StatusCode::kNotReady, "client is not open");
   const double deadline = SteadyNow() + timeout_s;

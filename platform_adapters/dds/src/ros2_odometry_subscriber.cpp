@@ -87,7 +87,8 @@ Status Ros2OdometrySubscriber::Poll(std::size_t* accepted) {
         p.x = m.pose.pose.position.x;
         p.y = m.pose.pose.position.y;
         p.z = m.pose.pose.position.z;
-        p.yaw = QuaternionToYaw(Quaternion{o.x, o.y, o.z, o.w});
+        p.orientation = Quaternion{o.x, o.y, o.z, o.w};
+        p.yaw = QuaternionToYaw(p.orientation);
         const auto& t = m.twist.twist;
         p.twist = Twist3{t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
         latest_ = std::move(p);
@@ -96,6 +97,13 @@ Status Ros2OdometrySubscriber::Poll(std::size_t* accepted) {
         if (accepted != nullptr) ++*accepted;
       }));
   return result;
+}
+
+uint32_t Ros2OdometrySubscriber::matched_publishers() const {
+  if (!reader_.valid()) return 0;
+  dds_subscription_matched_status_t st;
+  if (dds_get_subscription_matched_status(reader_.get(), &st) < 0) return 0;
+  return st.current_count;
 }
 
 Status Ros2OdometrySubscriber::Latest(PlanarOdometry* out) const {

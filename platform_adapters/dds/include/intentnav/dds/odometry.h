@@ -32,7 +32,8 @@ struct PlanarOdometry {
   std::string frame_id;
   std::string child_frame_id;
   double x = 0.0, y = 0.0, z = 0.0;
-  double yaw = 0.0;  // from the orientation quaternion, CCW from +x
+  double yaw = 0.0;        // from the orientation quaternion, CCW from +x
+  Quaternion orientation;  // as received (unit within the subscriber's tolerance)
   Twist3 twist;
 };
 

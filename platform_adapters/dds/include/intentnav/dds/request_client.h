@@ -58,6 +58,8 @@ class RequestClient {
   // Polls until a reader matches the request topic: kTimeout (as 3102) otherwise.
   Status WaitForMatchedReader(double timeout_s) const;
   uint32_t matched_readers() const;
+  // Publications matched with the response reader (robots that can answer).
+  uint32_t matched_responders() const;
   int64_t next_id() const { return next_id_; }
   const RequestClientOptions& options() const { return options_; }
 

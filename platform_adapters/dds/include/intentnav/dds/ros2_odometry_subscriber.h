@@ -49,6 +49,8 @@ class Ros2OdometrySubscriber {
   Status TakeLatest(PlanarOdometry* out);
 
   const OdometryStats& stats() const { return stats_; }
+  // Publications matched with the reader now (0 when not open).
+  uint32_t matched_publishers() const;
 
  private:
   Ros2OdometrySubscriberOptions options_;
