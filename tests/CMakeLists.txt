@@ -115,6 +115,13 @@ add_test(NAME capi_exports_match_header
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav>
           -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+if(TARGET intentnav_dds_capi)
+  # libintentnav-dds likewise exports exactly intentnav_dds.h.
+  add_test(NAME capi_dds_exports_match_header
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav_dds_capi>
+            -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav_dds.h
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+endif()
 
 add_subdirectory(platform_adapters/can)
 if(INTENTNAV_WITH_DDS)
@@ -128,6 +135,7 @@ if(NOT INTENTNAV_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume -DCC=${CMAKE_C_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -DWITH_LEARNED=$<TARGET_EXISTS:intentnav-learned>
+            -DWITH_DDS=$<TARGET_EXISTS:intentnav_dds_capi>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
   # The Debian packages: built, inspected, unpacked into a staging root and consumed.
@@ -136,6 +144,7 @@ if(NOT INTENTNAV_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_packages -DCC=${CMAKE_C_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION} -DPYTHON3=/usr/bin/python3
             -DWITH_LEARNED=$<TARGET_EXISTS:intentnav-learned>
+            -DWITH_DDS=$<TARGET_EXISTS:intentnav_dds_capi>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
 endif()

@@ -49,3 +49,25 @@ target_include_directories(intentnav_capi_output_buffer_test PRIVATE
 target_link_libraries(intentnav_capi_output_buffer_test PRIVATE intentnav_static opencv_core
   GTest::gtest_main)
 add_test(NAME capi_output_buffer COMMAND intentnav_capi_output_buffer_test)
+
+# The DDS adapters through their C API (libintentnav-dds; same rules), against peers in
+# their own processes over loopback: dds/capi_dds_peer (raw ROS 2 readers that print the
+# serialized samples, the simulated Unitree robot that prints its requests) and the
+# rosidl-style odometry publisher of tests/platform_adapters/dds.
+if(TARGET intentnav_dds_capi)
+  add_executable(intentnav_capi_dds_peer dds/capi_dds_peer.cpp)
+  target_include_directories(intentnav_capi_dds_peer PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/platform_adapters/dds)
+  target_link_libraries(intentnav_capi_dds_peer PRIVATE intentnav_dds)
+  foreach(_t ros2 unitree)
+    intentnav_add_c_api_test(capi_dds_${_t}_c intentnav_capi_dds_${_t}_c_test
+      test_capi_dds_${_t}.c intentnav_dds_capi m)
+    target_compile_options(intentnav_capi_dds_${_t}_c_test PRIVATE -Wno-unused-function)
+    target_compile_definitions(intentnav_capi_dds_${_t}_c_test PRIVATE
+      INTENTNAV_CAPI_DDS_PEER="$<TARGET_FILE:intentnav_capi_dds_peer>"
+      INTENTNAV_ROSIDL_PEER="$<TARGET_FILE:intentnav_rosidl_odometry_peer>")
+    add_dependencies(intentnav_capi_dds_${_t}_c_test intentnav_capi_dds_peer
+      intentnav_rosidl_odometry_peer)
+    set_tests_properties(capi_dds_${_t}_c PROPERTIES TIMEOUT 60)
+  endforeach()
+endif()

@@ -28,8 +28,12 @@ foreach(f include/intentnav/intentnav.h lib/libintentnav.a lib/cmake/IntentNav/I
 endforeach()
 # Only the C headers are public: no C++ header may be installed.
 file(GLOB_RECURSE headers RELATIVE ${staging}/include ${staging}/include/*)
-if(NOT headers STREQUAL
-   "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h")
+set(expected_headers
+    "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h")
+if(WITH_DDS)
+  set(expected_headers "intentnav/intentnav.h;intentnav/intentnav_dds.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h")
+endif()
+if(NOT headers STREQUAL expected_headers)
   message(FATAL_ERROR "installed headers: ${headers}")
 endif()
 file(GLOB_RECURSE so ${staging}/*/libintentnav.so.0)
@@ -91,4 +95,23 @@ if(WITH_LEARNED)
     message(FATAL_ERROR "the learned module was not loaded from the install (${rc}):\n${out}\n${err}")
   endif()
   message(STATUS "${out}")
+endif()
+
+# The DDS adapters' C API from the installed tree (libintentnav-dds, WITH_DDS): a C program
+# with the installed header only, linked with -lintentnav-dds -lintentnav, then with
+# pkg-config intentnav-dds.
+if(WITH_DDS)
+  run("build dds probe against the install" ${CC} -std=c99 -Wall -Werror
+      ${SOURCE_DIR}/tests/install/dds_probe.c -I${staging}/include -L${libdir} -lintentnav-dds
+      -lintentnav -o ${WORK_DIR}/dds_probe)
+  run("run dds probe" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${libdir} ${WORK_DIR}/dds_probe)
+  set(ENV{PKG_CONFIG_PATH} ${libdir}/pkgconfig)
+  execute_process(COMMAND pkg-config --cflags --libs intentnav-dds OUTPUT_VARIABLE dds_flags
+                  RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pkg-config intentnav-dds failed")
+  endif()
+  separate_arguments(dds_flag_list UNIX_COMMAND "${dds_flags}")
+  run("build dds probe with pkg-config" ${CC} -std=c99 -Wall -Werror
+      ${SOURCE_DIR}/tests/install/dds_probe.c ${dds_flag_list} -o ${WORK_DIR}/dds_probe_pc)
 endif()

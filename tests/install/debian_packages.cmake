@@ -5,7 +5,7 @@
 # must not depend on libtorch, Cyclone DDS or GDAL; the learned selector is its own package
 # (WITH_LEARNED), loaded from the packaged module directory on demand.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
-#              [-DWITH_LEARNED=ON] -P debian_packages.cmake
+#              [-DWITH_LEARNED=ON] [-DWITH_DDS=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
 
@@ -23,6 +23,9 @@ set(expect_runtime "usr/lib/libintentnav.so.0")
 set(packages libintentnav0 libintentnav-dev intentnav-tools)
 if(WITH_LEARNED)
   list(APPEND packages intentnav-learned)
+endif()
+if(WITH_DDS)
+  list(APPEND packages libintentnav-dds0)
 endif()
 foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
@@ -78,6 +81,14 @@ if(WITH_LEARNED)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav0 carries the learned model")
   endif()
+endif()
+# The DDS adapters' package: its own library and header, the core by version, Cyclone DDS.
+if(WITH_DDS)
+  expect_all(
+      "depends_libintentnav-dds0;libintentnav0 (= ${VERSION})" "depends_libintentnav-dds0;libddsc"
+      "contents_libintentnav-dds0;./usr/lib/libintentnav-dds.so.${VERSION}"
+      "contents_libintentnav-dds0;./usr/include/intentnav/intentnav_dds.h"
+      "contents_libintentnav-dds0;./usr/lib/pkgconfig/intentnav-dds.pc")
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
