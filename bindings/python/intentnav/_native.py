@@ -351,33 +351,36 @@ def new(struct_type: Any) -> Any:
 # --------------------------------------------------------------------------- loading
 
 
-def library_candidates() -> list:
-    """Paths / names tried, in order, to load the library."""
+def library_candidates(env_var: str = "INTENTNAV_LIBRARY", name: str = "intentnav",
+                       soname: str = "libintentnav.so.0") -> list:
+    """Paths / names tried, in order, to load a library of the SDK: ``$env_var`` (a full
+    path), ``ctypes.util.find_library(name)``, then ``soname``."""
     names = []
-    env = os.environ.get("INTENTNAV_LIBRARY")
+    env = os.environ.get(env_var)
     if env:
         names.append(env)
-    found = ctypes.util.find_library("intentnav")
+    found = ctypes.util.find_library(name)
     if found:
         names.append(found)
-    names.append("libintentnav.so.0")
+    names.append(soname)
     return names
 
 
-def _load() -> ctypes.CDLL:
+def load_library(env_var: str = "INTENTNAV_LIBRARY", name: str = "intentnav",
+                 soname: str = "libintentnav.so.0",
+                 hint: str = "intentnav: cannot load the C library (set INTENTNAV_LIBRARY to "
+                             "the full path of libintentnav.so)") -> ctypes.CDLL:
+    """The first of library_candidates() that loads; ImportError(hint + reasons) otherwise."""
     errors = []
-    for name in library_candidates():
+    for candidate in library_candidates(env_var, name, soname):
         try:
-            return ctypes.CDLL(name)
+            return ctypes.CDLL(candidate)
         except OSError as e:  # try the next candidate
-            errors.append(f"{name}: {e}")
-            if name == os.environ.get("INTENTNAV_LIBRARY"):
+            errors.append(f"{candidate}: {e}")
+            if candidate == os.environ.get(env_var):
                 # An explicit path that fails is an error, not something to fall back from.
                 break
-    raise ImportError(
-        "intentnav: cannot load the C library (set INTENTNAV_LIBRARY to the full path of "
-        "libintentnav.so): " + "; ".join(errors)
-    )
+    raise ImportError(hint + ": " + "; ".join(errors))
 
 
 def split_version(number: int) -> tuple:
@@ -399,7 +402,7 @@ def check_version(library_version: int, expected: int = API_VERSION) -> None:
         )
 
 
-lib = _load()
+lib = load_library()
 
 _nav = c_void_p  # intentnav_navigator*
 _status = c_int32
