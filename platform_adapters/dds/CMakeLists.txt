@@ -101,7 +101,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav_dds.h
 # (IntentNavConfig.cmake includes the file if it exists).
 install(EXPORT IntentNavDdsTargets NAMESPACE IntentNav::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav COMPONENT dds)
-# pkg-config --cflags --libs intentnav-dds (INTENTNAV_PC_PREFIX_REL: capi/CMakeLists.txt).
+# pkg-config --cflags --libs intentnav-dds, relocatable like intentnav.pc (the prefix from the
+# file's own place).
+file(RELATIVE_PATH INTENTNAV_PC_PREFIX_REL /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" INTENTNAV_PC_PREFIX_REL "${INTENTNAV_PC_PREFIX_REL}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/intentnav-dds.pc.in
   ${CMAKE_CURRENT_BINARY_DIR}/intentnav-dds.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/intentnav-dds.pc
