@@ -311,12 +311,23 @@ static void test_g1(void) {
   if (r != NULL) CHECK(count_after(r, 7105, 1e9) == 0);
 }
 
+static char g_log[4096];
+static void on_log(int32_t level, const char* message, void* user) {
+  (void)user;
+  if (level >= INTENTNAV_LOG_WARN && strlen(g_log) + strlen(message) + 2 < sizeof g_log) {
+    strcat(g_log, message);
+    strcat(g_log, "\n");
+  }
+}
+
 static void test_fault_latches_without_robot(void) {
   intentnav_unitree* u = make_unitree(INTENTNAV_UNITREE_GO2, kNoRobotDomain);
   intentnav_unitree_status st;
   double now;
   int i;
   if (u == NULL) return;
+  g_log[0] = '\0';
+  CHECK_OK(NULL, intentnav_dds_set_log_callback(on_log, NULL, INTENTNAV_LOG_INFO));
   st = unitree_status(u);
   CHECK(st.state == INTENTNAV_UNITREE_NO_ROBOT && st.robot_readers == 0);
   CHECK_STATUS(NULL, intentnav_unitree_wait_for_robot(u, 0.05), INTENTNAV_ERROR_TIMEOUT);
@@ -337,6 +348,10 @@ static void test_fault_latches_without_robot(void) {
   st = unitree_status(u);
   CHECK(st.state == INTENTNAV_UNITREE_FAULT && st.commanded_vx == 0.0 && st.velocity_sent == 1);
   CHECK(st.last_command_time == now);
+  /* The latch reaches the library's log callback, once. */
+  CHECK(strstr(g_log, "fault latched") != NULL && strstr(g_log, "3102") != NULL);
+  CHECK(strstr(strstr(g_log, "fault latched") + 1, "fault latched") == NULL);
+  CHECK_OK(NULL, intentnav_dds_set_log_callback(NULL, NULL, INTENTNAV_LOG_WARN));
   CHECK_OK(NULL, intentnav_unitree_clear_fault(u, now));
   st = unitree_status(u);
   CHECK(st.state == INTENTNAV_UNITREE_NO_ROBOT && st.fault_code == 0 && st.fault[0] == '\0');
