@@ -26,6 +26,9 @@ if(TARGET intentnav_dds_capi)
 endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libintentnav-dds links libintentnav.so.0 of this build (not an installed package yet):
+# dpkg-shlibdeps finds it here, and the dependency on libintentnav0 is named below.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/capi)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME libintentnav0)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libintentnav-dev)
