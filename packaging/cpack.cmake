@@ -8,6 +8,9 @@
 #   libintentnav-sim-dev  its header intentnav_sim.h, CMake targets and intentnav-sim.pc (simdev)
 #   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
 #   intentnav-tools    the intentnav-sim CLI (tools)
+#   libintentnav-dds1  the C API of the ROS 2 / Unitree DDS adapters: libintentnav-dds.so.1,
+#                      its header, development link, CMake targets and intentnav-dds.pc
+#                      (dds; INTENTNAV_WITH_DDS builds). Only this package needs Cyclone DDS.
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
 # static library and the CMake package's find_dependency calls need.
 set(CPACK_GENERATOR DEB)
@@ -22,8 +25,14 @@ set(CPACK_COMPONENTS_ALL runtime dev tools sim simdev)
 if(TARGET intentnav-learned)
   list(APPEND CPACK_COMPONENTS_ALL learned)
 endif()
+if(TARGET intentnav_dds_capi)
+  list(APPEND CPACK_COMPONENTS_ALL dds)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libintentnav-dds links libintentnav.so.1 of this build (not an installed package yet):
+# dpkg-shlibdeps finds it here, and the dependency on libintentnav1 is named below.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/capi)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
 # Library packages carry the SONAME's major (Debian policy 8.1).
 set(_so ${PROJECT_VERSION_MAJOR})
@@ -50,6 +59,11 @@ set(CPACK_COMPONENT_SIMDEV_DESCRIPTION
   "IntentNav SDK: the simulator's C header, CMake targets and pkg-config file")
 set(CPACK_COMPONENT_LEARNED_DESCRIPTION
   "IntentNav SDK: the learned selector module (libtorch) and the shipped model")
+# The DDS adapters: Cyclone DDS comes from dpkg-shlibdeps, the core by version.
+set(CPACK_DEBIAN_DDS_PACKAGE_NAME libintentnav-dds1)
+set(CPACK_DEBIAN_DDS_PACKAGE_DEPENDS "libintentnav1 (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_DDS_DESCRIPTION
+  "IntentNav SDK: C API of the ROS 2 (/way_point, /state_estimation) and Unitree Go2/G1 adapters over Cyclone DDS")
 # The simulator benchmarks the learned selector by default when it is installed.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)

@@ -7,7 +7,7 @@
 # is its own pair of packages (libintentnav-sim1, libintentnav-sim-dev): the core packages
 # carry no simulator and no test double.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
-#              [-DWITH_LEARNED=ON] -P debian_packages.cmake
+#              [-DWITH_LEARNED=ON] [-DWITH_DDS=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
 
@@ -24,6 +24,9 @@ run("cpack" cpack -G DEB -B ${WORK_DIR}/debs --config ${BUILD_DIR}/CPackConfig.c
 set(packages libintentnav1 libintentnav-dev intentnav-tools libintentnav-sim1 libintentnav-sim-dev)
 if(WITH_LEARNED)
   list(APPEND packages intentnav-learned)
+endif()
+if(WITH_DDS)
+  list(APPEND packages libintentnav-dds1)
 endif()
 foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
@@ -94,6 +97,14 @@ if(WITH_LEARNED)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav1 carries the learned model")
   endif()
+endif()
+# The DDS adapters' package: its own library and header, the core by version, Cyclone DDS.
+if(WITH_DDS)
+  expect_all(
+      "depends_libintentnav-dds1;libintentnav1 (= ${VERSION})" "depends_libintentnav-dds1;libddsc"
+      "contents_libintentnav-dds1;./usr/lib/libintentnav-dds.so.${VERSION}"
+      "contents_libintentnav-dds1;./usr/include/intentnav/intentnav_dds.h"
+      "contents_libintentnav-dds1;./usr/lib/pkgconfig/intentnav-dds.pc")
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
