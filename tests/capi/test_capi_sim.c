@@ -180,6 +180,40 @@ static void test_pose_integration(void) {
 
 /* One sensor cycle: render at the true pose, push pose, depth (with the rendered camera
  * pose), RGB and the detections at the sim time. */
+/* The budget is sim time: a 50 Hz velocity loop is not over after 500 ticks (10 s), but after
+ * max_actions * step_seconds (125 s), as 500 discrete actions are. */
+static void test_time_budget(void) {
+  intentnav_sim_episode* e = make_episode();
+  intentnav_sim_episode_info info;
+  intentnav_sim_state s;
+  int i;
+  if (e == NULL) return;
+  memset(&info, 0, sizeof info);
+  info.struct_size = sizeof info;
+  CHECK(intentnav_sim_episode_get_info(e, &info) == INTENTNAV_OK);
+  for (i = 0; i < 600; ++i)
+    CHECK(intentnav_sim_episode_step_velocity(e, 0, 0, 0.3, 0.02) == INTENTNAV_OK);
+  s = state_of(e);
+  CHECK(s.actions == 600 && !s.done && fabs(s.time - 12.0) < 1e-9);
+  for (i = 0; i < 11; ++i)
+    CHECK(intentnav_sim_episode_step_velocity(e, 0, 0, 0.3, 10.0) == INTENTNAV_OK);
+  CHECK(!state_of(e).done); /* 122 s */
+  CHECK(intentnav_sim_episode_step_velocity(e, 0, 0, 0.3, 3.0) == INTENTNAV_OK);
+  s = state_of(e);
+  CHECK(s.done && fabs(s.time - info.max_actions * info.step_seconds) < 1e-9);
+  CHECK(intentnav_sim_episode_step_velocity(e, 0, 0, 0.3, 0.02) == INTENTNAV_ERROR_NOT_READY);
+  intentnav_sim_episode_destroy(e);
+  /* 500 discrete actions: the same 125 s. */
+  e = make_episode();
+  if (e == NULL) return;
+  for (i = 0; i < 499; ++i)
+    CHECK(intentnav_sim_episode_step(e, INTENTNAV_ACTION_TURN_LEFT) == INTENTNAV_OK);
+  CHECK(!state_of(e).done);
+  CHECK(intentnav_sim_episode_step(e, INTENTNAV_ACTION_TURN_LEFT) == INTENTNAV_OK);
+  CHECK(state_of(e).done && state_of(e).actions == 500);
+  intentnav_sim_episode_destroy(e);
+}
+
 static void feed(intentnav_navigator* nav, intentnav_sim_episode* e, const intentnav_sim_state* s,
                  const intentnav_sim_episode_info* info) {
   intentnav_sim_frame f;
@@ -299,6 +333,7 @@ int main(void) {
   g_verbose = verbose != NULL && verbose[0] != '\0' && verbose[0] != '0';
   test_config_and_bad_input();
   test_pose_integration();
+  test_time_budget();
   test_episode_with_the_nearest_baseline();
   printf("%d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;

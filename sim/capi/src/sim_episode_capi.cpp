@@ -51,8 +51,10 @@ struct intentnav_sim_episode {
 
 namespace {
 
+// The budget is sim time, max_actions discrete steps' worth: a velocity loop at 50 Hz gets
+// the same 125 s a discrete episode has, not 500 ticks (10 s).
 bool Done(const intentnav_sim_episode& e) {
-  return e.stopped || static_cast<int32_t>(e.trajectory.steps.size()) - 1 >= e.episode.max_actions;
+  return e.stopped || e.time >= e.episode.max_actions * e.step_seconds - 1e-9;
 }
 
 void Record(intentnav_sim_episode* e, sim::Action a, bool collided) {

@@ -99,7 +99,7 @@ typedef struct intentnav_sim_state {
   int32_t actions;      /**< steps taken (discrete actions and velocity steps, STOP included) */
   int32_t collisions;   /**< steps whose translation was blocked */
   int32_t collided;     /**< the latest step was blocked */
-  int32_t done;         /**< STOP was called, or max_actions steps were taken */
+  int32_t done;         /**< STOP was called, or max_actions * step_seconds s have passed */
 } intentnav_sim_state;
 
 INTENTNAV_SIM_API intentnav_status
@@ -112,7 +112,9 @@ INTENTNAV_SIM_API intentnav_status intentnav_sim_episode_step(intentnav_sim_epis
                                                               int32_t action);
 /** Integrates body velocities (vx forward, vy left m/s, wz rad/s) for `duration` s (0..10]
  *  at the motion profile's rate, clamped to its limits; a blocked sub-step loses its
- *  translation. Ends the episode only through max_actions (call step(STOP) to stop). */
+ *  translation. The episode's budget is sim time, max_actions * step_seconds (125 s) for
+ *  both kinds of step: it is done when that much time has passed (call step(STOP) to stop
+ *  earlier; STOP counts as an action). */
 INTENTNAV_SIM_API intentnav_status intentnav_sim_episode_step_velocity(
     intentnav_sim_episode* episode, double vx, double vy, double wz, double duration);
 
