@@ -94,8 +94,11 @@ add_subdirectory(capi)
 add_subdirectory(modules)
 add_subdirectory(sim)
 add_subdirectory(platform_adapters)
+# The embodiment samples are built against the installed SDK only (samples/CMakeLists.txt,
+# ctest samples_build_against_install); map_generated_scene uses the simulator's analytic
+# scene and is built here.
 if(INTENTNAV_BUILD_SAMPLES)
-  add_subdirectory(samples)
+  add_subdirectory(samples/map_generated_scene)
 endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
@@ -124,6 +127,10 @@ endif()
 include(GNUInstallDirs)
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/intentnav/configs
         COMPONENT runtime FILES_MATCHING PATTERN "*.yaml")
+
+# The samples' sources, to build against this install (IntentNav_SAMPLES_DIR).
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/intentnav/samples COMPONENT dev
+        PATTERN "map_generated_scene" EXCLUDE PATTERN "__pycache__" EXCLUDE)
 
 # Last, so every install rule above is packaged.
 include(packaging/cpack.cmake)

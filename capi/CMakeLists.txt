@@ -66,8 +66,11 @@ install(FILES include/intentnav/intentnav.h include/intentnav/intentnav_export.h
   include/intentnav/intentnav_selector_module.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intentnav COMPONENT dev)
 set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/IntentNav)
 install(EXPORT IntentNavTargets NAMESPACE IntentNav:: DESTINATION ${_cmake_dir} COMPONENT dev)
+set(INTENTNAV_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/intentnav/configs)
+set(INTENTNAV_INSTALL_SAMPLES_DIR ${CMAKE_INSTALL_DATADIR}/intentnav/samples)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/IntentNavConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake INSTALL_DESTINATION ${_cmake_dir})
+  ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake INSTALL_DESTINATION ${_cmake_dir}
+  PATH_VARS INTENTNAV_INSTALL_CONFIG_DIR INTENTNAV_INSTALL_SAMPLES_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/IntentNavConfig.cmake

@@ -142,6 +142,26 @@ if(NOT INTENTNAV_SANITIZE)
             -DWITH_DDS=$<TARGET_EXISTS:intentnav_dds_capi>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consume.cmake)
   set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+  # The embodiment samples, built from the installed SDK (their installed sources) and run
+  # for one ObjectNav episode each: exit 0 only when the episode succeeded.
+  if(INTENTNAV_BUILD_SAMPLES)
+    set(INSTALLED_SAMPLES ${CMAKE_CURRENT_BINARY_DIR}/installed_samples)
+    add_test(NAME samples_build_against_install
+      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+              -DWORK_DIR=${INSTALLED_SAMPLES} -DCC=${CMAKE_C_COMPILER}
+              -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/samples.cmake)
+    set_tests_properties(samples_build_against_install PROPERTIES TIMEOUT 300
+      FIXTURES_SETUP installed_samples)
+    # Val house 100003, episode 1: a plant 2 m away, over each protocol's frames.
+    add_test(NAME sample_wheeled_can_agilex_episode
+      COMMAND ${INSTALLED_SAMPLES}/build/wheeled_can/intentnav_wheeled_can --protocol agilex
+              --out ${INSTALLED_SAMPLES}/out/wheeled_can_agilex)
+    add_test(NAME sample_wheeled_can_cia402_episode
+      COMMAND ${INSTALLED_SAMPLES}/build/wheeled_can/intentnav_wheeled_can --protocol cia402
+              --out ${INSTALLED_SAMPLES}/out/wheeled_can_cia402)
+    set_tests_properties(sample_wheeled_can_agilex_episode sample_wheeled_can_cia402_episode
+      PROPERTIES FIXTURES_REQUIRED installed_samples LABELS sample TIMEOUT 300)
+  endif()
   # The Debian packages: built, inspected, unpacked into a staging root and consumed.
   add_test(NAME debian_packages
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -8,13 +8,7 @@
 set(staging ${WORK_DIR}/staging)
 file(REMOVE_RECURSE ${WORK_DIR})
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  message(STATUS "${what}: ok\n${out}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${staging})
 foreach(f include/intentnav/intentnav.h lib/libintentnav.a lib/cmake/IntentNav/IntentNavConfig.cmake

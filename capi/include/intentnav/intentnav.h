@@ -886,7 +886,10 @@ INTENTNAV_API intentnav_status intentnav_base_enable(intentnav_base* base, doubl
 INTENTNAV_API intentnav_status intentnav_base_set_velocity(intentnav_base* base, double vx,
                                                            double vy, double wz, double now);
 /** Waypoint mode: follow `navigator`'s waypoints (it must outlive the base). Then feed every
- *  intentnav_update result with set_update and every pose with set_pose. */
+ *  intentnav_update result with set_update and every pose with set_pose. When the follower
+ *  gives a waypoint up (its plans keep failing), tick asks the navigator for a new decision
+ *  with that frontier blacklisted (intentnav_navigator_request_decision(nav, 1)); call tick
+ *  on the thread that calls intentnav_navigator_update. */
 INTENTNAV_API intentnav_status intentnav_base_follow(intentnav_base* base,
                                                      intentnav_navigator* navigator);
 INTENTNAV_API intentnav_status intentnav_base_set_update(intentnav_base* base,

@@ -238,6 +238,9 @@ Status BaseController::Tick(double now) {
     planning::VelocityCommand cmd;
     follow = follower_->NextVelocity(update_, position_, yaw_, &cmd);
     if (follow.ok()) status_.requested = BodyTwist{cmd.vx, cmd.vy, cmd.wz};
+    // A waypoint the follower gave up on (plans kept failing) is not offered again: the
+    // navigator decides anew, as an integrator driving the follower itself would ask it to.
+    if (follower_->wants_new_decision()) (void)navigator_->RequestDecision(true);
   }
 
   // The first reason to stop wins; stale data means we no longer know what we are doing,

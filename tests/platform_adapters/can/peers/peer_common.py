@@ -40,7 +40,7 @@ def run_host(host, config, device, bitrate, duration, vx, wz, clear_at=()):
     """Starts the SDK host program; returns the Popen (stdout: JSON lines). The wheeled_can
     sample's bring-up mode may stand in for it (its output is then only printed)."""
     if os.path.basename(host).startswith("intentnav_wheeled_can"):
-        args = [host, "--base-config", config, "--slcan-device", device, "--bitrate",
+        args = [host, "--robot", "--base-config", config, "--slcan-device", device, "--bitrate",
                 str(bitrate), "--duration", str(duration), "--test-vx", str(vx), "--test-wz",
                 str(wz)]
     else:
