@@ -240,7 +240,9 @@ Status BaseController::Tick(double now) {
     if (follow.ok()) status_.requested = BodyTwist{cmd.vx, cmd.vy, cmd.wz};
     // A waypoint the follower gave up on (plans kept failing) is not offered again: the
     // navigator decides anew, as an integrator driving the follower itself would ask it to.
-    if (follower_->wants_new_decision()) (void)navigator_->RequestDecision(true);
+    const bool gave_up = follower_->wants_new_decision();
+    if (gave_up && !decision_requested_) (void)navigator_->RequestDecision(true);
+    decision_requested_ = gave_up;
   }
 
   // The first reason to stop wins; stale data means we no longer know what we are doing,

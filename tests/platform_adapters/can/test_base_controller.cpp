@@ -12,6 +12,7 @@
 #include "intentnav/can/base_controller.h"
 #include "intentnav/can/loopback_transport.h"
 #include "intentnav/sim/can/simulated_agilex_base.h"
+#include "support/navigator_rig.h"
 
 namespace intentnav::can {
 namespace {
@@ -206,6 +207,48 @@ TEST_F(BaseControllerTest, WaypointModeNeedsFreshPosesAndUpdates) {
   EXPECT_EQ(ctl_->status().stop, SafetyStop::kPoseStale);
   EXPECT_LE(ctl_->status().last_trip_time - last_pose, 0.3 + 0.01 + 1e-9);
   EXPECT_EQ(ctl_->SetPose({NAN, 0.0}, 0.0, now_).code(), StatusCode::kNonFinite);
+}
+
+// A robot held in place (something the depth camera cannot see stops it; it can still turn)
+// presses toward its frontier: the follower marks the stalls until no plan is left and gives
+// the waypoint up, and the controller itself, not the integrator, asks the navigator for a
+// new decision with that frontier blacklisted.
+TEST_F(BaseControllerTest, WaypointModeHandsAGivenUpWaypointBackToTheNavigator) {
+  intentnav::testing::Rig rig;
+  rig.Sweep(0.0, 0.0);
+  ASSERT_TRUE(ctl_->FollowNavigator(&rig.nav()).ok());
+  runtime::UpdateResult r = rig.Step();
+  ASSERT_TRUE(r.has_waypoint);
+  const Eigen::Vector2d first = r.waypoint.position;
+  double yaw = 0.0;
+  int forward_ticks = 0, gave_up_at = -1, requested_at = -1;
+  for (int tick = 0; tick < 50 * 150 && requested_at < 0; ++tick) {
+    now_ += 0.02;
+    ASSERT_TRUE(base_->Step(now_, 0.02).ok());
+    if (tick % 25 == 0) {  // depth at 2 Hz is plenty for a robot that stays put
+      rig.Observe(0.0, 0.0, yaw);
+      r = rig.Step();
+      runtime::DecisionRecord last;
+      if (gave_up_at >= 0 && rig.nav().LastDecision(&last).ok() &&
+          last.trigger == runtime::Trigger::kRequested)
+        requested_at = tick;
+    }
+    if (tick % 10 == 0) ASSERT_TRUE(ctl_->SetUpdate(r, now_).ok());
+    ASSERT_TRUE(ctl_->SetPose({0.0, 0.0}, yaw, now_).ok());
+    (void)ctl_->Tick(now_);
+    yaw += ctl_->status().commanded.wz * 0.02;
+    forward_ticks += ctl_->status().commanded.vx > 0.05;
+    if (gave_up_at < 0 && ctl_->follower()->wants_new_decision()) gave_up_at = tick;
+  }
+  EXPECT_GT(forward_ticks, 50);  // it did press forward, long enough to count stalls
+  ASSERT_GE(gave_up_at, 0);
+  ASSERT_GE(requested_at, gave_up_at);  // the navigator was asked, by the controller
+  // The frontier went onto the blacklist; in this scene it is the only one, so the search
+  // recovered (forgot the blacklist and the bump marks) to offer it again.
+  runtime::SearchDiagnostics d;
+  ASSERT_TRUE(rig.nav().Diagnose(&d).ok());
+  EXPECT_EQ(d.recoveries, 1);
+  EXPECT_EQ(d.bump_cells, 0);  // forgotten with the blacklist
 }
 
 }  // namespace

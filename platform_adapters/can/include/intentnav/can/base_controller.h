@@ -117,6 +117,7 @@ class BaseController {
   runtime::UpdateResult update_;
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   double yaw_ = 0.0;
+  bool decision_requested_ = false;  // for the waypoint the follower gave up (once per give-up)
 };
 
 }  // namespace intentnav::can
