@@ -1,9 +1,5 @@
 add_subdirectory(map_generated_scene)
 add_subdirectory(common)
 add_subdirectory(wheeled_can)
-if(INTENTNAV_WITH_DDS)
-  add_subdirectory(dds_common)
-  add_subdirectory(quadruped_go2)
-  add_subdirectory(humanoid_g1)
-  add_subdirectory(ros2_waypoints)
-endif()
+# The DDS samples (ros2_waypoints, quadruped_go2, humanoid_g1) are standalone C projects
+# built against the installed SDK (tests/CMakeLists.txt: sample_*_episode).

@@ -48,10 +48,9 @@ target_link_libraries(intentnav_dds_objects
   PUBLIC CycloneDDS::ddsc
   PRIVATE intentnav_dds_idl intentnav_ros2_idl nlohmann_json::nlohmann_json yaml-cpp)
 
-# Internal (tests, samples, the simulator): the adapters over the static core, plus the
-# simulated Unitree robot (a test double, never in libintentnav-dds).
-add_library(intentnav_dds STATIC $<TARGET_OBJECTS:intentnav_dds_objects>
-  src/simulated_unitree_robot.cpp)
+# Internal (tests, the simulator): the adapters over the static core. The simulated robots
+# (test doubles) are the simulator's: sim/dds_robots.
+add_library(intentnav_dds STATIC $<TARGET_OBJECTS:intentnav_dds_objects>)
 target_include_directories(intentnav_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(intentnav_dds

@@ -1,12 +1,15 @@
-add_executable(intentnav_ros2_waypoints main.cpp ros2_waypoint_link.cpp point_reader.cpp)
-target_link_libraries(intentnav_ros2_waypoints PRIVATE intentnav_samples_dds_common)
-# point_reader.cpp reads PointStamped with the adapters' generated type (ros2_msgs.h).
-set_target_properties(intentnav_ros2_waypoints PROPERTIES C_STANDARD 11)
-target_compile_definitions(intentnav_ros2_waypoints PRIVATE
-  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-if(BUILD_TESTING)
-  add_test(NAME sample_ros2_waypoints_episode
-    COMMAND intentnav_ros2_waypoints --house 100003 --episode 1 --max-seconds 120
-            --out ${CMAKE_CURRENT_BINARY_DIR}/test_out)
-  set_tests_properties(sample_ros2_waypoints_episode PROPERTIES TIMEOUT 120 LABELS "sample;dds")
+# ros2_waypoints: a standalone project built against an installed IntentNav SDK:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<SDK prefix> && cmake --build build
+cmake_minimum_required(VERSION 3.16)
+project(intentnav_ros2_waypoints C)
+find_package(IntentNav 1.0 REQUIRED COMPONENTS sim dds sim_dds)
+add_executable(intentnav_ros2_waypoints main.c ../common_c/sample_common.c)
+target_include_directories(intentnav_ros2_waypoints PRIVATE ../common_c)
+set_target_properties(intentnav_ros2_waypoints PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(intentnav_ros2_waypoints PRIVATE IntentNav::intentnav IntentNav::intentnav_dds
+  IntentNav::intentnav_sim IntentNav::intentnav_sim_dds m)
+# The installed configurations (share/intentnav/configs); --config overrides.
+if(DEFINED IntentNav_CONFIG_DIR)
+  target_compile_definitions(intentnav_ros2_waypoints PRIVATE
+    INTENTNAV_CONFIG_DIR="${IntentNav_CONFIG_DIR}")
 endif()

@@ -70,7 +70,7 @@ if(TARGET intentnav_dds_capi)
   add_executable(intentnav_capi_dds_peer dds/capi_dds_peer.cpp)
   target_include_directories(intentnav_capi_dds_peer PRIVATE
     ${PROJECT_SOURCE_DIR}/tests/platform_adapters/dds)
-  target_link_libraries(intentnav_capi_dds_peer PRIVATE intentnav_dds)
+  target_link_libraries(intentnav_capi_dds_peer PRIVATE intentnav_dds intentnav_sim_dds_robots)
   foreach(_t ros2 unitree)
     intentnav_add_c_api_test(capi_dds_${_t}_c intentnav_capi_dds_${_t}_c_test
       test_capi_dds_${_t}.c intentnav_dds_capi m)

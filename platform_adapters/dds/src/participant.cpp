@@ -9,7 +9,7 @@ namespace intentnav::dds {
 namespace {
 
 struct DomainRecord {
-  dds_entity_t domain = 0;
+  dds_entity_t domain = 0;  // 0: created by another library of this process (joined)
   std::string xml;
   int users = 0;
 };
@@ -43,8 +43,13 @@ Status Participant::Open(const DomainOptions& options) {
   }
   bool created = false;
   if (it == registry.end()) {
-    const dds_entity_t domain = dds_create_domain(options.domain_id, xml.c_str());
-    if (domain < 0) {
+    dds_entity_t domain = dds_create_domain(options.domain_id, xml.c_str());
+    if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) {
+      // Another library of this process (each SDK library has its own registry: the
+      // simulated robots' and the adapters') created the domain: join it. Its settings are
+      // that library's; the SDK's libraries document that they must be the same.
+      domain = 0;
+    } else if (domain < 0) {
       return Status(StatusCode::kIo, "dds_create_domain(" + std::to_string(options.domain_id) +
                                          "): " + dds_strretcode(domain));
     }
@@ -54,7 +59,7 @@ Status Participant::Open(const DomainOptions& options) {
   const dds_entity_t p = dds_create_participant(options.domain_id, nullptr, nullptr);
   if (p < 0) {
     if (created) {
-      (void)dds_delete(it->second.domain);
+      if (it->second.domain > 0) (void)dds_delete(it->second.domain);
       registry.erase(it);
     }
     return Status(StatusCode::kIo, std::string("dds_create_participant: ") + dds_strretcode(p));
@@ -74,8 +79,9 @@ void Participant::Close() {
   auto& registry = Registry();
   auto it = registry.find(domain_id_);
   if (it != registry.end() && --it->second.users <= 0) {
-    // Last user: deleting the domain frees its sockets and threads.
-    (void)dds_delete(it->second.domain);
+    // Last user: deleting the domain frees its sockets and threads (a joined domain is
+    // its creator's to delete).
+    if (it->second.domain > 0) (void)dds_delete(it->second.domain);
     registry.erase(it);
   }
 }

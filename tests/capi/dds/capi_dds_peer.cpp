@@ -24,7 +24,7 @@
 
 #include "dds_test_util.h"
 #include "intentnav/dds/participant.h"
-#include "intentnav/dds/simulated_unitree_robot.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "ros2_msgs.h"
 
 namespace {

@@ -7,9 +7,12 @@ add_executable(intentnav_dds_tests
   test_ros2_odometry.cpp
   test_unitree_clients.cpp
   test_motion_streamer.cpp
-  test_simulated_unitree_robot.cpp
+  ${PROJECT_SOURCE_DIR}/tests/sim/dds_robots/test_simulated_unitree_robot.cpp
 )
-target_link_libraries(intentnav_dds_tests PRIVATE intentnav_dds GTest::gtest_main)
+# The Unitree tests talk to the simulator's SimulatedUnitreeRobot (sim/dds_robots).
+target_link_libraries(intentnav_dds_tests PRIVATE intentnav_dds intentnav_sim_dds_robots
+  GTest::gtest_main)
+target_include_directories(intentnav_dds_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(intentnav_dds_tests DISCOVERY_TIMEOUT 60)
 
 # Independent peers: nav_msgs/Odometry compiled by idlc with type information from

@@ -11,7 +11,7 @@
 #include "intentnav/dds/go2_sport_client.h"
 #include "intentnav/dds/motion_streamer.h"
 #include "intentnav/dds/participant.h"
-#include "intentnav/dds/simulated_unitree_robot.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 
 namespace intentnav::dds {
 namespace {

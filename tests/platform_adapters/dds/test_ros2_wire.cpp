@@ -14,7 +14,7 @@
 #include "intentnav/dds/request_client.h"
 #include "intentnav/dds/ros2_odometry_publisher.h"
 #include "intentnav/dds/ros2_waypoint_publisher.h"
-#include "intentnav/dds/simulated_unitree_robot.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "ros2_msgs.h"
 #include "unitree_api.h"
 

@@ -7,7 +7,7 @@
 #include "intentnav/dds/go2_sport_client.h"
 #include "intentnav/dds/participant.h"
 #include "intentnav/dds/request_client.h"
-#include "intentnav/dds/simulated_unitree_robot.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "intentnav/dds/unitree_api.h"
 
 namespace intentnav::dds {

@@ -10,7 +10,7 @@
 #include "intentnav/core/status.h"
 #include "intentnav/dds/participant.h"
 
-namespace intentnav::samples {
+namespace intentnav::sim::dds_robots {
 
 struct StampedPoint {
   double stamp = 0.0;
@@ -31,10 +31,12 @@ class PointReader {
   // Takes everything pending; *newest gets the last one. Returns the number taken.
   int TakeNewest(StampedPoint* newest);
   uint64_t received() const { return received_; }
+  // Writers matched on the topic now.
+  uint32_t matched_writers() const;
 
  private:
   dds_entity_t topic_ = 0, reader_ = 0;
   uint64_t received_ = 0;
 };
 
-}  // namespace intentnav::samples
+}  // namespace intentnav::sim::dds_robots

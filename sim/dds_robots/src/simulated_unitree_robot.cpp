@@ -1,4 +1,4 @@
-#include "intentnav/dds/simulated_unitree_robot.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,9 +1,9 @@
-#include "point_reader.h"
+#include "intentnav/sim/dds_robots/point_reader.h"
 
 #include "intentnav/dds/ros_names.h"
 #include "ros2_msgs.h"
 
-namespace intentnav::samples {
+namespace intentnav::sim::dds_robots {
 
 PointReader::~PointReader() {
   if (reader_ > 0) dds_delete(reader_);
@@ -25,6 +25,12 @@ Status PointReader::Open(const dds::Participant& participant, const std::string&
   dds_delete_qos(qos);
   if (reader_ < 0) return Status(StatusCode::kIo, "dds_create_reader(" + name + ") failed");
   return Status::Ok();
+}
+
+uint32_t PointReader::matched_writers() const {
+  dds_subscription_matched_status_t st{};
+  if (reader_ <= 0 || dds_get_subscription_matched_status(reader_, &st) != DDS_RETCODE_OK) return 0;
+  return st.current_count;
 }
 
 int PointReader::TakeNewest(StampedPoint* newest) {
@@ -50,4 +56,4 @@ int PointReader::TakeNewest(StampedPoint* newest) {
   return n;
 }
 
-}  // namespace intentnav::samples
+}  // namespace intentnav::sim::dds_robots
