@@ -126,10 +126,46 @@ if(TARGET intentnav_dds_capi)
             -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/intentnav/intentnav_dds.h
             -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
 endif()
+if(TARGET intentnav_sim_dds_shared)
+  # libintentnav-sim-dds (the simulated DDS robots) exports exactly intentnav_sim_dds.h.
+  add_test(NAME capi_sim_dds_exports_match_header
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav_sim_dds_shared>
+            -DHEADER=${PROJECT_SOURCE_DIR}/sim/capi/include/intentnav/intentnav_sim_dds.h
+            -DMACRO=INTENTNAV_SIM_DDS_API -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_exports.cmake)
+  # The adapters' library carries no simulated peer (its symbols are all intentnav_*; this
+  # checks the internal names of the robots too).
+  add_test(NAME dds_library_has_no_simulated_peer
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:intentnav_dds_capi>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_no_simulated_peer.cmake)
+endif()
 
 add_subdirectory(platform_adapters/can)
 if(INTENTNAV_WITH_DDS)
   add_subdirectory(platform_adapters/dds)
+endif()
+
+# The DDS samples, each a standalone C project built from the INSTALLED SDK by the
+# installed_samples fixture (samples_build_against_install: sample dir X's binary is
+# tests/installed_samples/build/X/<exe>), each run through one ObjectNav episode in which the
+# robot (libintentnav-sim-dds) answers over loopback DDS. Val house 0, episode 1 succeeds
+# with each robot (README.md of each sample).
+if(INTENTNAV_WITH_DDS AND NOT INTENTNAV_SANITIZE)
+  set(_installed_samples ${CMAKE_BINARY_DIR}/tests/installed_samples)
+  foreach(_sample ros2_waypoints quadruped_go2 humanoid_g1)
+    add_test(NAME sample_${_sample}_episode
+      COMMAND ${_installed_samples}/build/${_sample}/intentnav_${_sample} --house 0 --episode 1
+              --max-seconds 120 --out ${CMAKE_CURRENT_BINARY_DIR}/sample_out/${_sample})
+    set_tests_properties(sample_${_sample}_episode PROPERTIES TIMEOUT 120
+      FIXTURES_REQUIRED installed_samples LABELS "sample;dds")
+  endforeach()
+  # The Python sample: the source bindings over the staging install's libraries.
+  set(_stage_lib ${_installed_samples}/staging/${CMAKE_INSTALL_LIBDIR})
+  add_test(NAME sample_python_ros2_robot
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/samples/python/ros2_robot.py --house 0
+            --episode 1 --config ${_installed_samples}/staging/share/intentnav/configs/habitat_sim.yaml)
+  set_tests_properties(sample_python_ros2_robot PROPERTIES TIMEOUT 120
+    FIXTURES_REQUIRED installed_samples LABELS "sample;dds;python"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;INTENTNAV_LIBRARY=${_stage_lib}/libintentnav.so.1;INTENTNAV_SIM_LIBRARY=${_stage_lib}/libintentnav-sim.so.1;INTENTNAV_DDS_LIBRARY=${_stage_lib}/libintentnav-dds.so.1;INTENTNAV_SIM_DDS_LIBRARY=${_stage_lib}/libintentnav-sim-dds.so.1")
 endif()
 
 # The installed SDK, consumed the way vendors do (find_package and pkg-config). A sanitized

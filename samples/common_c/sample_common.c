@@ -198,6 +198,22 @@ intentnav_status sample_update(intentnav_navigator* nav, double now, intentnav_u
   return intentnav_navigator_update(nav, now, u);
 }
 
+/* mkdir -p: every folder of `dir` that does not exist yet. */
+static void make_dirs(const char* dir) {
+  char path[1024];
+  size_t i, n = strlen(dir);
+  if (n >= sizeof path) return;
+  memcpy(path, dir, n + 1);
+  for (i = 1; i <= n; ++i) {
+    if (path[i] == '/' || path[i] == '\0') {
+      const char c = path[i];
+      path[i] = '\0';
+      (void)mkdir(path, 0755); /* an existing folder is fine */
+      path[i] = c;
+    }
+  }
+}
+
 int sample_report_episode(const char* name, const sample_args* a, uint32_t episode,
                           const intentnav_navigator* nav, intentnav_sim_episode* e,
                           const intentnav_sim_episode_info* info, double sim_seconds) {
@@ -216,7 +232,7 @@ int sample_report_episode(const char* name, const sample_args* a, uint32_t episo
       sim_seconds, m.path_length, m.geodesic_start, m.final_view_point_distance, (int)m.actions,
       (int)m.collisions);
   if (a->out_dir != NULL && a->out_dir[0] != '\0') {
-    (void)mkdir(a->out_dir, 0755); /* one level; an existing folder is fine */
+    make_dirs(a->out_dir);
     snprintf(path, sizeof path, "%s/%s_house%u_ep%u.png", a->out_dir, name, (unsigned)a->house,
              (unsigned)episode);
     if (intentnav_navigator_save_bev_png(nav, 0, path) == INTENTNAV_OK)

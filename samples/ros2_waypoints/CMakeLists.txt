@@ -1,4 +1,5 @@
-# ros2_waypoints: a standalone project built against an installed IntentNav SDK:
+# ros2_waypoints: a standalone project built against an installed IntentNav SDK (with
+# ../common_c):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<SDK prefix> && cmake --build build
 cmake_minimum_required(VERSION 3.16)
 project(intentnav_ros2_waypoints C)

@@ -121,6 +121,8 @@ static int run_episode(host* h, const sample_args* a, uint32_t index) {
   int32_t published = 0, state = INTENTNAV_STATE_IDLE;
   int result = -1;
 
+  t = h->clock;
+
   if ((st = sample_open_episode(a, index, INTENTNAV_SIM_WHEELED, &e, &info)) != INTENTNAV_OK) {
     sample_fail(NAME, "episode", st, intentnav_sim_last_error());
     goto done;

@@ -1,0 +1,21 @@
+# libintentnav-dds ships no test double: neither the simulated Unitree robot nor the ROS 2
+# robot's local planner may be in it (sim/dds_robots, libintentnav-sim-dds, carries them).
+# Usage: cmake -DNM=nm -DLIB=libintentnav-dds.so -P check_no_simulated_peer.cmake
+execute_process(COMMAND ${NM} -C ${LIB} OUTPUT_VARIABLE nm_out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  execute_process(COMMAND ${NM} -C -D ${LIB} OUTPUT_VARIABLE nm_out RESULT_VARIABLE rc)
+endif()
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${LIB}")
+endif()
+foreach(name SimulatedUnitreeRobot LocalPlanner PointReader dds_robots)
+  string(FIND "${nm_out}" "${name}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${LIB} contains ${name} (a simulated peer)")
+  endif()
+endforeach()
+string(LENGTH "${nm_out}" n)
+if(n LESS 1000)
+  message(FATAL_ERROR "nm listed almost nothing in ${LIB}: cannot check")
+endif()
+message(STATUS "no simulated peer in ${LIB}")
