@@ -10,7 +10,11 @@
 #   intentnav-tools    the intentnav-sim CLI (tools)
 #   libintentnav-dds1  the C API of the ROS 2 / Unitree DDS adapters: libintentnav-dds.so.1,
 #                      its header, development link, CMake targets and intentnav-dds.pc
-#                      (dds; INTENTNAV_WITH_DDS builds). Only this package needs Cyclone DDS.
+#                      (dds; INTENTNAV_WITH_DDS builds). Of the SDK's own packages only this
+#                      one and the next need Cyclone DDS.
+#   libintentnav-sim-dds1  the simulated ROS 2 and Unitree robots (test doubles of the robots
+#                      libintentnav-dds talks to): libintentnav-sim-dds.so.1, its header,
+#                      development link, CMake targets and intentnav-sim-dds.pc (simdds)
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
 # static library and the CMake package's find_dependency calls need.
 set(CPACK_GENERATOR DEB)
@@ -28,11 +32,14 @@ endif()
 if(TARGET intentnav_dds_capi)
   list(APPEND CPACK_COMPONENTS_ALL dds)
 endif()
+if(TARGET intentnav_sim_dds_shared)
+  list(APPEND CPACK_COMPONENTS_ALL simdds)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # libintentnav-dds links libintentnav.so.1 of this build (not an installed package yet):
 # dpkg-shlibdeps finds it here, and the dependency on libintentnav1 is named below.
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/capi)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/capi ${PROJECT_BINARY_DIR}/sim)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
 # Library packages carry the SONAME's major (Debian policy 8.1).
 set(_so ${PROJECT_VERSION_MAJOR})
@@ -64,6 +71,14 @@ set(CPACK_DEBIAN_DDS_PACKAGE_NAME libintentnav-dds1)
 set(CPACK_DEBIAN_DDS_PACKAGE_DEPENDS "libintentnav1 (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_DDS_DESCRIPTION
   "IntentNav SDK: C API of the ROS 2 (/way_point, /state_estimation) and Unitree Go2/G1 adapters over Cyclone DDS")
+# The simulated DDS robots: Cyclone DDS and libintentnav-sim from dpkg-shlibdeps; the header
+# includes intentnav_dds.h and intentnav_sim.h, so it needs both packages by version.
+set(CPACK_DEBIAN_SIMDDS_PACKAGE_NAME libintentnav-sim-dds${_so})
+set(CPACK_DEBIAN_SIMDDS_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_SIMDDS_PACKAGE_DEPENDS
+  "libintentnav-sim${_so} (= ${PROJECT_VERSION}), libintentnav-sim-dev (= ${PROJECT_VERSION}), libintentnav-dds${_so} (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_SIMDDS_DESCRIPTION
+  "IntentNav SDK: simulated ROS 2 (/way_point robot) and Unitree Go2/G1 robots over Cyclone DDS, for samples and tests")
 # The simulator benchmarks the learned selector by default when it is installed.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)

@@ -49,7 +49,7 @@ static void test_waypoints_config_errors(void) {
   expect_create_error("NULL");
   CHECK_STATUS(NULL, intentnav_ros2_waypoints_create(&c, INTENTNAV_API_VERSION, NULL),
                INTENTNAV_ERROR_NULL_ARGUMENT);
-  CHECK_STATUS(NULL, intentnav_ros2_waypoints_create(&c, 10000, &w),
+  CHECK_STATUS(NULL, intentnav_ros2_waypoints_create(&c, INTENTNAV_API_VERSION + 10000, &w),
                INTENTNAV_ERROR_VERSION_MISMATCH);
   CHECK_STATUS(NULL, intentnav_ros2_waypoints_create(&c, INTENTNAV_API_VERSION + 100, &w),
                INTENTNAV_ERROR_VERSION_MISMATCH);

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Checks docs/c-api-guide.md against the C headers (standard library only): intentnav.h and
-intentnav_dds.h (the DDS adapters' library).
+intentnav_dds.h (the DDS adapters' library) and intentnav_sim_dds.h (the simulated DDS robots).
 
 Usage: check_capi_doc.py <repository root>
 
-1. Every function declared with INTENTNAV_API in either header is named in the guide.
+1. Every function declared with INTENTNAV_API (INTENTNAV_SIM_DDS_API) in these headers is named
+   in the guide.
 2. Every status code of the header's `intentnav_status` enum (except the reserved range
    markers) has a row in the guide's status table (a table row whose first cell is the
    back-quoted name), with the value the header pins.
@@ -29,6 +30,13 @@ def main():
     if len(dds_functions) < 20:
         sys.exit("the checker no longer understands intentnav_dds.h")
     functions += dds_functions
+    sim_dds_header = open(os.path.join(root, "sim/capi/include/intentnav/intentnav_sim_dds.h"),
+                          encoding="utf-8").read()
+    sim_dds_functions = re.findall(r"\bINTENTNAV_SIM_DDS_API\b[^;(]*?\b(intentnav_\w+)\s*\(",
+                                   re.sub(r"/\*.*?\*/", "", sim_dds_header, flags=re.S))
+    if len(sim_dds_functions) < 10:
+        sys.exit("the checker no longer understands intentnav_sim_dds.h")
+    functions += sim_dds_functions
     enum = re.search(r"typedef\s+enum\s+intentnav_status\s*\{(.*?)\}\s*intentnav_status\s*;", text, re.S)
     if len(functions) < 40 or not enum:
         sys.exit("the checker no longer understands intentnav.h")

@@ -26,7 +26,7 @@ if(WITH_LEARNED)
   list(APPEND packages intentnav-learned)
 endif()
 if(WITH_DDS)
-  list(APPEND packages libintentnav-dds1)
+  list(APPEND packages libintentnav-dds1 libintentnav-sim-dds1)
 endif()
 foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
@@ -104,7 +104,20 @@ if(WITH_DDS)
       "depends_libintentnav-dds1;libintentnav1 (= ${VERSION})" "depends_libintentnav-dds1;libddsc"
       "contents_libintentnav-dds1;./usr/lib/libintentnav-dds.so.${VERSION}"
       "contents_libintentnav-dds1;./usr/include/intentnav/intentnav_dds.h"
-      "contents_libintentnav-dds1;./usr/lib/pkgconfig/intentnav-dds.pc")
+      "contents_libintentnav-dds1;./usr/lib/pkgconfig/intentnav-dds.pc"
+      "contents_libintentnav-sim-dds1;./usr/lib/libintentnav-sim-dds.so.${VERSION}"
+      "contents_libintentnav-sim-dds1;./usr/include/intentnav/intentnav_sim_dds.h"
+      "contents_libintentnav-sim-dds1;IntentNavSimDdsTargets.cmake"
+      "contents_libintentnav-sim-dds1;./usr/lib/pkgconfig/intentnav-sim-dds.pc"
+      "depends_libintentnav-sim-dds1;libintentnav-dds1 (= ${VERSION})"
+      "depends_libintentnav-sim-dds1;libintentnav-sim1 (= ${VERSION})")
+  # The simulated robots are not in the adapters' package.
+  foreach(leak "intentnav_sim_dds.h" "libintentnav-sim-dds" "IntentNavSimDdsTargets")
+    string(FIND "${contents_libintentnav-dds1}" "${leak}" at)
+    if(at GREATER_EQUAL 0)
+      message(FATAL_ERROR "libintentnav-dds1 contains ${leak}")
+    endif()
+  endforeach()
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")

@@ -152,8 +152,9 @@ INTENTNAV_SIM_DDS_API intentnav_status intentnav_sim_unitree_robot_create(
     uint32_t api_version, intentnav_sim_unitree_robot** out);
 INTENTNAV_SIM_DDS_API void intentnav_sim_unitree_robot_destroy(intentnav_sim_unitree_robot* robot);
 
-/** Blocks until `count` requests in all were taken by ticks or are waiting to be (the
- *  host's velocity_sent + stops_sent); TIMEOUT after timeout_s (finite, 0..60). */
+/** Takes pending requests at the latest tick's time (they act from then on) until `count`
+ *  requests in all were taken (the host's velocity_sent + stops_sent); TIMEOUT after
+ *  timeout_s (finite, 0..60); NOT_READY before the first tick. */
 INTENTNAV_SIM_DDS_API intentnav_status intentnav_sim_unitree_robot_wait_for_requests(
     intentnav_sim_unitree_robot* robot, uint64_t count, double timeout_s);
 /** Moves the episode's agent by the twist held since the previous tick (as long as it held),
