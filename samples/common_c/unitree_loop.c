@@ -19,7 +19,9 @@
 #include "intentnav/intentnav_sim.h"
 #include "intentnav/intentnav_sim_dds.h"
 
-#define CONTROL_PERIOD 0.25 /* s of sim time per cycle (one step of the episode) */
+/* s of sim time per cycle, one step of the episode: a multiple of the simulator's 20 ms
+ * integration step (it rounds a duration to whole steps). */
+#define CONTROL_PERIOD 0.2
 #define DELIVERY_TIMEOUT 2.0
 #define DISCOVERY_TIMEOUT 10.0
 

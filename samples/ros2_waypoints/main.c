@@ -29,7 +29,9 @@
 #endif
 
 #define NAME "ros2_waypoints"
-#define CONTROL_PERIOD 0.25  /* s of sim time per cycle (one step of the episode) */
+/* s of sim time per cycle, one step of the episode: a multiple of the simulator's 20 ms
+ * integration step (it rounds a duration to whole steps). */
+#define CONTROL_PERIOD 0.2
 #define DELIVERY_TIMEOUT 2.0 /* s of wall time a sample may take across loopback */
 #define DISCOVERY_TIMEOUT 10.0
 

@@ -83,3 +83,10 @@ if(TARGET intentnav_dds_capi)
     set_tests_properties(capi_dds_${_t}_c PROPERTIES TIMEOUT 60)
   endforeach()
 endif()
+# The simulated DDS robots (libintentnav-sim-dds) against libintentnav-dds's objects.
+if(TARGET intentnav_sim_dds_shared)
+  intentnav_add_c_api_test(capi_sim_dds_c intentnav_capi_sim_dds_c_test test_capi_sim_dds.c
+    intentnav_sim_dds_shared intentnav_sim_shared intentnav_dds_capi m)
+  target_compile_options(intentnav_capi_sim_dds_c_test PRIVATE -Wno-unused-function)
+  set_tests_properties(capi_sim_dds_c PROPERTIES TIMEOUT 60)
+endif()

@@ -17,10 +17,10 @@
  *
  * The caller owns the clock: tick(now) advances the robot from the previous tick to `now`
  * (one step_velocity of the episode, which counts against its max_actions: tick at the
- * sensor rate, e.g. every 0.25 s). Samples arrive asynchronously (Cyclone's threads); the
- * wait_for_* calls block, bounded, until the robot has seen what the host sent, so that a
- * run in simulated time does not depend on the machine's speed. A real robot needs none of
- * them.
+ * sensor rate, e.g. every 0.2 s: step_velocity rounds a duration to whole 20 ms steps). Samples
+ * arrive asynchronously (Cyclone's threads); the wait_for_* calls block, bounded, until the robot
+ * has seen what the host sent, so that a run in simulated time does not depend on the machine's
+ * speed. A real robot needs none of them.
  *
  * Conventions are intentnav_sim.h's (statuses, struct_size, api_version, this library's own
  * last error per thread: intentnav_sim_dds_last_error). The domain settings are
