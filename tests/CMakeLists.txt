@@ -151,10 +151,14 @@ endif()
 # with each robot (README.md of each sample).
 if(INTENTNAV_WITH_DDS AND NOT INTENTNAV_SANITIZE)
   set(_installed_samples ${CMAKE_BINARY_DIR}/tests/installed_samples)
+  # One DDS domain each: parallel runs never see each other's robot.
+  set(_domain 190)
   foreach(_sample ros2_waypoints quadruped_go2 humanoid_g1)
     add_test(NAME sample_${_sample}_episode
       COMMAND ${_installed_samples}/build/${_sample}/intentnav_${_sample} --house 0 --episode 1
-              --max-seconds 120 --out ${CMAKE_CURRENT_BINARY_DIR}/sample_out/${_sample})
+              --max-seconds 120 --domain ${_domain}
+              --out ${CMAKE_CURRENT_BINARY_DIR}/sample_out/${_sample})
+    math(EXPR _domain "${_domain} + 1")
     set_tests_properties(sample_${_sample}_episode PROPERTIES TIMEOUT 120
       FIXTURES_REQUIRED installed_samples LABELS "sample;dds")
   endforeach()
@@ -162,7 +166,8 @@ if(INTENTNAV_WITH_DDS AND NOT INTENTNAV_SANITIZE)
   set(_stage_lib ${_installed_samples}/staging/${CMAKE_INSTALL_LIBDIR})
   add_test(NAME sample_python_ros2_robot
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/samples/python/ros2_robot.py --house 0
-            --episode 1 --config ${_installed_samples}/staging/share/intentnav/configs/habitat_sim.yaml)
+            --episode 1 --domain 193
+            --config ${_installed_samples}/staging/share/intentnav/configs/habitat_sim.yaml)
   set_tests_properties(sample_python_ros2_robot PROPERTIES TIMEOUT 120
     FIXTURES_REQUIRED installed_samples LABELS "sample;dds;python"
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python;INTENTNAV_LIBRARY=${_stage_lib}/libintentnav.so.1;INTENTNAV_SIM_LIBRARY=${_stage_lib}/libintentnav-sim.so.1;INTENTNAV_DDS_LIBRARY=${_stage_lib}/libintentnav-dds.so.1;INTENTNAV_SIM_DDS_LIBRARY=${_stage_lib}/libintentnav-sim-dds.so.1")

@@ -37,7 +37,7 @@ static void usage(const char* name) {
   printf(
       "usage: %s [--split val|train|test] [--house N] [--episode N] [--episodes N]\n"
       "          [--out DIR] [--config PATH] [--selector NAME] [--max-seconds S]\n"
-      "          [--camera-height M]\n"
+      "          [--camera-height M] [--domain N]\n"
       "       %s --network-interface IFACE [--duration S] [--vx M/S] [--wz RAD/S]\n"
       "  (bring-up on a real robot network, without the simulator)\n",
       name, name);
@@ -71,6 +71,8 @@ int sample_parse_args(int argc, char** argv, const char* name, sample_args* a) {
       ok = parse_double(v, &a->max_seconds) && a->max_seconds > 0.0;
     else if (strcmp(k, "--camera-height") == 0 && ok)
       ok = parse_double(v, &a->camera_height) && a->camera_height > 0.0;
+    else if (strcmp(k, "--domain") == 0 && ok)
+      ok = parse_u32(v, &a->domain_id) && a->domain_id <= 232;
     else if (strcmp(k, "--network-interface") == 0 && ok)
       a->network_interface = v;
     else if (strcmp(k, "--duration") == 0 && ok)
@@ -91,8 +93,8 @@ int sample_parse_args(int argc, char** argv, const char* name, sample_args* a) {
   return 0;
 }
 
-void sample_loopback_domain(intentnav_dds_domain* d) {
-  d->domain_id = 0;
+void sample_loopback_domain(const sample_args* a, intentnav_dds_domain* d) {
+  d->domain_id = a->domain_id;
   d->network_interface = "lo";
   d->allow_multicast = 0;
   d->peers = "127.0.0.1";

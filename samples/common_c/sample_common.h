@@ -22,6 +22,7 @@ typedef struct sample_args {
   const char* selector;          /* --selector (nearest) */
   double max_seconds;            /* --max-seconds of sim time per episode */
   double camera_height;          /* --camera-height: m above the floor */
+  uint32_t domain_id;            /* --domain: DDS domain (0, as ROS 2 and Unitree robots) */
   const char* network_interface; /* --network-interface: real robot bring-up (no simulator) */
   double duration;               /* --duration: s of bring-up */
   double vx, wz;                 /* --vx, --wz: bring-up test twist (0: hold zero) */
@@ -31,9 +32,10 @@ typedef struct sample_args {
  * bad argument (printed). */
 int sample_parse_args(int argc, char** argv, const char* name, sample_args* a);
 
-/* The single-host DDS settings of the simulated robot: interface lo, multicast off, peer
- * 127.0.0.1 (Cyclone then picks the participant index). A real robot: its NIC instead. */
-void sample_loopback_domain(intentnav_dds_domain* domain);
+/* The single-host DDS settings of the simulated robot on a->domain_id: interface lo,
+ * multicast off, peer 127.0.0.1 (Cyclone then picks the participant index). A real robot:
+ * its NIC instead. */
+void sample_loopback_domain(const sample_args* a, intentnav_dds_domain* domain);
 
 /* The episode of the arguments (index `episode`) with the camera of `a`. */
 intentnav_status sample_open_episode(const sample_args* a, uint32_t episode, int32_t profile,

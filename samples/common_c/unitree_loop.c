@@ -111,7 +111,7 @@ static int run_episode(unitree_host* h, const sample_args* a, uint32_t index) {
     goto done;
   }
   intentnav_sim_unitree_robot_config_init(&rc);
-  sample_loopback_domain(&rc.domain);
+  sample_loopback_domain(a, &rc.domain);
   rc.robot = h->spec->robot;
   if ((st = intentnav_sim_unitree_robot_create(&rc, e, INTENTNAV_API_VERSION, &robot)) !=
       INTENTNAV_OK) {
@@ -228,10 +228,11 @@ int unitree_sample_run(const unitree_robot_spec* spec, const sample_args* a) {
   uc.max_vx = spec->max_vx;
   uc.max_vy = spec->max_vy;
   uc.max_wz = spec->max_wz;
+  uc.domain.domain_id = a->domain_id;
   if (a->network_interface != NULL)
     uc.domain.network_interface = a->network_interface;
   else
-    sample_loopback_domain(&uc.domain);
+    sample_loopback_domain(a, &uc.domain);
   if ((st = intentnav_unitree_create(&uc, INTENTNAV_API_VERSION, &h.client)) != INTENTNAV_OK) {
     sample_fail(spec->name, "Unitree client", st, intentnav_unitree_last_error(NULL));
     goto done;

@@ -29,9 +29,9 @@ PERIOD = 0.2  # s of sim time per cycle: one step of the episode (whole 20 ms si
 DELIVERY_TIMEOUT = 2.0  # s of wall time for a sample to cross loopback
 
 
-def loopback() -> dds.Domain:
+def loopback(domain_id: int) -> dds.Domain:
     """The single-host DDS settings: interface lo, multicast off, peer 127.0.0.1."""
-    return dds.Domain(0, "lo", False, ["127.0.0.1"])
+    return dds.Domain(domain_id, "lo", False, ["127.0.0.1"])
 
 
 def pose_back(odometry: dds.Ros2Odometry, navigator: intentnav.Navigator, stamp: float) -> None:
@@ -56,12 +56,12 @@ def sensors_in(navigator: intentnav.Navigator, episode: sim.Episode, stamp: floa
 
 
 def run(args: argparse.Namespace) -> int:
-    waypoints = dds.Ros2Waypoints(dds.Ros2WaypointsConfig(domain=loopback()))
-    odometry = dds.Ros2Odometry(dds.Ros2OdometryConfig(domain=loopback()))
+    waypoints = dds.Ros2Waypoints(dds.Ros2WaypointsConfig(domain=loopback(args.domain)))
+    odometry = dds.Ros2Odometry(dds.Ros2OdometryConfig(domain=loopback(args.domain)))
     navigator = intentnav.Navigator.from_file(args.config)
     navigator.load_selector(args.selector)
     episode = sim.Episode(args.split, args.house, args.episode)
-    robot = sim_dds.SimRos2Robot(episode, sim_dds.SimRos2RobotConfig(domain=loopback()))
+    robot = sim_dds.SimRos2Robot(episode, sim_dds.SimRos2RobotConfig(domain=loopback(args.domain)))
     try:
         robot.wait_for_peers(10.0)
         while not (waypoints.status()["waypoint_subscribers"] and odometry.status()["publishers"]):
@@ -116,6 +116,7 @@ def main() -> int:
     p.add_argument("--config", default="/usr/share/intentnav/configs/habitat_sim.yaml")
     p.add_argument("--selector", default="nearest")
     p.add_argument("--max-seconds", type=float, default=120.0)
+    p.add_argument("--domain", type=int, default=0, help="DDS domain id (0)")
     return run(p.parse_args())
 
 

@@ -130,7 +130,7 @@ static int run_episode(host* h, const sample_args* a, uint32_t index) {
     goto done;
   }
   intentnav_sim_ros2_robot_config_init(&rc);
-  sample_loopback_domain(&rc.domain);
+  sample_loopback_domain(a, &rc.domain);
   if ((st = intentnav_sim_ros2_robot_create(&rc, e, INTENTNAV_API_VERSION, &robot)) !=
       INTENTNAV_OK) {
     sample_fail(NAME, "simulated robot", st, intentnav_sim_dds_last_error());
@@ -279,9 +279,10 @@ int main(int argc, char** argv) {
   if (a.network_interface != NULL) {
     wc.domain.network_interface = a.network_interface;
     oc.domain.network_interface = a.network_interface;
+    wc.domain.domain_id = oc.domain.domain_id = a.domain_id;
   } else {
-    sample_loopback_domain(&wc.domain);
-    sample_loopback_domain(&oc.domain);
+    sample_loopback_domain(&a, &wc.domain);
+    sample_loopback_domain(&a, &oc.domain);
   }
   if ((st = intentnav_ros2_odometry_create(&oc, INTENTNAV_API_VERSION, &h.odometry)) !=
       INTENTNAV_OK) {

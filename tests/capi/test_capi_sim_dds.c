@@ -21,7 +21,7 @@
 #include "capi_check.h"
 #include "dds/capi_dds_util.h"
 
-enum { kRos2Domain = 186, kUnitreeDomain = 187 };
+enum { kRos2Domain = 195, kUnitreeDomain = 196 };
 
 static intentnav_sim_episode* make_episode(int32_t profile) {
   intentnav_sim_episode_config c;
