@@ -33,7 +33,15 @@ file(GLOB_RECURSE headers RELATIVE ${staging}/include ${staging}/include/*)
 set(expected_headers
     "intentnav/intentnav.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h;intentnav/intentnav_sim.h")
 if(WITH_DDS)
-  set(expected_headers "intentnav/intentnav.h;intentnav/intentnav_dds.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h;intentnav/intentnav_sim.h")
+  set(expected_headers "intentnav/intentnav.h;intentnav/intentnav_dds.h;intentnav/intentnav_export.h;intentnav/intentnav_selector_module.h;intentnav/intentnav_sim.h;intentnav/intentnav_sim_dds.h")
+  # The simulated DDS robots' library and its CMake and pkg-config files.
+  foreach(f libintentnav-sim-dds.so.1 cmake/IntentNav/IntentNavSimDdsTargets.cmake
+            pkgconfig/intentnav-sim-dds.pc)
+    file(GLOB hit ${staging}/lib/${f} ${staging}/lib/*/${f})
+    if(NOT hit)
+      message(FATAL_ERROR "not installed: lib/${f}")
+    endif()
+  endforeach()
 endif()
 if(NOT headers STREQUAL expected_headers)
   message(FATAL_ERROR "installed headers: ${headers}")
