@@ -19,7 +19,8 @@ if(BUILD_TESTING AND INTENTNAV_PYTHON3 AND NOT INTENTNAV_SANITIZE)
   if(TARGET intentnav_dds_capi)
     # intentnav.dds: libintentnav-dds and the C tests' DDS peer (tests/capi).
     list(APPEND _intentnav_py_env "INTENTNAV_DDS_LIBRARY=$<TARGET_FILE:intentnav_dds_capi>"
-         "INTENTNAV_CAPI_DDS_PEER=$<TARGET_FILE:intentnav_capi_dds_peer>")
+         "INTENTNAV_CAPI_DDS_PEER=$<TARGET_FILE:intentnav_capi_dds_peer>"
+         "INTENTNAV_SIM_DDS_LIBRARY=$<TARGET_FILE:intentnav_sim_dds_shared>")
   endif()
   add_test(NAME python_bindings
            COMMAND ${INTENTNAV_PYTHON3} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)

@@ -603,3 +603,19 @@ def byref_or_none(obj: Any) -> Any:
 
 
 c_uint8_p = POINTER(c_uint8)
+
+
+def struct_dict(s: Any) -> dict:
+    """The fields of a C status / info structure after struct_size, bytes decoded."""
+    out = {}
+    for name, _ in s._fields_[1:]:
+        v = getattr(s, name)
+        out[name] = v.decode("utf-8", "replace") if isinstance(v, bytes) else v
+    return out
+
+
+def declare(library: Any, name: str, restype: Any, *argtypes: Any) -> None:
+    """Sets the result and argument types of `library`'s function `name`."""
+    f = getattr(library, name)
+    f.restype = restype
+    f.argtypes = list(argtypes)

@@ -297,8 +297,10 @@ class UnitreeConfig:
     g1_velocity_duration: float = _UD.g1_velocity_duration
 
 
-def _to_c(config: Any, struct_type: Any, obj: str) -> Tuple[Any, list]:
-    c, keep = _init(struct_type, obj), []
+def _fill(c: Any, config: Any) -> list:
+    """Copies a config dataclass into its C struct `c` (initialised by its config_init);
+    returns the encoded strings the struct points to (keep them alive with it)."""
+    keep: list = []
     for f in fields(config):
         v = getattr(config, f.name)
         if f.name == "domain":
@@ -311,7 +313,12 @@ def _to_c(config: Any, struct_type: Any, obj: str) -> Tuple[Any, list]:
             setattr(c, f.name, v)
         else:
             setattr(c, f.name, int(v))
-    return c, keep
+    return keep
+
+
+def _to_c(config: Any, struct_type: Any, obj: str) -> Tuple[Any, list]:
+    c = _init(struct_type, obj)
+    return c, _fill(c, config)
 
 
 # --------------------------------------------------------------------------- handles
@@ -369,12 +376,7 @@ class _DdsHandle(OwnedHandle):
         return s
 
 
-def _as_dict(s: Any) -> dict:
-    out = {}
-    for name, _ in s._fields_[1:]:
-        v = getattr(s, name)
-        out[name] = v.decode("utf-8", "replace") if isinstance(v, bytes) else v
-    return out
+_as_dict = _native.struct_dict
 
 
 class Ros2Waypoints(_DdsHandle):

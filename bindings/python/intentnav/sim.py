@@ -166,12 +166,7 @@ def _episode_lib() -> Any:
     return lib
 
 
-def _as_dict(s: Any) -> dict:
-    out = {}
-    for name, _ in s._fields_[1:]:
-        v = getattr(s, name)
-        out[name] = v.decode("utf-8", "replace") if isinstance(v, bytes) else v
-    return out
+_as_dict = _native.struct_dict
 
 
 class Episode:

@@ -14,14 +14,16 @@ and its episode from one thread; the episode must outlive the robot.
 
 from __future__ import annotations
 
+import functools
+
 from ctypes import POINTER, Structure, byref, c_char, c_char_p, c_double, c_int32, c_uint32
 from ctypes import c_uint64, c_void_p
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from . import _native
 from ._handle import OwnedHandle
-from .dds import Domain, UnitreeRobot, _Domain
+from .dds import Domain, UnitreeRobot, _Domain, _fill, _text
 from .errors import HandleClosedError, error_for
 from .sim import Episode
 
@@ -65,12 +67,7 @@ lib = _native.load_library(
     "INTENTNAV_SIM_DDS_LIBRARY to its full path)")
 _st = c_int32
 P = POINTER
-
-
-def _decl(name: str, restype: Any, *argtypes: Any) -> None:
-    f = getattr(lib, name)
-    f.restype = restype
-    f.argtypes = list(argtypes)
+_decl = functools.partial(_native.declare, lib)
 
 
 _decl("intentnav_sim_dds_version", c_uint32)
@@ -92,10 +89,6 @@ def _init(struct_type: Any, obj: str) -> Any:
     c = struct_type()
     getattr(lib, f"intentnav_sim_{obj}_config_init")(byref(c))
     return c
-
-
-def _text(v: Optional[bytes]) -> str:
-    return (v or b"").decode("utf-8")
 
 
 _RD, _UD = _init(_Ros2RobotConfig, "ros2_robot"), _init(_UnitreeRobotConfig, "unitree_robot")
@@ -125,34 +118,14 @@ class SimUnitreeRobotConfig:
 
 
 def _to_c(config: Any, struct_type: Any, obj: str) -> Any:
-    c, keep = _init(struct_type, obj), []
-    for f in fields(config):
-        v = getattr(config, f.name)
-        if f.name == "domain":
-            v._fill(c.domain, keep)
-        elif isinstance(v, str):
-            b = v.encode("utf-8")
-            keep.append(b)
-            setattr(c, f.name, b)
-        elif isinstance(v, float):
-            setattr(c, f.name, v)
-        else:
-            setattr(c, f.name, int(v))
-    return c, keep
+    c = _init(struct_type, obj)
+    return c, _fill(c, config)
 
 
 def _check(status: int, function: str) -> None:
     if status != 0:
         msg = lib.intentnav_sim_dds_last_error()
         raise error_for(status, (msg or b"").decode("utf-8", "replace"), function)
-
-
-def _as_dict(s: Any) -> dict:
-    out = {}
-    for name, _ in s._fields_[1:]:
-        v = getattr(s, name)
-        out[name] = v.decode("utf-8", "replace") if isinstance(v, bytes) else v
-    return out
 
 
 class _SimRobot(OwnedHandle):
@@ -188,7 +161,7 @@ class _SimRobot(OwnedHandle):
         s = _native.new(self._status_type)
         _check(getattr(lib, f"intentnav_sim_{self._obj}_get_status")(self._handle(), byref(s)),
                f"intentnav_sim_{self._obj}_get_status")
-        return _as_dict(s)
+        return _native.struct_dict(s)
 
 
 class SimRos2Robot(_SimRobot):
