@@ -26,8 +26,8 @@
 #include "intentnav/dds/ros2_odometry_subscriber.h"
 #include "intentnav/dds/ros_conversions.h"
 #include "intentnav/dds/ros_names.h"
-#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "intentnav/dds/unitree_api.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "ros2_msgs.h"
 #include "unitree_api.h"
 

@@ -45,7 +45,7 @@ static void usage(const char* name) {
 
 int sample_parse_args(int argc, char** argv, const char* name, sample_args* a) {
   int i;
-  for (i = 1; i < argc; ++i) {
+  for (i = 1; i < argc; i += 2) { /* --key value pairs */
     const char* k = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : NULL;
     int ok = v != NULL;
@@ -88,7 +88,6 @@ int sample_parse_args(int argc, char** argv, const char* name, sample_args* a) {
       fprintf(stderr, "%s: bad or incomplete argument %d (see --help)\n", name, i);
       return 2;
     }
-    ++i;
   }
   return 0;
 }

@@ -7,8 +7,8 @@
 #include "intentnav/dds/go2_sport_client.h"
 #include "intentnav/dds/participant.h"
 #include "intentnav/dds/request_client.h"
-#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 #include "intentnav/dds/unitree_api.h"
+#include "intentnav/sim/dds_robots/simulated_unitree_robot.h"
 
 namespace intentnav::dds {
 namespace {
