@@ -115,7 +115,7 @@ def main() -> int:
     p.add_argument("--episode", type=int, default=1)
     p.add_argument("--config", default="/usr/share/intentnav/configs/habitat_sim.yaml")
     p.add_argument("--selector", default="nearest")
-    p.add_argument("--max-seconds", type=float, default=120.0)
+    p.add_argument("--max-seconds", type=float, default=100.0)
     p.add_argument("--domain", type=int, default=0, help="DDS domain id (0)")
     return run(p.parse_args())
 

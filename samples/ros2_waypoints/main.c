@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
   a.out_dir = "out/" NAME;
   a.config = INTENTNAV_CONFIG_DIR "/habitat_sim.yaml";
   a.selector = "nearest";
-  a.max_seconds = 120.0;
+  a.max_seconds = 100.0;  /* the episode's 500 steps of 0.2 s */
   a.camera_height = 0.88; /* the camera mount of habitat_sim.yaml */
   a.duration = 10.0;
   if ((r = sample_parse_args(argc, argv, NAME, &a)) != 0) return r == 1 ? 0 : 2;
