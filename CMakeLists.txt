@@ -94,6 +94,10 @@ add_subdirectory(capi)
 add_subdirectory(modules)
 add_subdirectory(sim)
 add_subdirectory(platform_adapters)
+if(INTENTNAV_WITH_DDS)
+  # The simulated DDS robots need the adapters and the simulator.
+  add_subdirectory(sim/dds_robots)
+endif()
 # The embodiment samples are built against the installed SDK only (samples/CMakeLists.txt,
 # ctest samples_build_against_install); map_generated_scene uses the simulator's analytic
 # scene and is built here.

@@ -1,15 +1,14 @@
-add_executable(intentnav_humanoid_g1 main.cpp)
-target_link_libraries(intentnav_humanoid_g1 PRIVATE intentnav_samples_dds_common)
-# Inflation for the synthetic houses (built for a 0.18 m agent): see README.md.
-target_compile_definitions(intentnav_humanoid_g1 PRIVATE
-  INTENTNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" INTENTNAV_G1_SIM_INFLATION=0.0)
-if(BUILD_TESTING)
-  add_test(NAME sample_humanoid_g1_episode
-    COMMAND intentnav_humanoid_g1 --house 100003 --episode 5 --max-seconds 120
-            --out ${CMAKE_CURRENT_BINARY_DIR}/test_out)
-  set_tests_properties(sample_humanoid_g1_episode PROPERTIES TIMEOUT 120 LABELS "sample;dds")
-  # Bring-up mode against a simulated robot in the same process (no sim world).
-  add_test(NAME sample_humanoid_g1_bringup_dry_run
-    COMMAND intentnav_humanoid_g1 --network-interface lo --simulated-peer --duration 1 --vx 0.2)
-  set_tests_properties(sample_humanoid_g1_bringup_dry_run PROPERTIES TIMEOUT 30 LABELS "sample;dds")
+# humanoid_g1: a standalone project built against an installed IntentNav SDK (with ../common_c):
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<SDK prefix> && cmake --build build
+cmake_minimum_required(VERSION 3.16)
+project(intentnav_humanoid_g1 C)
+find_package(IntentNav 1.0 REQUIRED COMPONENTS sim dds sim_dds)
+add_executable(intentnav_humanoid_g1 main.c ../common_c/sample_common.c ../common_c/unitree_loop.c)
+target_include_directories(intentnav_humanoid_g1 PRIVATE ../common_c)
+set_target_properties(intentnav_humanoid_g1 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(intentnav_humanoid_g1 PRIVATE IntentNav::intentnav IntentNav::intentnav_dds
+  IntentNav::intentnav_sim IntentNav::intentnav_sim_dds m)
+# The installed configurations (share/intentnav/configs); --config overrides.
+if(DEFINED IntentNav_CONFIG_DIR)
+  target_compile_definitions(intentnav_humanoid_g1 PRIVATE INTENTNAV_CONFIG_DIR="${IntentNav_CONFIG_DIR}")
 endif()

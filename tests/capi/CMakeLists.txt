@@ -70,7 +70,7 @@ if(TARGET intentnav_dds_capi)
   add_executable(intentnav_capi_dds_peer dds/capi_dds_peer.cpp)
   target_include_directories(intentnav_capi_dds_peer PRIVATE
     ${PROJECT_SOURCE_DIR}/tests/platform_adapters/dds)
-  target_link_libraries(intentnav_capi_dds_peer PRIVATE intentnav_dds)
+  target_link_libraries(intentnav_capi_dds_peer PRIVATE intentnav_dds intentnav_sim_dds_robots)
   foreach(_t ros2 unitree)
     intentnav_add_c_api_test(capi_dds_${_t}_c intentnav_capi_dds_${_t}_c_test
       test_capi_dds_${_t}.c intentnav_dds_capi m)
@@ -82,4 +82,11 @@ if(TARGET intentnav_dds_capi)
       intentnav_rosidl_odometry_peer)
     set_tests_properties(capi_dds_${_t}_c PROPERTIES TIMEOUT 60)
   endforeach()
+endif()
+# The simulated DDS robots (libintentnav-sim-dds) against libintentnav-dds's objects.
+if(TARGET intentnav_sim_dds_shared)
+  intentnav_add_c_api_test(capi_sim_dds_c intentnav_capi_sim_dds_c_test test_capi_sim_dds.c
+    intentnav_sim_dds_shared intentnav_sim_shared intentnav_dds_capi m)
+  target_compile_options(intentnav_capi_sim_dds_c_test PRIVATE -Wno-unused-function)
+  set_tests_properties(capi_sim_dds_c PROPERTIES TIMEOUT 60)
 endif()
