@@ -161,7 +161,7 @@ static int run_episode(unitree_host* h, const sample_args* a, uint32_t index) {
       break;
     t += CONTROL_PERIOD; /* the robot moves */
     st = intentnav_sim_unitree_robot_tick(robot, t);
-    if (st == INTENTNAV_ERROR_NOT_READY) break; /* the episode's step budget is spent */
+    if (st == INTENTNAV_ERROR_NOT_READY) break; /* the simulator ended the episode (its 125 s) */
     if (st != INTENTNAV_OK) {
       sample_fail(name, "robot tick", st, intentnav_sim_dds_last_error());
       goto done;

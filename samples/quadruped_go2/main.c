@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   a.out_dir = "out/quadruped_go2";
   a.config = INTENTNAV_CONFIG_DIR "/quadruped_go2.yaml";
   a.selector = "nearest";
-  a.max_seconds = 100.0;  /* the episode's 500 steps of 0.2 s */
+  a.max_seconds = 100.0;  /* s of sim time (the simulator ends an episode at 125 s) */
   a.camera_height = 0.10; /* the camera mount of quadruped_go2.yaml (floor at z = 0) */
   a.duration = 5.0;
   if ((r = sample_parse_args(argc, argv, spec.name, &a)) != 0) return r == 1 ? 0 : 2;

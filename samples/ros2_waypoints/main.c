@@ -209,7 +209,7 @@ static int run_episode(host* h, const sample_args* a, uint32_t index) {
     }
     t += CONTROL_PERIOD; /* the robot moves */
     st = intentnav_sim_ros2_robot_tick(robot, t);
-    if (st == INTENTNAV_ERROR_NOT_READY) break; /* the episode's step budget is spent */
+    if (st == INTENTNAV_ERROR_NOT_READY) break; /* the simulator ended the episode (its 125 s) */
     if (st != INTENTNAV_OK) {
       sample_fail(NAME, "robot tick", st, intentnav_sim_dds_last_error());
       goto done;
