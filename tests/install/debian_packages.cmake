@@ -64,6 +64,8 @@ expect_all(
     "contents_libintentnav-dev;./usr/lib/libintentnav.a" "contents_libintentnav-dev;IntentNavConfig.cmake"
     "contents_libintentnav-dev;./usr/lib/pkgconfig/intentnav.pc" "contents_intentnav-tools;./usr/bin/intentnav-sim"
     "contents_libintentnav1;./usr/share/intentnav/configs/habitat_sim.yaml"
+    "contents_libintentnav-dev;./usr/share/intentnav/samples/wheeled_can/main.c"
+    "contents_libintentnav-dev;./usr/share/intentnav/samples/CMakeLists.txt"
     "contents_libintentnav1;./usr/share/intentnav/configs/platform/agilex_scout.yaml"
     "contents_libintentnav-sim1;./usr/lib/libintentnav-sim.so.${VERSION}"
     "contents_libintentnav-sim-dev;./usr/include/intentnav/intentnav_sim.h"
