@@ -5,3 +5,4 @@
 if(INTENTNAV_WITH_TORCH)
   add_subdirectory(learned)
 endif()
+add_subdirectory(vlm)

@@ -7,9 +7,11 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format
   libeigen3-dev libopencv-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libjpeg-dev       # the core's PNG and JPEG codecs (sdk/src/codec)
+  libcurl4-openssl-dev         # the VLM selector module only (modules/vlm); never the core
   libfcl-dev libccd-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-numpy python3-torch python3-matplotlib
+  python3-pil                  # intentnav-serve decodes the VLM request's PNG / JPEG images
   python3-can python3-serial   # the CAN peer tests (python-can slcan over a pty)
   libtorch-dev
   libgtest-dev libgmock-dev libbenchmark-dev

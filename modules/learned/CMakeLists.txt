@@ -25,7 +25,8 @@ add_library(intentnav-learned SHARED
   ${_sdk}/src/policy/selector_input.cpp
   ${_sdk}/src/policy/learned_inputs.cpp
   ${_sdk}/src/policy/default_model_dir.cpp)
-target_include_directories(intentnav-learned PRIVATE ${_learned_usage})
+target_include_directories(intentnav-learned PRIVATE ${_learned_usage}
+  ${PROJECT_SOURCE_DIR}/modules/common/include)
 target_compile_definitions(intentnav-learned PRIVATE ${_learned_defs}
   INTENTNAV_LEARNED_MODULE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(intentnav-learned PRIVATE torch Eigen3::Eigen opencv_core opencv_imgproc)

@@ -14,49 +14,18 @@
 
 #include "intentnav/intentnav_selector_module.h"
 #include "intentnav/learned/learned_selector.h"
+#include "intentnav/modules/module_glue.h"
 
 using intentnav::Status;
 using intentnav::StatusCode;
 namespace policy = intentnav::policy;
+using intentnav::modules::CandidateAt;
+using intentnav::modules::Firewall;
+using intentnav::modules::ToC;
+using intentnav::modules::Wrap;
+using intentnav::modules::WriteMessage;
 
 namespace {
-
-void WriteMessage(const std::string& text, char* message, std::size_t capacity) {
-  if (message == nullptr || capacity == 0) return;
-  const std::size_t n = text.size() < capacity - 1 ? text.size() : capacity - 1;
-  std::memcpy(message, text.data(), n);
-  message[n] = '\0';
-}
-
-intentnav_status ToC(const Status& s, char* message, std::size_t capacity) {
-  if (!s.ok()) WriteMessage(s.message(), message, capacity);
-  return static_cast<intentnav_status>(static_cast<int>(s.code()));
-}
-
-// Runs `body` so that no exception leaves the module: the table is C.
-template <typename Body>
-intentnav_status Firewall(char* message, std::size_t capacity, Body&& body) {
-  try {
-    return body();
-  } catch (const std::bad_alloc&) {
-    WriteMessage("out of memory", message, capacity);
-    return INTENTNAV_ERROR_OUT_OF_MEMORY;
-  } catch (const std::exception& e) {
-    WriteMessage(e.what(), message, capacity);
-    return INTENTNAV_ERROR_INTERNAL;
-  }
-}
-
-// A view as a cv::Mat header over the host's pixels (no copy); empty for a NULL view.
-cv::Mat Wrap(const intentnav_image_view& v) {
-  if (v.data == nullptr || v.width <= 0 || v.height <= 0) return cv::Mat();
-  return cv::Mat(v.height, v.width, CV_8UC3, const_cast<uint8_t*>(v.data), v.stride_bytes);
-}
-
-const intentnav_candidate& CandidateAt(const intentnav_selector_request& r, std::size_t k) {
-  return *reinterpret_cast<const intentnav_candidate*>(reinterpret_cast<const char*>(r.candidates) +
-                                                       k * r.candidate_stride);
-}
 
 Status ToInput(const intentnav_selector_request& r, policy::SelectorInput* in) {
   if (r.struct_size < offsetof(intentnav_selector_request, image_ids) + sizeof(r.image_ids)) {

@@ -1,0 +1,57 @@
+# The VLM selector (libcurl): libintentnav-vlm.so.MAJOR, package intentnav-vlm.
+#
+# intentnav_vlm_objects is the selector itself; the tests and the fuzzer link it beside
+# intentnav_static to test its parts directly. The module adds the C table and its own copies
+# of the few core sources it needs (status, log, echo, the PNG and JPEG codecs): hidden
+# symbols, so they never meet the core's. Only this module links libcurl, never the core.
+find_package(CURL REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+set(_sdk ${PROJECT_SOURCE_DIR}/sdk)
+set(_vlm_usage
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${_sdk}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include>)
+
+add_library(intentnav_vlm_objects OBJECT
+  src/vlm_options.cpp
+  src/candidate_labels.cpp
+  src/image_data_url.cpp
+  src/chat_request.cpp
+  src/chat_response.cpp
+  src/http_client.cpp
+  src/circuit_breaker.cpp
+  src/vlm_selector.cpp)
+set_target_properties(intentnav_vlm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(intentnav_vlm_objects PUBLIC ${_vlm_usage})
+target_link_libraries(intentnav_vlm_objects PUBLIC opencv_core opencv_imgproc yaml-cpp
+  CURL::libcurl PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(intentnav-vlm SHARED
+  src/vlm_module.cpp
+  $<TARGET_OBJECTS:intentnav_vlm_objects>
+  ${_sdk}/src/core/status.cpp
+  ${_sdk}/src/core/log.cpp
+  ${_sdk}/src/config/echo.cpp
+  ${_sdk}/src/codec/png_codec.cpp
+  ${_sdk}/src/codec/jpeg_codec.cpp)
+target_include_directories(intentnav-vlm PRIVATE ${_vlm_usage}
+  ${PROJECT_SOURCE_DIR}/modules/common/include)
+target_compile_definitions(intentnav-vlm PRIVATE INTENTNAV_VLM_MODULE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(intentnav-vlm PRIVATE opencv_core opencv_imgproc yaml-cpp CURL::libcurl
+  PNG::PNG JPEG::JPEG)
+# One exported symbol (the entry point); --no-undefined proves the module is complete.
+target_link_options(intentnav-vlm PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/vlm_module.map")
+if(NOT INTENTNAV_SANITIZE)
+  target_link_options(intentnav-vlm PRIVATE "-Wl,--no-undefined")
+endif()
+set_target_properties(intentnav-vlm PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LIBRARY_OUTPUT_DIRECTORY ${INTENTNAV_BUILD_MODULE_DIR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/vlm_module.map)
+
+install(TARGETS intentnav-vlm
+  LIBRARY DESTINATION ${INTENTNAV_MODULE_INSTALL_DIR} COMPONENT vlm NAMELINK_SKIP)
