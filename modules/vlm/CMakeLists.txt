@@ -55,3 +55,25 @@ set_target_properties(intentnav-vlm PROPERTIES
 
 install(TARGETS intentnav-vlm
   LIBRARY DESTINATION ${INTENTNAV_MODULE_INSTALL_DIR} COMPONENT vlm NAMELINK_SKIP)
+
+# Its tests: the parts against analytic values and golden files, and the whole selector
+# against real server processes on 127.0.0.1 (intentnav-serve and a misbehaving server).
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_executable(intentnav_vlm_tests
+    tests/test_vlm_options.cpp
+    tests/test_chat_request.cpp
+    tests/test_chat_response.cpp
+    tests/test_circuit_breaker.cpp
+    tests/test_vlm_servers.cpp)
+  target_link_libraries(intentnav_vlm_tests PRIVATE intentnav_vlm_objects intentnav_static
+    nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(intentnav_vlm_tests PRIVATE
+    INTENTNAV_VLM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
+    INTENTNAV_VLM_TEST_PYTHON3="/usr/bin/python3"
+    INTENTNAV_VLM_TEST_TRAINING_DIR="${PROJECT_SOURCE_DIR}/training"
+    INTENTNAV_VLM_TEST_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(intentnav_vlm_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
