@@ -5,4 +5,11 @@
 if(INTENTNAV_WITH_TORCH)
   add_subdirectory(learned)
 endif()
-add_subdirectory(vlm)
+# The VLM selector needs libcurl (libcurl4-openssl-dev); without it the build goes on without
+# the module, as a build without libtorch goes on without the learned one.
+find_package(CURL QUIET)
+if(CURL_FOUND)
+  add_subdirectory(vlm)
+else()
+  message(STATUS "libcurl not found: no 'vlm' selector module (install libcurl4-openssl-dev)")
+endif()

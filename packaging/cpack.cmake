@@ -3,6 +3,7 @@
 #   libintentnav-dev   headers (the C API, the selector-module ABI), libintentnav.a, the
 #                      CMake package and intentnav.pc (dev)
 #   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
+#   intentnav-vlm      the VLM selector module, a chat-completions client (vlm; libcurl)
 #   intentnav-tools    the intentnav-sim CLI (tools)
 # Shared-library dependencies come from dpkg-shlibdeps; the -dev package names what the
 # static library and the CMake package's find_dependency calls need.
@@ -18,6 +19,9 @@ set(CPACK_COMPONENTS_ALL runtime dev tools)
 if(TARGET intentnav-learned)
   list(APPEND CPACK_COMPONENTS_ALL learned)
 endif()
+if(TARGET intentnav-vlm)
+  list(APPEND CPACK_COMPONENTS_ALL vlm)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION libs)
@@ -32,6 +36,12 @@ set(CPACK_DEBIAN_LEARNED_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_LEARNED_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_LEARNED_DESCRIPTION
   "IntentNav SDK: the learned selector module (libtorch) and the shipped model")
+# The VLM module: libcurl comes from dpkg-shlibdeps (only this package depends on it).
+set(CPACK_DEBIAN_VLM_PACKAGE_NAME intentnav-vlm)
+set(CPACK_DEBIAN_VLM_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_VLM_PACKAGE_DEPENDS "libintentnav0 (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_VLM_DESCRIPTION
+  "IntentNav SDK: the VLM selector module (an OpenAI-compatible chat-completions client)")
 # The simulator benchmarks the learned selector by default when it is installed.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)

@@ -56,6 +56,7 @@ add_library(intentnav_sim_bench STATIC
   closed_loop/episode_outcome.cpp
   benchmark/benchmark.cpp
   benchmark/benchmark_report.cpp
+  benchmark/module_options.cpp
   benchmark/episode_media.cpp
   benchmark/soak.cpp
   training/demonstrator.cpp

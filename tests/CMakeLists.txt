@@ -50,6 +50,7 @@ add_executable(intentnav_unit_tests
   sim/test_intent_labeling.cpp
   sim/test_soak.cpp
   sim/test_episode_metrics.cpp
+  sim/test_module_options.cpp
   policy/test_prompt.cpp
   render/test_bev_renderer.cpp
   candidates/test_visual_memory.cpp
@@ -136,6 +137,7 @@ if(NOT INTENTNAV_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_packages -DCC=${CMAKE_C_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -DVERSION=${PROJECT_VERSION} -DPYTHON3=/usr/bin/python3
             -DWITH_LEARNED=$<TARGET_EXISTS:intentnav-learned>
+            -DWITH_VLM=$<TARGET_EXISTS:intentnav-vlm>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/debian_packages.cmake)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 300)
 endif()

@@ -77,3 +77,13 @@ if(BUILD_TESTING)
   gtest_discover_tests(intentnav_vlm_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
+# The closed loop with --selector vlm against intentnav-serve beside --selector learned on the
+# same 10 val episodes, compared episode by episode (libtorch builds; about 45 s).
+if(BUILD_TESTING AND TARGET intentnav-learned AND NOT INTENTNAV_SANITIZE)
+  add_test(NAME vlm_closed_loop_vs_learned
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/closed_loop_vs_learned.py
+            $<TARGET_FILE:intentnav-sim> ${PROJECT_SOURCE_DIR}/training
+            ${INTENTNAV_SOURCE_MODEL_DIR} ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_vs_learned 2)
+  set_tests_properties(vlm_closed_loop_vs_learned PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()

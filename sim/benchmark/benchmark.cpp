@@ -13,8 +13,10 @@
 
 #include "intentnav/config/yaml_config.h"
 #include "intentnav/policy/selector.h"
+#include "intentnav/policy/selector_module.h"
 #include "intentnav/runtime/navigator.h"
 #include "intentnav/sim/benchmark/episode_media.h"
+#include "intentnav/sim/benchmark/module_options.h"
 #include "intentnav/sim/world/house.h"
 
 namespace intentnav::sim {
@@ -64,12 +66,6 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
                         std::vector<Episode>* episodes) {
   if (options == nullptr || episodes == nullptr)
     return Status(StatusCode::kNullArgument, "options or episodes output is NULL");
-  {
-    // Also loads a learned model once, so a bad model folder fails before any episode.
-    std::unique_ptr<policy::Selector> probe;
-    if (const Status s = policy::MakeSelector(req.selector, req.seed, req.model, &probe); !s.ok())
-      return Status(s.code(), "selector '" + req.selector + "': " + s.message());
-  }
   if (req.jobs < 1 || req.jobs > 256)
     return Status(StatusCode::kInvalidArgument, "jobs must be in [1, 256]");
   if (req.limit < 0) return Status(StatusCode::kInvalidArgument, "limit must be >= 0");
@@ -83,7 +79,25 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
   o.navigator.selection.selector = req.selector;
   o.navigator.selection.model = req.model;
   o.navigator.selection.seed = req.seed;
+  if (!req.endpoint.empty() || !req.module_options.empty()) {
+    if (policy::IsBuiltinSelector(req.selector)) {
+      return Status(StatusCode::kInvalidArgument,
+                    "--endpoint and --module-option are for selector modules (vlm), not '" +
+                        req.selector + "'");
+    }
+    INTENTNAV_RETURN_IF_ERROR(MergeModuleOptions(req.endpoint, req.module_options,
+                                                 &o.navigator.selection.module_options));
+  }
   INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(o.navigator));
+  {
+    // Also loads a learned model (or reaches a VLM server) once, so a bad model folder or
+    // module section fails before any episode.
+    std::unique_ptr<policy::Selector> probe;
+    if (const Status s = policy::MakeSelector(req.selector, req.seed, req.model,
+                                              o.navigator.selection.module_options, &probe);
+        !s.ok())
+      return Status(s.code(), "selector '" + req.selector + "': " + s.message());
+  }
   o.closed_loop.step_seconds = req.step_seconds;
   o.closed_loop.seed = req.seed;
   o.closed_loop.depth_noise.enabled = req.sensor_noise;

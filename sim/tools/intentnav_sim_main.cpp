@@ -88,8 +88,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_option("--episodes-per-house", bench.episodes_per_house, "episodes per house")
       ->capture_default_str();
-  bench_cmd->add_option("--selector", bench.selector, "random, nearest, heading or learned")
+  bench_cmd
+      ->add_option("--selector", bench.selector,
+                   "random, nearest, heading, learned or vlm (a VLM server, see --endpoint)")
       ->capture_default_str();
+  bench_cmd->add_option("--endpoint", bench.endpoint,
+                        "VLM server base URL for --selector vlm, e.g. http://127.0.0.1:8000/v1");
+  bench_cmd->add_option("--module-option", bench.module_options,
+                        "KEY=VALUE of the selector module's section, e.g. timeout_ms=8000 "
+                        "(repeatable)");
   bench_cmd->add_option("--model", bench.model,
                         "learned selector's model folder (default: the shipped model)");
   CLI::Option* config_opt = bench_cmd->add_option(

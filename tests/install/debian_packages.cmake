@@ -5,7 +5,7 @@
 # must not depend on libtorch, Cyclone DDS or GDAL; the learned selector is its own package
 # (WITH_LEARNED), loaded from the packaged module directory on demand.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
-#              [-DWITH_LEARNED=ON] -P debian_packages.cmake
+#              [-DWITH_LEARNED=ON] [-DWITH_VLM=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
 
@@ -23,6 +23,9 @@ set(expect_runtime "usr/lib/libintentnav.so.0")
 set(packages libintentnav0 libintentnav-dev intentnav-tools)
 if(WITH_LEARNED)
   list(APPEND packages intentnav-learned)
+endif()
+if(WITH_VLM)
+  list(APPEND packages intentnav-vlm)
 endif()
 foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
@@ -62,8 +65,9 @@ expect_all(
     "contents_libintentnav0;./usr/share/intentnav/configs/habitat_sim.yaml"
     "contents_libintentnav0;./usr/share/intentnav/configs/platform/agilex_scout.yaml")
 # The core runtime package pulls in none of the heavy stacks (it encodes PNG and JPEG with
-# libpng and libjpeg: opencv_imgcodecs brings about 140 libraries).
-foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs)
+# libpng and libjpeg: opencv_imgcodecs brings about 140 libraries; libcurl is the VLM
+# module's alone).
+foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs libcurl)
   string(FIND "${depends_libintentnav0}" "${heavy}" at)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav0 depends on ${heavy}:\n${depends_libintentnav0}")
@@ -78,6 +82,11 @@ if(WITH_LEARNED)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav0 carries the learned model")
   endif()
+endif()
+if(WITH_VLM)
+  expect_all(
+      "depends_intentnav-vlm;libintentnav0 (= ${VERSION})" "depends_intentnav-vlm;libcurl4"
+      "contents_intentnav-vlm;./usr/lib/intentnav/modules/libintentnav-vlm.so.${VERSION}")
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")

@@ -67,7 +67,8 @@ def area_resize(rgb: np.ndarray, size: int) -> np.ndarray:
 
     wy, wx = weights(rgb.shape[0]), weights(rgb.shape[1])
     img = rgb.astype(np.float64)
-    out = np.einsum("oh,hwc,pw->opc", wy, img, wx)
+    out = np.einsum("oh,hwc->owc", wy, img)  # rows, then columns: two small products
+    out = np.einsum("owc,pw->opc", out, wx)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
 
 

@@ -27,16 +27,18 @@ struct BenchmarkRequest {
   std::string split = "val";  // train | val | test
   int32_t houses = 4;         // first N houses of the split
   int32_t episodes_per_house = 5;
-  std::string selector = "nearest";  // random | nearest | heading | learned
-  std::string model;                 // learned selector's model folder (empty: the default)
-  std::string config;                // navigator YAML; empty: built-in (paper) defaults
-  int32_t limit = 0;                 // first N episodes (0: all)
-  uint32_t seed = 0;                 // selector seed and detector / noise seeds
-  int32_t jobs = 1;                  // worker threads
-  double step_seconds = 0.25;        // sim time per action
-  bool sensor_noise = false;         // depth noise, dropout and pose noise (sensor_noise.h)
-  std::string out_dir;               // empty: write nothing
-  int32_t video_episodes = 1;        // first K episodes get a video (when out_dir is set)
+  std::string selector = "nearest";         // random | nearest | heading | learned | vlm | a module
+  std::string model;                        // learned selector's model folder (empty: the default)
+  std::string endpoint;                     // a module's `endpoint` (the VLM server's base URL)
+  std::vector<std::string> module_options;  // KEY=VALUE of the module's section
+  std::string config;                       // navigator YAML; empty: built-in (paper) defaults
+  int32_t limit = 0;                        // first N episodes (0: all)
+  uint32_t seed = 0;                        // selector seed and detector / noise seeds
+  int32_t jobs = 1;                         // worker threads
+  double step_seconds = 0.25;               // sim time per action
+  bool sensor_noise = false;                // depth noise, dropout and pose noise (sensor_noise.h)
+  std::string out_dir;                      // empty: write nothing
+  int32_t video_episodes = 1;               // first K episodes get a video (when out_dir is set)
 };
 
 // Per-episode customisation of the closed loop: a selector to plug into the episode's
