@@ -3,8 +3,9 @@
 
 Usage: check_config_doc.py <repository root>
 
-1. Extracts every key the loaders read: sdk/src/config/yaml_config.cpp (navigator) and
-   platform_adapters/can/src/base_config.cpp (`base:`), by following the Section variables
+1. Extracts every key the loaders read: sdk/src/config/yaml_config.cpp (navigator),
+   platform_adapters/can/src/base_config.cpp (`base:`) and the VLM selector module's
+   modules/vlm/src/vlm_options.cpp (`vlm:`), by following the Section variables
    (`Section top(root, "")`, `X.Sub("name")`), the Get / GetStrings / GetMap calls and the
    helper functions that take a `Section&` and a key (GetMount, ParseAgilex, GetSigns, ...).
 2. Extracts the documented keys: every markdown table row of docs/configuration.md whose
@@ -112,6 +113,14 @@ def extract_keys(path):
     return keys
 
 
+def extract_module_keys(path, section):
+    """{section.key: "Get"} of a selector module's options loader, whose Section `s` is read
+    with s.Get("key", ...) and helpers taking &s first (GetInt(&s, "key", ...))."""
+    text = strip_comments(open(path, encoding="utf-8").read())
+    found = re.findall(r'(?:\bs\.Get\s*\(\s*|\bGet\w+\s*\(\s*&s\s*,\s*)"([A-Za-z0-9_]+)"', text)
+    return {f"{section}.{k}": "Get" for k in found}
+
+
 def extract_rules(path):
     """[(key, rule)] from the Require(..., "key", "rule") calls of ValidateNavigatorOptions."""
     text = strip_comments(open(path, encoding="utf-8").read())
@@ -213,6 +222,11 @@ def main():
     code = {}
     code.update(extract_keys(nav_src))
     code.update(extract_keys(base_src))
+    vlm = extract_module_keys(os.path.join(root, "modules/vlm/src/vlm_options.cpp"), "vlm")
+    if len(vlm) < 10:
+        sys.exit(f"only {len(vlm)} vlm keys extracted: the checker no longer understands "
+                 "modules/vlm/src/vlm_options.cpp")
+    code.update(vlm)
     leaves = {k for k, kind in code.items() if kind != "Sub"}
     if len(leaves) < 50 or not any(k.startswith("base.") for k in leaves):
         sys.exit(f"only {len(leaves)} keys extracted: the checker no longer understands the loaders")
