@@ -65,15 +65,18 @@ if(BUILD_TESTING)
     tests/test_chat_request.cpp
     tests/test_chat_response.cpp
     tests/test_circuit_breaker.cpp
-    tests/test_vlm_servers.cpp)
+    tests/test_vlm_servers.cpp
+    tests/test_vlm_module.cpp)
   target_link_libraries(intentnav_vlm_tests PRIVATE intentnav_vlm_objects intentnav_static
     nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(intentnav_vlm_tests PRIVATE
     INTENTNAV_VLM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
     INTENTNAV_VLM_TEST_PYTHON3="/usr/bin/python3"
     INTENTNAV_VLM_TEST_TRAINING_DIR="${PROJECT_SOURCE_DIR}/training"
-    INTENTNAV_VLM_TEST_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}")
+    INTENTNAV_VLM_TEST_MODEL_DIR="${INTENTNAV_SOURCE_MODEL_DIR}"
+    INTENTNAV_VLM_TEST_MODULE_DIR="${INTENTNAV_BUILD_MODULE_DIR}")
   include(GoogleTest)
+  add_dependencies(intentnav_vlm_tests intentnav-vlm)
   gtest_discover_tests(intentnav_vlm_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()

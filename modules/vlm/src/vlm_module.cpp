@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "intentnav/core/log.h"
 #include "intentnav/intentnav_selector_module.h"
 #include "intentnav/modules/module_glue.h"
 #include "intentnav/vlm/vlm_selector.h"
@@ -76,7 +77,12 @@ intentnav_status Create(const intentnav_selector_module_config* config, void** i
   });
 }
 
-void Destroy(void* instance) { delete static_cast<vlm::VlmSelector*>(instance); }
+void Destroy(void* instance) {
+  auto* selector = static_cast<vlm::VlmSelector*>(instance);
+  if (selector != nullptr && intentnav::LogEnabled(intentnav::LogLevel::kInfo))
+    intentnav::Log(intentnav::LogLevel::kInfo, selector->Summary());
+  delete selector;
+}
 
 int32_t WantsImages(void* /*instance*/) { return 1; }
 

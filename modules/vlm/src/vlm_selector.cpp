@@ -150,6 +150,26 @@ Status VlmSelector::Select(const DecisionInput& input, std::vector<double>* prob
   return Status::Ok();
 }
 
+std::string VlmSelector::Summary() const {
+  const VlmCounters c = counters();
+  const double n = c.answered > 0 ? static_cast<double>(c.answered) : 1.0;
+  char line[256];
+  std::snprintf(
+      line, sizeof line,
+      "vlm: %llu decisions, %llu answered, %llu failed (%llu timeouts, %llu connect, "
+      "%llu HTTP, %llu refused answers, %llu skipped by the circuit breaker); mean "
+      "encode %.1f ms, server %.1f ms, parse %.2f ms",
+      static_cast<unsigned long long>(c.decisions), static_cast<unsigned long long>(c.answered),
+      static_cast<unsigned long long>(c.failures()), static_cast<unsigned long long>(c.timeouts),
+      static_cast<unsigned long long>(c.connect_errors),
+      static_cast<unsigned long long>(c.http_errors),
+      static_cast<unsigned long long>(c.malformed + c.server_errors + c.empty_answers + c.refusals +
+                                      c.unknown_labels),
+      static_cast<unsigned long long>(c.breaker_skips), 1e3 * c.encode_seconds / n,
+      1e3 * c.network_seconds / n, 1e3 * c.parse_seconds / n);
+  return line;
+}
+
 VlmCounters VlmSelector::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counters_;

@@ -104,6 +104,7 @@ TEST(VlmServers, AWellBehavedServerDecides) {
   ASSERT_TRUE(Decide(s.get(), MakeDecision(3), &p).ok());
   EXPECT_EQ(p, (std::vector<double>{1.0, 0.0, 0.0}));  // the server names the first label
   EXPECT_EQ(s->counters().answered, 1u);
+  EXPECT_EQ(s->Summary().rfind("vlm: 1 decisions, 1 answered, 0 failed", 0), 0u) << s->Summary();
 }
 
 TEST(VlmServers, A503IsRetriedWithinTheDecision) {

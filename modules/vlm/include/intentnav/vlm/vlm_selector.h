@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "intentnav/core/status.h"
@@ -62,6 +63,10 @@ class VlmSelector {
 
   VlmCounters counters() const;
   const VlmOptions& options() const { return options_; }
+
+  // One line: decisions, answers, failures, and the mean latency split of the answered ones.
+  // The module logs it (info) when the instance is destroyed.
+  std::string Summary() const;
 
  private:
   VlmSelector(VlmOptions options, std::string api_key);
