@@ -88,7 +88,6 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
     INTENTNAV_RETURN_IF_ERROR(MergeModuleOptions(req.endpoint, req.module_options,
                                                  &o.navigator.selection.module_options));
   }
-  INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(o.navigator));
   {
     // Also loads a learned model (or reaches a VLM server) once, so a bad model folder or
     // module section fails before any episode.
@@ -98,6 +97,7 @@ Status PrepareBenchmark(const BenchmarkRequest& req, BenchmarkOptions* options,
         !s.ok())
       return Status(s.code(), "selector '" + req.selector + "': " + s.message());
   }
+  INTENTNAV_RETURN_IF_ERROR(config::ValidateNavigatorOptions(o.navigator));
   o.closed_loop.step_seconds = req.step_seconds;
   o.closed_loop.seed = req.seed;
   o.closed_loop.depth_noise.enabled = req.sensor_noise;

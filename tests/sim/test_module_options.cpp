@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "intentnav/sim/benchmark/benchmark.h"
 #include "intentnav/sim/benchmark/module_options.h"
 
 namespace intentnav::sim {
@@ -35,6 +36,19 @@ TEST(ModuleOptions, MalformedSettingsAreRefusedAndLeaveTheSection) {
   EXPECT_EQ(MergeModuleOptions("", {"retries=[1, 2]"}, &section).code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(section, "endpoint: http://a/v1\n");
+}
+
+TEST(ModuleOptions, TheBenchRefusesThemForABuiltInSelector) {
+  BenchmarkRequest req;
+  req.houses = 1;
+  req.episodes_per_house = 1;
+  req.selector = "nearest";
+  req.endpoint = "http://127.0.0.1:9/v1";
+  BenchmarkOptions options;
+  std::vector<Episode> eps;
+  const Status s = PrepareBenchmark(req, &options, &eps);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("--endpoint"), std::string::npos) << s.message();
 }
 
 }  // namespace
