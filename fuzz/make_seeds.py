@@ -171,6 +171,37 @@ put("capi_config", "bad_yaml", b"\x08map: {resolution: 0.05\n  ]]: &a *b\n")
 put("capi_config", "nan_inf", b"\x04map: {resolution: .nan}\ndepth: {max_range: .inf}\n")
 put("capi_config", "anchors", b"\x0ca: &x {resolution: 0.05}\nmap: *x\nbase: {protocol: cia402, transport: sim}\n")
 
+# ---------------------------------------------------------------- vlm_response ---------
+# Byte 0: label style (0 <id_k>, 1 letters, 2 numbers); byte 1: active candidates - 1; then
+# the HTTP body of a chat-completions answer.
+def answer(content, **choice):
+    ch = {"index": 0, "message": {"role": "assistant", "content": content},
+          "finish_reason": "stop"}
+    ch.update(choice)
+    return json.dumps({"choices": [ch]})
+
+
+def vlm(style, n, body):
+    return bytes([style, n - 1]) + body.encode()
+
+
+def tok(t, lp, top=()):
+    return {"token": t, "logprob": lp, "top_logprobs": [{"token": a, "logprob": v} for a, v in top]}
+
+
+put("vlm_response", "id_token_answer", vlm(0, 3, answer("<id_1>")))
+put("vlm_response", "letter_logprobs", vlm(1, 3, answer("B", logprobs={"content": [
+    tok("B", -0.2, [("B", -0.2), ("A", -1.9), ("C", -3.0)])]})))
+put("vlm_response", "id_token_split_logprobs", vlm(0, 12, answer("<id_10>", logprobs={"content": [
+    tok("<", 0), tok("id", 0), tok("_", 0), tok("1", -0.1, [("1", -0.1), ("2", -2.5)]),
+    tok("0", -0.3, [("0", -0.3), ("1", -1.4)]), tok(">", 0)]})))
+put("vlm_response", "json_schema_answer", vlm(1, 4, answer('{"candidate": "D"}')))
+put("vlm_response", "error_body", vlm(0, 2, json.dumps(
+    {"error": {"message": "model not loaded", "type": "server_error"}})))
+put("vlm_response", "refusal", vlm(2, 5, json.dumps({"choices": [{"index": 0, "message": {
+    "role": "assistant", "content": None, "refusal": "no"}, "finish_reason": "stop"}]})))
+put("vlm_response", "truncated", vlm(0, 3, answer("<id_1>")[:40]))
+
 # ---------------------------------------------------------------- reference_replay -----
 def replay(frame_key, episodes):
     d = {"episodes": episodes}
