@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <future>
 #include <memory>
+#include <ostream>
 
 #include "decision_fixture.h"
 #include "intentnav/vlm/vlm_selector.h"
@@ -65,6 +66,9 @@ struct Misbehaviour {
   StatusCode code;
   uint64_t VlmCounters::*counter;
 };
+
+// gtest names the parameter in test listings (ctest's names) by this, not by its bytes.
+void PrintTo(const Misbehaviour& m, std::ostream* os) { *os << m.mode; }
 
 class MisbehavingServer : public ::testing::TestWithParam<Misbehaviour> {};
 
