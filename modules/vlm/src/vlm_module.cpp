@@ -69,6 +69,8 @@ intentnav_status Create(const intentnav_selector_module_config* config, void** i
     vlm::VlmOptions options;
     Status st = vlm::ParseVlmOptions(has_options ? config->options_yaml : "", &options);
     if (!st.ok()) return ToC(st, message, capacity);
+    // This module's own copy of the log (hidden symbols): the host's level does not reach it.
+    intentnav::SetLogSink(intentnav::LogSink(), options.log_level);
     std::unique_ptr<vlm::VlmSelector> selector;
     st = vlm::VlmSelector::Create(options, &selector);
     if (!st.ok()) return ToC(st, message, capacity);

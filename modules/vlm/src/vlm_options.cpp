@@ -22,6 +22,10 @@ constexpr Named<Dialect> kDialects[] = {
 constexpr Named<LabelStyle> kLabelStyles[] = {{"id_token", LabelStyle::kIdToken},
                                               {"letter", LabelStyle::kLetter},
                                               {"number", LabelStyle::kNumber}};
+constexpr Named<LogLevel> kLogLevels[] = {{"debug", LogLevel::kDebug},
+                                          {"info", LogLevel::kInfo},
+                                          {"warn", LogLevel::kWarn},
+                                          {"error", LogLevel::kError}};
 constexpr Named<DecisionMode> kDecisions[] = {{"argmax", DecisionMode::kArgmax},
                                               {"sample", DecisionMode::kSample}};
 
@@ -127,6 +131,7 @@ Status ParseVlmOptions(const std::string& yaml_text, VlmOptions* out) {
   INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "top_logprobs", 0, 32, &o.top_logprobs));
   o.send_candidates = o.dialect != Dialect::kOpenai;  // OpenAI's API refuses unknown fields
   INTENTNAV_RETURN_IF_ERROR(s.Get("send_candidates", &o.send_candidates));
+  INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "log_level", kLogLevels, &o.log_level));
   INTENTNAV_RETURN_IF_ERROR(s.Finish());
   INTENTNAV_RETURN_IF_ERROR(CheckEndpoint(o.endpoint));
   if (o.model.empty() || o.model.size() > 256 || !IsPrintable(o.model))

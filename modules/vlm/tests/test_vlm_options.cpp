@@ -30,7 +30,7 @@ TEST(VlmOptions, EveryKeyIsRead) {
       "api_key_env: NAV_KEY\nconnect_timeout_ms: 200\ntimeout_ms: 900\nretries: 2\n"
       "breaker_failures: 5\nbreaker_cooldown_ms: 1000\nbev_size: 448\nego_size: 224\n"
       "jpeg_quality: 80\nlabel_style: letter\ndecision: sample\ntop_logprobs: 5\n"
-      "send_candidates: false\n",
+      "send_candidates: false\nlog_level: debug\n",
       &o);
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(o.endpoint, "https://gpu.local:8000/v1");  // the trailing '/' dropped
@@ -48,6 +48,7 @@ TEST(VlmOptions, EveryKeyIsRead) {
   EXPECT_EQ(o.decision, DecisionMode::kSample);
   EXPECT_EQ(o.top_logprobs, 5);
   EXPECT_FALSE(o.send_candidates);
+  EXPECT_EQ(o.log_level, LogLevel::kDebug);
 }
 
 TEST(VlmOptions, OpenaiDialectSendsNoExtensionUnlessAsked) {
@@ -88,6 +89,7 @@ TEST(VlmOptions, BadValuesNameTheKey) {
       {"endpoint: http://h/v1\njpeg_quality: 101\n", "'vlm.jpeg_quality'"},
       {"endpoint: http://h/v1\napi_key_env: 'NOT A NAME'\n", "'vlm.api_key_env'"},
       {"endpoint: http://h/v1\nsend_candidates: yes\n", "'vlm.send_candidates'"},
+      {"endpoint: http://h/v1\nlog_level: verbose\n", "'vlm.log_level'"},
   };
   for (const auto& c : cases) {
     VlmOptions o;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "intentnav/core/log.h"
 #include "intentnav/core/status.h"
 
 namespace intentnav::vlm {
@@ -51,6 +52,9 @@ struct VlmOptions {
   DecisionMode decision = DecisionMode::kArgmax;
   int top_logprobs = 20;
   bool send_candidates = true;  // the intentnav_candidates extension field (docs/vlm.md)
+  // The module logs to stderr on its own (the host's log callback does not reach a module):
+  // the least severe level it writes, for all its instances.
+  LogLevel log_level = LogLevel::kWarn;
 };
 
 const char* DialectName(Dialect d);
