@@ -66,9 +66,11 @@ if(BUILD_TESTING)
     tests/test_chat_response.cpp
     tests/test_circuit_breaker.cpp
     tests/test_vlm_servers.cpp
-    tests/test_vlm_module.cpp)
+    tests/test_vlm_module.cpp
+    tests/test_vlm_navigator.cpp)
+  target_include_directories(intentnav_vlm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(intentnav_vlm_tests PRIVATE intentnav_vlm_objects intentnav_static
-    nlohmann_json::nlohmann_json GTest::gtest_main)
+    intentnav_sim nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(intentnav_vlm_tests PRIVATE
     INTENTNAV_VLM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
     INTENTNAV_VLM_TEST_PYTHON3="/usr/bin/python3"

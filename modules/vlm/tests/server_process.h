@@ -65,4 +65,13 @@ class ServerProcess {
   std::string endpoint_;
 };
 
+// An endpoint on which nothing listens: one a server was given by the system, then killed.
+inline std::string DeadEndpoint(const std::string& python, const std::string& script) {
+  ServerProcess p;
+  if (!p.Start({python, script, "--mode", "ok"})) return "http://127.0.0.1:9/v1";
+  const std::string e = p.endpoint();
+  p.Kill();
+  return e;
+}
+
 }  // namespace intentnav::vlm::testing

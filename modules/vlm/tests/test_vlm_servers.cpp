@@ -52,14 +52,7 @@ Status Decide(VlmSelector* s, const DecisionInput& in, std::vector<double>* p) {
   return f.get();
 }
 
-// An endpoint on which nothing listens: a port the system gave out, closed again.
-std::string DeadEndpoint() {
-  ServerProcess p;
-  if (!p.Start({kPython, kScript, "--mode", "ok"})) return "http://127.0.0.1:9/v1";
-  const std::string e = p.endpoint();
-  p.Kill();
-  return e;
-}
+std::string DeadEndpoint() { return testing::DeadEndpoint(kPython, kScript); }
 
 struct Misbehaviour {
   const char* mode;
