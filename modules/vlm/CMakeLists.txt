@@ -22,6 +22,7 @@ add_library(intentnav_vlm_objects OBJECT
   src/chat_response.cpp
   src/http_client.cpp
   src/circuit_breaker.cpp
+  src/image_url_cache.cpp
   src/vlm_selector.cpp)
 set_target_properties(intentnav_vlm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(intentnav_vlm_objects PUBLIC ${_vlm_usage})
@@ -65,6 +66,7 @@ if(BUILD_TESTING)
     tests/test_chat_request.cpp
     tests/test_chat_response.cpp
     tests/test_circuit_breaker.cpp
+    tests/test_image_url_cache.cpp
     tests/test_vlm_servers.cpp
     tests/test_vlm_module.cpp
     tests/test_vlm_navigator.cpp)

@@ -114,7 +114,8 @@ json FiniteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr);
 
 // The extension a stock server ignores and the project's own server reads: what the learned
 // selector feeds its model besides the pixels (the geometry the prompt does not carry).
-json CandidateExtension(const DecisionInput& in, const std::vector<std::string>& labels) {
+json CandidateExtension(const DecisionInput& in, const std::vector<std::string>& labels,
+                        const std::vector<bool>& has_image) {
   json list = json::array();
   for (std::size_t k = 0; k < in.candidates.size(); ++k) {
     const DecisionCandidate& c = in.candidates[k];
@@ -125,7 +126,7 @@ json CandidateExtension(const DecisionInput& in, const std::vector<std::string>&
                     {"feature", {c.feature[0], c.feature[1], c.feature[2]}},
                     {"geodesic", FiniteOrNull(c.geodesic)},
                     {"trajectory_distance", FiniteOrNull(c.trajectory_distance)},
-                    {"has_image", !c.image.empty()}});
+                    {"has_image", bool(has_image[k])}});
   }
   return list;
 }
@@ -166,10 +167,18 @@ Status BuildChatRequest(const VlmOptions& o, const DecisionInput& in, ChatReques
   if (in.bev.empty()) return Status(StatusCode::kInvalidArgument, "decision without a BEV render");
   INTENTNAV_RETURN_IF_ERROR(
       ImageDataUrl(in.bev, ImageFormat::kPng, o.bev_size, o.jpeg_quality, &urls[0]));
+  std::vector<std::string> encoded(n);
+  std::vector<bool> has_image(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (in.candidates[k].image.empty()) continue;
-    INTENTNAV_RETURN_IF_ERROR(ImageDataUrl(in.candidates[k].image, ImageFormat::kJpeg, o.ego_size,
-                                           o.jpeg_quality, &urls[k + 1]));
+    const DecisionCandidate& c = in.candidates[k];
+    if (!c.image_url.empty()) {
+      urls[k + 1] = c.image_url;
+    } else if (!c.image.empty()) {
+      INTENTNAV_RETURN_IF_ERROR(
+          ImageDataUrl(c.image, ImageFormat::kJpeg, o.ego_size, o.jpeg_quality, &urls[k + 1]));
+      encoded[k] = urls[k + 1];
+    }
+    has_image[k] = !urls[k + 1].empty();
   }
 
   json content = json::array();
@@ -203,6 +212,7 @@ Status BuildChatRequest(const VlmOptions& o, const DecisionInput& in, ChatReques
   ChatRequest r;
   r.labels = CandidateLabels(o.label_style, count);
   r.images = images;
+  r.encoded = std::move(encoded);
   json body = {{"model", o.model},
                {"messages", {{{"role", "user"}, {"content", std::move(content)}}}},
                {"temperature", 0},
@@ -217,7 +227,7 @@ Status BuildChatRequest(const VlmOptions& o, const DecisionInput& in, ChatReques
   }
   body.update(Constraint(o.dialect, r.labels));
   if (o.send_candidates) {
-    body["intentnav_candidates"] = CandidateExtension(in, r.labels);
+    body["intentnav_candidates"] = CandidateExtension(in, r.labels, has_image);
     body["intentnav_state"] = {
         {"goal", in.goal}, {"agent", {in.agent_x, in.agent_y}}, {"yaw", in.agent_yaw}};
   }

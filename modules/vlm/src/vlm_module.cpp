@@ -40,6 +40,8 @@ Status ToInput(const intentnav_selector_request& r, vlm::DecisionInput* in) {
   in->prompt.assign(r.prompt, r.prompt_length);
   in->bev = Wrap(r.bev);
   in->candidates.resize(r.candidate_count);
+  const bool has_ids =
+      r.struct_size >= offsetof(intentnav_selector_request, image_ids) + sizeof(r.image_ids);
   for (std::size_t k = 0; k < r.candidate_count; ++k) {
     const intentnav_candidate& c = CandidateAt(r, k);
     vlm::DecisionCandidate& d = in->candidates[k];
@@ -51,6 +53,7 @@ Status ToInput(const intentnav_selector_request& r, vlm::DecisionInput* in) {
     d.geodesic = c.geodesic;
     d.trajectory_distance = c.trajectory_distance;
     if (r.images != nullptr) d.image = Wrap(r.images[k]);
+    if (has_ids && r.image_ids != nullptr) d.image_id = r.image_ids[k];
   }
   return Status::Ok();
 }
@@ -88,8 +91,11 @@ void Destroy(void* instance) {
 
 int32_t WantsImages(void* /*instance*/) { return 1; }
 
-// Every decision sends its frames again (a server keeps no state between requests).
-int32_t NeedsImage(void* /*instance*/, uint64_t /*image_id*/) { return 1; }
+// A server keeps no state between requests, so every decision sends its frames; a frame
+// whose data URL is cached needs no pixels.
+int32_t NeedsImage(void* instance, uint64_t image_id) {
+  return static_cast<vlm::VlmSelector*>(instance)->NeedsImage(image_id) ? 1 : 0;
+}
 
 intentnav_status Select(void* instance, const intentnav_selector_request* request,
                         double* probabilities, char* message, std::size_t capacity) {

@@ -126,6 +126,7 @@ Status ParseVlmOptions(const std::string& yaml_text, VlmOptions* out) {
   INTENTNAV_RETURN_IF_ERROR(GetImageSize(&s, "bev_size", &o.bev_size));
   INTENTNAV_RETURN_IF_ERROR(GetImageSize(&s, "ego_size", &o.ego_size));
   INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "jpeg_quality", 1, 100, &o.jpeg_quality));
+  INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "image_cache", 0, 4096, &o.image_cache));
   INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "label_style", kLabelStyles, &o.label_style));
   INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "decision", kDecisions, &o.decision));
   INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "top_logprobs", 0, 32, &o.top_logprobs));

@@ -54,8 +54,8 @@ VlmSelector::VlmSelector(VlmOptions options, std::string api_key)
     : options_(std::move(options)),
       http_(HttpClientOptions{options_.endpoint, std::move(api_key), options_.connect_timeout_ms,
                               options_.retries}),
-      breaker_(options_.breaker_failures, std::chrono::milliseconds(options_.breaker_cooldown_ms)) {
-}
+      breaker_(options_.breaker_failures, std::chrono::milliseconds(options_.breaker_cooldown_ms)),
+      images_(static_cast<std::size_t>(options_.image_cache)) {}
 
 Status VlmSelector::Create(const VlmOptions& options, std::unique_ptr<VlmSelector>* out) {
   if (out == nullptr) return Status(StatusCode::kNullArgument, "selector output is NULL");
@@ -97,11 +97,31 @@ Status VlmSelector::Select(const DecisionInput& input, std::vector<double>* prob
                                              std::to_string(options_.breaker_cooldown_ms) + " ms");
   }
   const Clock::time_point deadline = start + std::chrono::milliseconds(options_.timeout_ms);
+  // Frames the host passed no pixels for because their URLs are cached (needs_image).
+  DecisionInput in = input;
+  uint64_t cached = 0, missing = 0;
+  for (DecisionCandidate& c : in.candidates) {
+    if (!c.image.empty() || c.image_id == 0) continue;
+    if (images_.Find(c.image_id, &c.image_url)) {
+      ++cached;
+    } else {
+      ++missing;
+    }
+  }
   ChatRequest request;
-  if (const Status s = BuildChatRequest(options_, input, &request); !s.ok()) {
+  const Status built = BuildChatRequest(options_, in, &request);
+  {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++counters_.request_errors;
-    return s;
+    counters_.cached_images += cached;
+    counters_.missing_images += missing;
+    if (!built.ok()) {
+      ++counters_.request_errors;
+      return built;
+    }
+  }
+  for (std::size_t k = 0; k < in.candidates.size(); ++k) {
+    if (!request.encoded[k].empty() && in.candidates[k].image_id != 0)
+      images_.Insert(in.candidates[k].image_id, std::move(request.encoded[k]));
   }
   const Clock::time_point encoded = Clock::now();
   HttpResponse response;
@@ -125,7 +145,7 @@ Status VlmSelector::Select(const DecisionInput& input, std::vector<double>* prob
     ++*AnswerCounter(fault, &counters_);
     return parsed;
   }
-  const std::size_t n = input.candidates.size();
+  const std::size_t n = in.candidates.size();
   if (options_.decision == DecisionMode::kSample && answer.softmax.size() == n) {
     *probabilities = answer.softmax;
   } else {

@@ -72,6 +72,20 @@ TEST(ChatRequest, VllmBodyMatchesTheGoldenFile) {
   EXPECT_EQ(body, json::parse(text.str())) << body.dump(2);
 }
 
+TEST(ChatRequest, ACachedUrlStandsForThePixels) {
+  const VlmOptions o = Options(Dialect::kVllm);
+  DecisionInput in = MakeDecision(3);
+  ChatRequest first;
+  const json a = Build(o, in, &first);
+  ASSERT_FALSE(first.encoded[0].empty());
+  EXPECT_TRUE(first.encoded[1].empty());  // candidate 1 has no frame
+  in.candidates[0].image_url = first.encoded[0];
+  in.candidates[0].image = cv::Mat();  // the host passed no pixels
+  ChatRequest second;
+  EXPECT_EQ(Build(o, in, &second), a);
+  EXPECT_TRUE(second.encoded[0].empty());  // nothing encoded again
+}
+
 TEST(ChatRequest, VllmPutsImageMarkersInOneTextPartAndConstrainsTheChoice) {
   ChatRequest r;
   const json body = Build(Options(Dialect::kVllm), MakeDecision(3), &r);

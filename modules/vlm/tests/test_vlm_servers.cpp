@@ -172,6 +172,28 @@ TEST(VlmServers, IntentnavServeAnswersWithTheRestrictedSoftmax) {
   EXPECT_EQ(one_hot[best], 1.0);
   for (double v : softmax) EXPECT_GT(v, 0.0);
   EXPECT_EQ(sample->counters().softmax_answers, 1u);
+
+  // The same frames again, without pixels (needs_image said their URLs are cached): the
+  // same answer.
+  DecisionInput again = in;
+  std::size_t frames = 0;
+  for (std::size_t k = 0; k < again.candidates.size(); ++k) {
+    DecisionCandidate& c = again.candidates[k];
+    if (c.image.empty()) continue;
+    c.image_id = 100 + k;
+    ++frames;
+  }
+  std::vector<double> first, second;
+  ASSERT_TRUE(Decide(sample.get(), again, &first).ok());  // fills the cache
+  for (DecisionCandidate& c : again.candidates) {
+    EXPECT_EQ(sample->NeedsImage(c.image_id), c.image_id == 0);
+    c.image = cv::Mat();
+  }
+  ASSERT_TRUE(Decide(sample.get(), again, &second).ok());
+  EXPECT_EQ(second, first);
+  EXPECT_EQ(first, softmax);
+  EXPECT_EQ(sample->counters().cached_images, frames);
+  EXPECT_EQ(sample->counters().missing_images, 0u);
 }
 
 }  // namespace

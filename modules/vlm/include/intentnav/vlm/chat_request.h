@@ -17,6 +17,9 @@ struct ChatRequest {
   std::string body;                 // JSON
   std::vector<std::string> labels;  // the active candidates' labels, in candidate order
   int images = 0;                   // image parts sent
+  // Per candidate: the data URL encoded for this request from its pixels ("" when the
+  // candidate had none, or came with image_url), for the caller's cache.
+  std::vector<std::string> encoded;
 };
 
 // kInvalidArgument for no candidates, more than 32, or a prompt without the appendix G image

@@ -18,6 +18,8 @@ struct DecisionCandidate {
   double geodesic = 0.0;             // m; NaN when unknown
   double trajectory_distance = 0.0;  // m; NaN when unknown
   cv::Mat image;                     // RGB memory frame; empty when the candidate has none
+  uint64_t image_id = 0;             // the frame's identity (0: none), for the URL cache
+  std::string image_url;             // the frame's data URL when already encoded (cached)
 };
 
 struct DecisionInput {

@@ -48,6 +48,7 @@ struct VlmOptions {
   int bev_size = 448;  // px, square; 0: the render as it is
   int ego_size = 0;    // px, square; 0: the memory frame as it is
   int jpeg_quality = 90;
+  int image_cache = 64;  // memory frames whose data URLs are kept (0: none)
   LabelStyle label_style = LabelStyle::kIdToken;
   DecisionMode decision = DecisionMode::kArgmax;
   int top_logprobs = 20;

@@ -15,6 +15,7 @@
 #include "intentnav/vlm/circuit_breaker.h"
 #include "intentnav/vlm/decision_input.h"
 #include "intentnav/vlm/http_client.h"
+#include "intentnav/vlm/image_url_cache.h"
 #include "intentnav/vlm/vlm_options.h"
 
 namespace intentnav::vlm {
@@ -24,6 +25,8 @@ struct VlmCounters {
   uint64_t answered = 0;         // decisions the server's answer decided
   uint64_t softmax_answers = 0;  // ... of which with logprobs over the labels
   uint64_t retries = 0;          // extra HTTP attempts
+  uint64_t cached_images = 0;    // memory frames sent from the URL cache
+  uint64_t missing_images = 0;   // frames neither passed nor cached (sent as "no image")
   // Failures, one counter each (a decision counts in one).
   uint64_t request_errors = 0;  // the request could not be built (bad prompt, image)
   uint64_t connect_errors = 0;
@@ -61,6 +64,9 @@ class VlmSelector {
   // kInvalidArgument (a prompt without the appendix G layout).
   Status Select(const DecisionInput& input, std::vector<double>* probabilities);
 
+  // Whether the host must decode frame `image_id` for the next decision (0 for a cached one).
+  bool NeedsImage(uint64_t image_id) const { return image_id == 0 || !images_.Contains(image_id); }
+
   VlmCounters counters() const;
   const VlmOptions& options() const { return options_; }
 
@@ -75,6 +81,7 @@ class VlmSelector {
   const VlmOptions options_;
   const HttpClient http_;
   CircuitBreaker breaker_;
+  mutable ImageUrlCache images_;
   mutable std::mutex mutex_;  // counters_: an abandoned call may still be finishing
   VlmCounters counters_;
 };
