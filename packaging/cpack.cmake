@@ -7,6 +7,7 @@
 #                      the synthetic houses and the simulated CAN bases, for samples and tests
 #   libintentnav-sim-dev  its header intentnav_sim.h, CMake targets and intentnav-sim.pc (simdev)
 #   intentnav-learned  the learned selector module and its model (learned; libtorch builds)
+#   intentnav-vlm      the VLM selector module, a chat-completions client (vlm; libcurl)
 #   intentnav-tools    the intentnav-sim CLI (tools)
 #   libintentnav-dds1  the C API of the ROS 2 / Unitree DDS adapters: libintentnav-dds.so.1,
 #                      its header, development link, CMake targets and intentnav-dds.pc
@@ -34,6 +35,9 @@ if(TARGET intentnav_dds_capi)
 endif()
 if(TARGET intentnav_sim_dds_shared)
   list(APPEND CPACK_COMPONENTS_ALL simdds)
+endif()
+if(TARGET intentnav-vlm)
+  list(APPEND CPACK_COMPONENTS_ALL vlm)
 endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
@@ -79,6 +83,12 @@ set(CPACK_DEBIAN_SIMDDS_PACKAGE_DEPENDS
   "libintentnav-sim${_so} (= ${PROJECT_VERSION}), libintentnav-sim-dev (= ${PROJECT_VERSION}), libintentnav-dds${_so} (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_SIMDDS_DESCRIPTION
   "IntentNav SDK: simulated ROS 2 (/way_point robot) and Unitree Go2/G1 robots over Cyclone DDS, for samples and tests")
+# The VLM module: libcurl comes from dpkg-shlibdeps (only this package depends on it).
+set(CPACK_DEBIAN_VLM_PACKAGE_NAME intentnav-vlm)
+set(CPACK_DEBIAN_VLM_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_VLM_PACKAGE_DEPENDS "libintentnav1 (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_VLM_DESCRIPTION
+  "IntentNav SDK: the VLM selector module (an OpenAI-compatible chat-completions client)")
 # The simulator benchmarks the learned selector by default when it is installed.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS intentnav-learned)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME intentnav-tools)

@@ -7,7 +7,7 @@
 # is its own pair of packages (libintentnav-sim1, libintentnav-sim-dev): the core packages
 # carry no simulator and no test double.
 # Usage: cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DCC= -DGENERATOR= -DVERSION=
-#              [-DWITH_LEARNED=ON] [-DWITH_DDS=ON] -P debian_packages.cmake
+#              [-DWITH_LEARNED=ON] [-DWITH_DDS=ON] [-DWITH_VLM=ON] -P debian_packages.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(root ${WORK_DIR}/root)
 
@@ -27,6 +27,9 @@ if(WITH_LEARNED)
 endif()
 if(WITH_DDS)
   list(APPEND packages libintentnav-dds1 libintentnav-sim-dds1)
+endif()
+if(WITH_VLM)
+  list(APPEND packages intentnav-vlm)
 endif()
 foreach(pkg ${packages})
   set(deb ${WORK_DIR}/debs/${pkg}_${VERSION}_amd64.deb)
@@ -83,8 +86,9 @@ foreach(leak "intentnav_sim.h" "libintentnav-sim" "IntentNavSimTargets")
   endforeach()
 endforeach()
 # The core runtime package pulls in none of the heavy stacks (it encodes PNG and JPEG with
-# libpng and libjpeg: opencv_imgcodecs brings about 140 libraries).
-foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs)
+# libpng and libjpeg: opencv_imgcodecs brings about 140 libraries; libcurl is the VLM
+# module's alone).
+foreach(heavy libtorch cyclonedds libddsc gdal libopencv-imgcodecs libcurl)
   string(FIND "${depends_libintentnav1}" "${heavy}" at)
   if(at GREATER_EQUAL 0)
     message(FATAL_ERROR "libintentnav1 depends on ${heavy}:\n${depends_libintentnav1}")
@@ -120,6 +124,11 @@ if(WITH_DDS)
       message(FATAL_ERROR "libintentnav-dds1 contains ${leak}")
     endif()
   endforeach()
+endif()
+if(WITH_VLM)
+  expect_all(
+      "depends_intentnav-vlm;libintentnav1 (= ${VERSION})" "depends_intentnav-vlm;libcurl4"
+      "contents_intentnav-vlm;./usr/lib/intentnav/modules/libintentnav-vlm.so.${VERSION}")
 endif()
 # The runtime package carries the library only (no headers, no archive).
 foreach(leak "include/" "libintentnav.a")
