@@ -85,12 +85,13 @@ if(BUILD_TESTING)
     PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
 # The closed loop with --selector vlm against intentnav-serve beside --selector learned on the
-# same 10 val episodes, compared episode by episode (libtorch builds; about 45 s).
+# same 50 val episodes (memory frames as PNG), compared episode by episode: every one must
+# behave identically (libtorch builds; about 130 s).
 if(BUILD_TESTING AND TARGET intentnav-learned AND NOT INTENTNAV_SANITIZE)
   add_test(NAME vlm_closed_loop_vs_learned
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/closed_loop_vs_learned.py
             $<TARGET_FILE:intentnav-sim> ${PROJECT_SOURCE_DIR}/training
-            ${INTENTNAV_SOURCE_MODEL_DIR} ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_vs_learned 2)
+            ${INTENTNAV_SOURCE_MODEL_DIR} ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_vs_learned 10)
   set_tests_properties(vlm_closed_loop_vs_learned PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()

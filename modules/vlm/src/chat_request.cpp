@@ -175,7 +175,7 @@ Status BuildChatRequest(const VlmOptions& o, const DecisionInput& in, ChatReques
       urls[k + 1] = c.image_url;
     } else if (!c.image.empty()) {
       INTENTNAV_RETURN_IF_ERROR(
-          ImageDataUrl(c.image, ImageFormat::kJpeg, o.ego_size, o.jpeg_quality, &urls[k + 1]));
+          ImageDataUrl(c.image, o.ego_format, o.ego_size, o.jpeg_quality, &urls[k + 1]));
       encoded[k] = urls[k + 1];
     }
     has_image[k] = !urls[k + 1].empty();

@@ -22,6 +22,8 @@ constexpr Named<Dialect> kDialects[] = {
 constexpr Named<LabelStyle> kLabelStyles[] = {{"id_token", LabelStyle::kIdToken},
                                               {"letter", LabelStyle::kLetter},
                                               {"number", LabelStyle::kNumber}};
+constexpr Named<ImageFormat> kImageFormats[] = {{"jpeg", ImageFormat::kJpeg},
+                                                {"png", ImageFormat::kPng}};
 constexpr Named<LogLevel> kLogLevels[] = {{"debug", LogLevel::kDebug},
                                           {"info", LogLevel::kInfo},
                                           {"warn", LogLevel::kWarn},
@@ -126,6 +128,7 @@ Status ParseVlmOptions(const std::string& yaml_text, VlmOptions* out) {
   INTENTNAV_RETURN_IF_ERROR(GetImageSize(&s, "bev_size", &o.bev_size));
   INTENTNAV_RETURN_IF_ERROR(GetImageSize(&s, "ego_size", &o.ego_size));
   INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "jpeg_quality", 1, 100, &o.jpeg_quality));
+  INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "ego_format", kImageFormats, &o.ego_format));
   INTENTNAV_RETURN_IF_ERROR(GetInt(&s, "image_cache", 0, 4096, &o.image_cache));
   INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "label_style", kLabelStyles, &o.label_style));
   INTENTNAV_RETURN_IF_ERROR(GetEnum(&s, "decision", kDecisions, &o.decision));

@@ -3,18 +3,18 @@
 chat-completions API) beside the learned selector running the same model in process, on the
 same val episodes, compared episode by episode (sim/tools/compare_bench_runs.py's fields).
 
-The two differ only in what crosses the wire: the memory frames travel as JPEG, so a few
-decisions may go the other way; the BEV (PNG) and the geometry arrive exactly. The test asks
-that at least MIN_IDENTICAL of the episodes behave identically.
+What crosses the wire is lossless here: the BEV and, with `ego_format: png`, the memory frames
+travel as PNG, and the geometry as numbers, so the server sees what the in-process selector
+sees and every episode must behave identically (with the default JPEG frames, 49 of 50 val
+episodes do: docs/vlm.md).
 
 Usage: closed_loop_vs_learned.py SIM TRAINING_DIR MODEL_DIR WORK_DIR [HOUSES]
-(HOUSES val houses of 5 episodes each; 2 by default). Standard library only."""
+(HOUSES val houses of 5 episodes each; 10 by default: 50 episodes). Standard library only."""
 import json
 import os
 import subprocess
 import sys
 
-MIN_IDENTICAL = 0.8
 
 
 def start_server(training_dir, model_dir):
@@ -42,7 +42,7 @@ def main(argv):
         print(__doc__)
         return 2
     sim, training_dir, model_dir, work = argv[1:5]
-    houses = int(argv[5]) if len(argv) == 6 else 2
+    houses = int(argv[5]) if len(argv) == 6 else 10
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                                     "sim", "tools"))
     from compare_bench_runs import compare  # noqa: E402 (the repository's own checker)
@@ -51,7 +51,8 @@ def main(argv):
     server, endpoint = start_server(training_dir, model_dir)
     try:
         vlm = bench(sim, os.path.join(work, "vlm"), houses, "--selector", "vlm",
-                    "--endpoint", endpoint, "--model", model_dir)
+                    "--endpoint", endpoint, "--model", model_dir, "--module-option",
+                    "ego_format=png")
     finally:
         server.kill()
         server.wait()
@@ -70,7 +71,7 @@ def main(argv):
     if n == 0 or len(vlm) != n:
         print("closed_loop_vs_learned: the runs have different episodes")
         return 1
-    return 0 if identical >= MIN_IDENTICAL * n else 1
+    return 0 if identical == n else 1
 
 
 if __name__ == "__main__":

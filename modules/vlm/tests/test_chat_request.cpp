@@ -86,6 +86,21 @@ TEST(ChatRequest, ACachedUrlStandsForThePixels) {
   EXPECT_TRUE(second.encoded[0].empty());  // nothing encoded again
 }
 
+TEST(ChatRequest, MemoryFramesGoAsPngWhenAsked) {
+  VlmOptions o = Options(Dialect::kVllm);
+  o.ego_format = ImageFormat::kPng;
+  ChatRequest r;
+  const json body = Build(o, MakeDecision(3), &r);
+  const json& content = body["messages"][0]["content"];
+  ASSERT_EQ(content.size(), 4u);
+  for (std::size_t i = 1; i < content.size(); ++i)
+    EXPECT_EQ(content[i]["image_url"]["url"].get<std::string>().rfind("data:image/png;base64,", 0),
+              0u)
+        << i;
+  // The PNG signature, base64-encoded: "\x89PNG\r\n\x1a\n" starts "iVBORw0KGgo".
+  EXPECT_EQ(content[2]["image_url"]["url"].get<std::string>().substr(22, 11), "iVBORw0KGgo");
+}
+
 TEST(ChatRequest, VllmPutsImageMarkersInOneTextPartAndConstrainsTheChoice) {
   ChatRequest r;
   const json body = Build(Options(Dialect::kVllm), MakeDecision(3), &r);

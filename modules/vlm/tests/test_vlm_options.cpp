@@ -29,7 +29,7 @@ TEST(VlmOptions, EveryKeyIsRead) {
       "endpoint: https://gpu.local:8000/v1/\nmodel: nav-internvl3-2b\ndialect: lmdeploy\n"
       "api_key_env: NAV_KEY\nconnect_timeout_ms: 200\ntimeout_ms: 900\nretries: 2\n"
       "breaker_failures: 5\nbreaker_cooldown_ms: 1000\nbev_size: 448\nego_size: 224\n"
-      "jpeg_quality: 80\nlabel_style: letter\ndecision: sample\ntop_logprobs: 5\n"
+      "jpeg_quality: 80\nego_format: png\nlabel_style: letter\ndecision: sample\ntop_logprobs: 5\n"
       "send_candidates: false\nlog_level: debug\n",
       &o);
   ASSERT_TRUE(s.ok()) << s.message();
@@ -44,6 +44,7 @@ TEST(VlmOptions, EveryKeyIsRead) {
   EXPECT_EQ(o.breaker_cooldown_ms, 1000);
   EXPECT_EQ(o.ego_size, 224);
   EXPECT_EQ(o.jpeg_quality, 80);
+  EXPECT_EQ(o.ego_format, ImageFormat::kPng);
   EXPECT_EQ(o.label_style, LabelStyle::kLetter);
   EXPECT_EQ(o.decision, DecisionMode::kSample);
   EXPECT_EQ(o.top_logprobs, 5);
@@ -87,6 +88,7 @@ TEST(VlmOptions, BadValuesNameTheKey) {
       {"endpoint: http://h/v1\nretries: '1'\n", "'vlm.retries'"},
       {"endpoint: http://h/v1\nbev_size: 8\n", "'vlm.bev_size'"},
       {"endpoint: http://h/v1\njpeg_quality: 101\n", "'vlm.jpeg_quality'"},
+      {"endpoint: http://h/v1\nego_format: webp\n", "'vlm.ego_format'"},
       {"endpoint: http://h/v1\napi_key_env: 'NOT A NAME'\n", "'vlm.api_key_env'"},
       {"endpoint: http://h/v1\nsend_candidates: yes\n", "'vlm.send_candidates'"},
       {"endpoint: http://h/v1\nlog_level: verbose\n", "'vlm.log_level'"},

@@ -9,6 +9,7 @@
 
 #include "intentnav/core/log.h"
 #include "intentnav/core/status.h"
+#include "intentnav/vlm/image_data_url.h"
 
 namespace intentnav::vlm {
 
@@ -48,6 +49,9 @@ struct VlmOptions {
   int bev_size = 448;  // px, square; 0: the render as it is
   int ego_size = 0;    // px, square; 0: the memory frame as it is
   int jpeg_quality = 90;
+  // Memory frames as JPEG (what servers expect, small) or PNG (lossless: the server sees the
+  // host's pixels, e.g. to check a remote model against the same model in process).
+  ImageFormat ego_format = ImageFormat::kJpeg;
   int image_cache = 64;  // memory frames whose data URLs are kept (0: none)
   LabelStyle label_style = LabelStyle::kIdToken;
   DecisionMode decision = DecisionMode::kArgmax;
