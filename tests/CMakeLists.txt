@@ -13,6 +13,15 @@ foreach(_m uniform wrong_abi no_entry)
     LIBRARY_OUTPUT_DIRECTORY ${INTENTNAV_TEST_MODULE_DIR})
   list(APPEND INTENTNAV_TEST_MODULES intentnav_test_module_${_name})
 endforeach()
+# The uniform module with the table of an older header of the same ABI (no last_timing).
+add_library(intentnav_test_module_shorttable MODULE policy/test_modules/uniform_module.c)
+target_include_directories(intentnav_test_module_shorttable PRIVATE
+  ${PROJECT_SOURCE_DIR}/capi/include)
+target_compile_definitions(intentnav_test_module_shorttable PRIVATE UNIFORM_SHORT_TABLE)
+set_target_properties(intentnav_test_module_shorttable PROPERTIES
+  PREFIX "lib" OUTPUT_NAME "intentnav-shorttable" SUFFIX ".so.${PROJECT_VERSION_MAJOR}"
+  LIBRARY_OUTPUT_DIRECTORY ${INTENTNAV_TEST_MODULE_DIR})
+list(APPEND INTENTNAV_TEST_MODULES intentnav_test_module_shorttable)
 file(WRITE ${INTENTNAV_TEST_MODULE_DIR}/libintentnav-garbage.so.${PROJECT_VERSION_MAJOR}
   "not an ELF file\n")
 

@@ -26,7 +26,16 @@ static_assert(static_cast<int>(rt::LatencyModule::kRender) == INTENTNAV_LATENCY_
 static_assert(static_cast<int>(rt::LatencyModule::kSelection) == INTENTNAV_LATENCY_SELECTION,
               "pinned");
 static_assert(static_cast<int>(rt::LatencyModule::kCycle) == INTENTNAV_LATENCY_CYCLE, "pinned");
-static_assert(static_cast<int>(rt::LatencyModule::kCount) == INTENTNAV_LATENCY_CYCLE + 1,
+static_assert(static_cast<int>(rt::LatencyModule::kSelectorEncode) ==
+                  INTENTNAV_LATENCY_SELECTOR_ENCODE,
+              "pinned");
+static_assert(static_cast<int>(rt::LatencyModule::kSelectorTransport) ==
+                  INTENTNAV_LATENCY_SELECTOR_TRANSPORT,
+              "pinned");
+static_assert(static_cast<int>(rt::LatencyModule::kSelectorParse) ==
+                  INTENTNAV_LATENCY_SELECTOR_PARSE,
+              "pinned");
+static_assert(static_cast<int>(rt::LatencyModule::kCount) == INTENTNAV_LATENCY_SELECTOR_PARSE + 1,
               "every latency module has a C value");
 
 }  // namespace
@@ -66,9 +75,10 @@ intentnav_status intentnav_navigator_get_latency(const intentnav_navigator* navi
   INTENTNAV_RECORD_IF_ERROR(
       navigator, CheckStructSize(latency, offsetof(intentnav_latency, max_ms) + sizeof(double),
                                  "intentnav_latency"));
-  if (module < INTENTNAV_LATENCY_MAP_UPDATE || module > INTENTNAV_LATENCY_CYCLE) {
-    return Fail(navigator, StatusCode::kInvalidArgument,
-                "latency module " + std::to_string(module) + " is not MAP_UPDATE..CYCLE (0..4)");
+  if (module < INTENTNAV_LATENCY_MAP_UPDATE || module > INTENTNAV_LATENCY_SELECTOR_PARSE) {
+    return Fail(
+        navigator, StatusCode::kInvalidArgument,
+        "latency module " + std::to_string(module) + " is not MAP_UPDATE..SELECTOR_PARSE (0..7)");
   }
   const intentnav::runtime::LatencyReport report = navigator->nav->Latency();
   const intentnav::runtime::LatencySummary& m =

@@ -84,6 +84,9 @@ constexpr LatencyRow kLatencyRows[] = {
     {"BEV render", runtime::LatencyModule::kRender},
     {"selection (worker)", runtime::LatencyModule::kSelection},
     {"decision cycle (caller)", runtime::LatencyModule::kCycle},
+    {"selector: request encoding", runtime::LatencyModule::kSelectorEncode},
+    {"selector: network and server", runtime::LatencyModule::kSelectorTransport},
+    {"selector: answer parsing", runtime::LatencyModule::kSelectorParse},
 };
 
 std::string LatencyLine(const char* name, const runtime::LatencySummary& s) {
@@ -167,7 +170,12 @@ std::string FormatLatencyTable(const BenchmarkResult& r) {
   s += Printf("| %-32s | %-19s | %8s | %8s | %9s |\n", "module", "mean ± std", "median", "max",
               "count");
   s += "|---|---|---:|---:|---:|\n";
-  for (const LatencyRow& row : kLatencyRows) s += LatencyLine(row.name, r.latency[row.module]);
+  for (const LatencyRow& row : kLatencyRows) {
+    // A selector's stages only for selectors that report them (a served VLM).
+    const bool stage = row.module >= runtime::LatencyModule::kSelectorEncode;
+    if (!stage || r.latency[row.module].count > 0)
+      s += LatencyLine(row.name, r.latency[row.module]);
+  }
   s += LatencyLine("sim RGB-D + semantic render", r.sim_render);
   return s;
 }

@@ -350,11 +350,15 @@ static void test_latency_of_every_module(void) {
   CHECK(lat.count >= 10);
   CHECK_OK(nav, intentnav_navigator_get_latency(nav, INTENTNAV_LATENCY_FRONTIERS, &lat));
   CHECK(lat.count >= 1);
-  EXPECT_ERROR(nav, intentnav_navigator_get_latency(nav, 5, &lat),
+  /* A plug-in reports no stages: the selector-stage modules exist and stay empty. */
+  CHECK_OK(nav, intentnav_navigator_get_latency(nav, INTENTNAV_LATENCY_SELECTOR_TRANSPORT, &lat));
+  CHECK(lat.count == 0);
+  EXPECT_ERROR(nav, intentnav_navigator_get_latency(nav, 8, &lat),
                INTENTNAV_ERROR_INVALID_ARGUMENT);
   EXPECT_ERROR(nav, intentnav_navigator_get_latency(nav, -1, &lat),
                INTENTNAV_ERROR_INVALID_ARGUMENT);
   EXPECT_ERROR(nav, intentnav_navigator_get_latency(nav, 0, NULL), INTENTNAV_ERROR_NULL_ARGUMENT);
+  CHECK_OK(nav, intentnav_navigator_get_latency(nav, INTENTNAV_LATENCY_FRONTIERS, &lat));
   lat.struct_size = 8;
   EXPECT_ERROR(nav, intentnav_navigator_get_latency(nav, 0, &lat), INTENTNAV_ERROR_STRUCT_SIZE);
   CHECK(lat.count >= 1); /* unchanged */

@@ -74,10 +74,26 @@ TEST_F(SelectorModule, AModuleAnswersThroughTheSelectorInterface) {
   ASSERT_TRUE(s->Select(ThreeFrontiers("chair"), &p).ok());
   ASSERT_EQ(p.size(), 3u);
   for (double v : p) EXPECT_DOUBLE_EQ(v, 1.0 / 3.0);
+  // The stages the module reports (its optional last_timing) reach the host as they are.
+  policy::SelectorTiming t;
+  ASSERT_TRUE(s->LastTiming(&t));
+  EXPECT_DOUBLE_EQ(t.encode_s, 0.001);
+  EXPECT_DOUBLE_EQ(t.transport_s, 0.002);
+  EXPECT_DOUBLE_EQ(t.parse_s, 0.0005);
   // The host checks the input before the module sees it.
   SelectorInput empty = ThreeFrontiers("chair");
   empty.candidates.clear();
   EXPECT_EQ(s->Select(empty, &p).code(), StatusCode::kInvalidArgument);
+}
+
+TEST_F(SelectorModule, AModuleBuiltBeforeLastTimingStillLoadsAndReportsNoStages) {
+  std::unique_ptr<Selector> s;
+  const Status st = MakeSelector("shorttable", 7, &s);
+  ASSERT_TRUE(st.ok()) << st.message();
+  std::vector<double> p;
+  ASSERT_TRUE(s->Select(ThreeFrontiers("chair"), &p).ok());
+  policy::SelectorTiming t;
+  EXPECT_FALSE(s->LastTiming(&t));  // the host never reads past the module's struct_size
 }
 
 TEST_F(SelectorModule, ModuleFailuresAreStatusesWithTheModulesReason) {

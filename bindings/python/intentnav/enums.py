@@ -61,6 +61,9 @@ class LatencyModule(IntEnum):
     RENDER = 2
     SELECTION = 3
     CYCLE = 4
+    SELECTOR_ENCODE = 5  # the stages a selector module reports (the VLM selector)
+    SELECTOR_TRANSPORT = 6
+    SELECTOR_PARSE = 7
 
 
 class Action(IntEnum):

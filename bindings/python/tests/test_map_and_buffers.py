@@ -233,7 +233,9 @@ class FlatFloorTest(unittest.TestCase):
         self.assertEqual(lat["count"], 1)
         self.assertGreater(lat["max_ms"], 0.0)
         allm = self.nav.get_latency()
-        self.assertEqual(set(allm), {"map_update", "frontiers", "render", "selection", "cycle"})
+        self.assertEqual(set(allm), {"map_update", "frontiers", "render", "selection", "cycle",
+                                     "selector_encode", "selector_transport", "selector_parse"})
+        self.assertEqual(allm["selector_transport"]["count"], 0)  # a baseline reports no stages
         self.nav.reset()
         with self.assertRaises(intentnav.NotReady):
             self.nav.get_window()

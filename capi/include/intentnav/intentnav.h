@@ -667,7 +667,12 @@ typedef enum intentnav_latency_module {
   INTENTNAV_LATENCY_FRONTIERS = 1,  /**< frontier extraction and birth-frame bookkeeping */
   INTENTNAV_LATENCY_RENDER = 2,     /**< BEV render of a decision */
   INTENTNAV_LATENCY_SELECTION = 3,  /**< the selector call on the worker thread */
-  INTENTNAV_LATENCY_CYCLE = 4       /**< one decision cycle on the caller's thread */
+  INTENTNAV_LATENCY_CYCLE = 4,      /**< one decision cycle on the caller's thread */
+  /* The stages of a selector module that talks to a server (the VLM selector; a module's
+   * optional last_timing, intentnav_selector_module.h); count 0 for other selectors. */
+  INTENTNAV_LATENCY_SELECTOR_ENCODE = 5,    /**< building the request (images included) */
+  INTENTNAV_LATENCY_SELECTOR_TRANSPORT = 6, /**< network and the server's work */
+  INTENTNAV_LATENCY_SELECTOR_PARSE = 7      /**< reading and checking the answer */
 } intentnav_latency_module;
 
 typedef struct intentnav_latency {

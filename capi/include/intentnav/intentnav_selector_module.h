@@ -58,7 +58,19 @@ typedef struct intentnav_selector_module_config {
   const char* options_yaml;
 } intentnav_selector_module_config;
 
-/** The table a module returns. Every function pointer is required. */
+/** Where the latest select of an instance spent its time (s; 0: the stage does not apply),
+ *  for modules that talk to a server: encoding the request, the exchange with the server
+ *  (network and the server's own work) and reading the answer. */
+typedef struct intentnav_selector_module_timing {
+  uint32_t struct_size; /**< sizeof(intentnav_selector_module_timing) of the host */
+  double encode_s;      /**< building the request (images included) */
+  double transport_s;   /**< network and server */
+  double parse_s;       /**< reading and checking the answer */
+} intentnav_selector_module_timing;
+
+/** The table a module returns. Every function pointer up to select is required; later
+ *  members are optional (NULL, or beyond the module's struct_size: a module built against
+ *  an older header of the same ABI). */
 typedef struct intentnav_selector_module {
   uint32_t struct_size; /**< sizeof(intentnav_selector_module) of the module */
   uint32_t abi_version; /**< INTENTNAV_SELECTOR_MODULE_ABI_VERSION of the module */
@@ -83,6 +95,10 @@ typedef struct intentnav_selector_module {
    *  \param[out] message on failure, as in create. */
   intentnav_status (*select)(void* instance, const intentnav_selector_request* request,
                              double* probabilities, char* message, size_t message_capacity);
+  /** Optional: the stages of this instance's latest successful select, called on the
+   *  worker thread right after it. Returns 0 (nothing reported) or 1 (timing filled); the
+   *  host adds them to the latency report (INTENTNAV_LATENCY_SELECTOR_ENCODE...). */
+  int32_t (*last_timing)(void* instance, intentnav_selector_module_timing* timing);
 } intentnav_selector_module;
 
 /** The exported entry point.

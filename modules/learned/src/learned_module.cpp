@@ -130,6 +130,7 @@ constexpr intentnav_selector_module kModule = {
     &WantsImages,
     &NeedsImage,
     &Select,
+    nullptr,  // last_timing: nothing beyond the selection time to report
 };
 
 }  // namespace

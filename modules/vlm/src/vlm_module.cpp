@@ -115,6 +115,17 @@ intentnav_status Select(void* instance, const intentnav_selector_request* reques
   });
 }
 
+// The latest answered decision's stages (Select and this run on the worker thread).
+int32_t LastTiming(void* instance, intentnav_selector_module_timing* timing) {
+  if (instance == nullptr || timing == nullptr) return 0;
+  const vlm::StageSeconds s = static_cast<vlm::VlmSelector*>(instance)->last_stages();
+  if (!s.valid) return 0;
+  timing->encode_s = s.encode;
+  timing->transport_s = s.transport;
+  timing->parse_s = s.parse;
+  return 1;
+}
+
 constexpr intentnav_selector_module kModule = {
     sizeof(intentnav_selector_module),
     INTENTNAV_SELECTOR_MODULE_ABI_VERSION,
@@ -125,6 +136,7 @@ constexpr intentnav_selector_module kModule = {
     &WantsImages,
     &NeedsImage,
     &Select,
+    &LastTiming,
 };
 
 }  // namespace

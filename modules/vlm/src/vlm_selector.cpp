@@ -87,6 +87,7 @@ Status VlmSelector::Select(const DecisionInput& input, std::vector<double>* prob
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.decisions;
+    last_ = StageSeconds{};  // until this decision is answered
   }
   if (!breaker_.Allow(start)) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -157,6 +158,8 @@ Status VlmSelector::Select(const DecisionInput& input, std::vector<double>* prob
   counters_.encode_seconds += Seconds(start, encoded);
   counters_.network_seconds += Seconds(encoded, exchanged);
   counters_.parse_seconds += Seconds(exchanged, done);
+  last_ = StageSeconds{true, Seconds(start, encoded), Seconds(encoded, exchanged),
+                       Seconds(exchanged, done)};
   if (LogEnabled(LogLevel::kDebug)) {
     char line[160];
     std::snprintf(line, sizeof line,
@@ -193,6 +196,11 @@ std::string VlmSelector::Summary() const {
 VlmCounters VlmSelector::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counters_;
+}
+
+StageSeconds VlmSelector::last_stages() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_;
 }
 
 }  // namespace intentnav::vlm

@@ -54,6 +54,15 @@ TEST_F(VlmNavigator, ALiveServerDecides) {
   EXPECT_EQ(d.selector, "vlm");
   EXPECT_EQ(d.chosen, 0);  // the misbehaving server's "ok" names the first label
   EXPECT_EQ(rig.nav().selector_stats().answered, 1u);
+  // The module's stages reach the navigator's latency report, within the worker's time.
+  const runtime::LatencyReport lat = rig.nav().Latency();
+  const runtime::LatencySummary& sel = lat[runtime::LatencyModule::kSelection];
+  const runtime::LatencySummary& net = lat[runtime::LatencyModule::kSelectorTransport];
+  ASSERT_EQ(net.count, 1u);
+  EXPECT_EQ(lat[runtime::LatencyModule::kSelectorEncode].count, 1u);
+  EXPECT_EQ(lat[runtime::LatencyModule::kSelectorParse].count, 1u);
+  EXPECT_GT(net.max_ms, 0.0);
+  EXPECT_LE(net.max_ms + lat[runtime::LatencyModule::kSelectorEncode].max_ms, sel.max_ms + 1e-6);
 }
 
 TEST_F(VlmNavigator, ADeadServerLeavesTheDecisionToTheFallback) {
@@ -67,6 +76,8 @@ TEST_F(VlmNavigator, ADeadServerLeavesTheDecisionToTheFallback) {
   EXPECT_NE(d.failure.find("vlm"), std::string::npos) << d.failure;
   EXPECT_EQ(rig.nav().selector_stats().errors, 1u);
   EXPECT_EQ(rig.nav().selector_stats().fallbacks, 1u);
+  // A failed request reports no stages.
+  EXPECT_EQ(rig.nav().Latency()[runtime::LatencyModule::kSelectorTransport].count, 0u);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <limits.h>
 #include <sys/stat.h>
 
+#include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -72,7 +74,8 @@ Status CheckTable(const std::string& name, const std::string& path,
                       ", this library uses " +
                       std::to_string(INTENTNAV_SELECTOR_MODULE_ABI_VERSION));
   }
-  if (m->struct_size < sizeof(intentnav_selector_module) || m->create == nullptr ||
+  // Up to select everything is required; last_timing came later in the same ABI.
+  if (m->struct_size < offsetof(intentnav_selector_module, last_timing) || m->create == nullptr ||
       m->destroy == nullptr || m->wants_images == nullptr || m->needs_image == nullptr ||
       m->select == nullptr) {
     return Status(StatusCode::kModuleVersion, where + " has an incomplete function table");
@@ -127,7 +130,10 @@ class ModuleSelector final : public Selector {
       : module_(module),
         instance_(instance),
         name_(std::move(name)),
-        wants_images_(module->wants_images(instance) != 0) {}
+        wants_images_(module->wants_images(instance) != 0),
+        has_timing_(module->struct_size >= offsetof(intentnav_selector_module, last_timing) +
+                                               sizeof(module->last_timing) &&
+                    module->last_timing != nullptr) {}
   ~ModuleSelector() override { module_->destroy(instance_); }
   ModuleSelector(const ModuleSelector&) = delete;
   ModuleSelector& operator=(const ModuleSelector&) = delete;
@@ -155,11 +161,23 @@ class ModuleSelector final : public Selector {
     return Status::Ok();
   }
 
+  bool LastTiming(SelectorTiming* timing) const override {
+    if (!has_timing_) return false;
+    intentnav_selector_module_timing t{};
+    t.struct_size = sizeof t;
+    if (module_->last_timing(instance_, &t) != 1) return false;
+    for (double v : {t.encode_s, t.transport_s, t.parse_s})
+      if (!std::isfinite(v) || v < 0.0 || v > 3600.0) return false;  // a module's garbage
+    *timing = SelectorTiming{t.encode_s, t.transport_s, t.parse_s};
+    return true;
+  }
+
  private:
   const intentnav_selector_module* module_;
   void* instance_;
   std::string name_;
   bool wants_images_;
+  bool has_timing_;  // the table has last_timing (a later member of ABI 1)
 };
 
 }  // namespace

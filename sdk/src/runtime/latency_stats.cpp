@@ -17,6 +17,12 @@ const char* LatencyModuleName(LatencyModule module) {
       return "selection";
     case LatencyModule::kCycle:
       return "decision cycle";
+    case LatencyModule::kSelectorEncode:
+      return "selector request encoding";
+    case LatencyModule::kSelectorTransport:
+      return "selector network and server";
+    case LatencyModule::kSelectorParse:
+      return "selector answer parsing";
     case LatencyModule::kCount:
       break;
   }

@@ -29,6 +29,8 @@ struct SelectionResult {
   Status status;
   std::vector<double> probabilities;
   double ms = 0.0;  // wall time of Select
+  // The stages the selector reported for this Select (modules that talk to a server).
+  std::optional<policy::SelectorTiming> timing;
 };
 
 // Validates a selector's answer for n candidates: the failure, or Ok.
@@ -104,6 +106,8 @@ void ThreadLoop(const std::shared_ptr<SelectionWorker::Waiter::Channel>& ch,
       res.status = Status(StatusCode::kSelectorFailed, "selector threw an unknown exception");
     }
     res.ms = MsSince(t0);
+    policy::SelectorTiming timing;
+    if (res.status.ok() && req.selector->LastTiming(&timing)) res.timing = timing;
     req = SelectionRequest{};  // drop the selector and input outside the lock
     lock.lock();
     ch->busy = false;
@@ -258,6 +262,11 @@ Status SelectionWorker::Resolve(double now, const PendingDecision& pending, Sele
   if (res) {
     in_flight_ = false;
     latency->Add(LatencyModule::kSelection, res->ms);
+    if (res->timing) {
+      latency->Add(LatencyModule::kSelectorEncode, 1e3 * res->timing->encode_s);
+      latency->Add(LatencyModule::kSelectorTransport, 1e3 * res->timing->transport_s);
+      latency->Add(LatencyModule::kSelectorParse, 1e3 * res->timing->parse_s);
+    }
     if (res->epoch != pending.epoch || !pending.exists || res->id != pending.id) {
       ++stats_.stale;
       return Status::Ok();

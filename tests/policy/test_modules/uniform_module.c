@@ -71,15 +71,32 @@ static intentnav_status uniform_select(void* instance, const intentnav_selector_
   return INTENTNAV_OK;
 }
 
-static const intentnav_selector_module kModule = {sizeof(intentnav_selector_module),
-                                                  INTENTNAV_SELECTOR_MODULE_ABI_VERSION,
-                                                  "uniform",
-                                                  "1.0",
-                                                  uniform_create,
-                                                  uniform_destroy,
-                                                  uniform_wants_images,
-                                                  uniform_needs_image,
-                                                  uniform_select};
+/* Fixed stages, as a module talking to a server would report them (tests check the values). */
+static int32_t uniform_last_timing(void* instance, intentnav_selector_module_timing* timing) {
+  (void)instance;
+  timing->encode_s = 0.001;
+  timing->transport_s = 0.002;
+  timing->parse_s = 0.0005;
+  return 1;
+}
+
+/* Built a second time as "shorttable" (UNIFORM_SHORT_TABLE): the table of a module compiled
+ * against the header before last_timing existed, which the host must still load. */
+#ifdef UNIFORM_SHORT_TABLE
+#define UNIFORM_TABLE_SIZE offsetof(intentnav_selector_module, last_timing)
+#define UNIFORM_NAME "shorttable"
+#define UNIFORM_TIMING NULL
+#else
+#define UNIFORM_TABLE_SIZE sizeof(intentnav_selector_module)
+#define UNIFORM_NAME "uniform"
+#define UNIFORM_TIMING uniform_last_timing
+#endif
+static const intentnav_selector_module kModule = {
+    UNIFORM_TABLE_SIZE,   INTENTNAV_SELECTOR_MODULE_ABI_VERSION,
+    UNIFORM_NAME,         "1.0",
+    uniform_create,       uniform_destroy,
+    uniform_wants_images, uniform_needs_image,
+    uniform_select,       UNIFORM_TIMING};
 
 INTENTNAV_API const intentnav_selector_module* intentnav_selector_module_entry(
     uint32_t host_abi_version) {

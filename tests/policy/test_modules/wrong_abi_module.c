@@ -11,6 +11,7 @@ static const intentnav_selector_module kModule = {sizeof(intentnav_selector_modu
                                                   NULL,
                                                   NULL,
                                                   NULL,
+                                                  NULL,
                                                   NULL};
 
 INTENTNAV_API const intentnav_selector_module* intentnav_selector_module_entry(

@@ -58,6 +58,13 @@ struct SelectorInput {
   std::vector<uint64_t> image_ids;
 };
 
+// Seconds of one Select in its stages (Selector::LastTiming).
+struct SelectorTiming {
+  double encode_s = 0.0;     // building the request
+  double transport_s = 0.0;  // network and server
+  double parse_s = 0.0;      // reading the answer
+};
+
 class Selector {
  public:
   virtual ~Selector() = default;
@@ -74,6 +81,12 @@ class Selector {
   }
   // probabilities: one per candidate, non-negative, summing to 1.
   virtual Status Select(const SelectorInput& input, std::vector<double>* probabilities) = 0;
+  // Where the latest successful Select spent its time, for selectors that talk to a server
+  // (modules with last_timing); false: nothing to report. Called on the thread of Select.
+  virtual bool LastTiming(SelectorTiming* timing) const {
+    (void)timing;
+    return false;
+  }
 };
 
 // "random", "nearest" or "heading" (built in; `seed` drives nothing in these deterministic

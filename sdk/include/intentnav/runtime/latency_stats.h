@@ -15,7 +15,11 @@ enum class LatencyModule : int {
   kRender = 2,     // BEV render of a decision
   kSelection = 3,  // selector call on the worker
   kCycle = 4,      // one decision cycle on the caller's thread: candidates, field, render, prompt
-  kCount = 5,
+  // The stages a selector module that talks to a server reports (Selector::LastTiming).
+  kSelectorEncode = 5,     // building the request
+  kSelectorTransport = 6,  // network and server
+  kSelectorParse = 7,      // reading the answer
+  kCount = 8,
 };
 
 const char* LatencyModuleName(LatencyModule module);

@@ -20,6 +20,12 @@
 
 namespace intentnav::vlm {
 
+// One answered decision's stages, s.
+struct StageSeconds {
+  bool valid = false;
+  double encode = 0.0, transport = 0.0, parse = 0.0;
+};
+
 struct VlmCounters {
   uint64_t decisions = 0;        // Select calls
   uint64_t answered = 0;         // decisions the server's answer decided
@@ -68,6 +74,9 @@ class VlmSelector {
   bool NeedsImage(uint64_t image_id) const { return image_id == 0 || !images_.Contains(image_id); }
 
   VlmCounters counters() const;
+  // The stages of the latest Select that the server's answer decided (valid false after a
+  // failed one).
+  StageSeconds last_stages() const;
   const VlmOptions& options() const { return options_; }
 
   // One line: decisions, answers, failures, and the mean latency split of the answered ones.
@@ -84,6 +93,7 @@ class VlmSelector {
   mutable ImageUrlCache images_;
   mutable std::mutex mutex_;  // counters_: an abandoned call may still be finishing
   VlmCounters counters_;
+  StageSeconds last_;
 };
 
 }  // namespace intentnav::vlm
